@@ -176,7 +176,7 @@ class Landmarks:
     def step(self, anchor: str, direction: int) -> str | None:
         """The landmark one step up (+1) or down (-1) the anatomical chain from ``anchor``.
 
-        Skips chain entries that are not landmarks; keeps the anchor's side. None at the chain's end.
+        Skips chain entries that are not landmarks and keeps the anchor's side; None at the end.
         """
         side, base = split_side(anchor)
         for chain in CHAINS:

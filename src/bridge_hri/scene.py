@@ -1,7 +1,8 @@
 """A scene: the trajectory with its landmarks and frame, and the trajectory-file schema.
 
 The schema (``../shared/FORMATS.md`` section 1) is validated with pydantic; every error names
-the source, the field and the waypoint (from 1). Reading and writing files is in :mod:`bridge_hri.files`.
+the source, the field and the waypoint (from 1). Files are read and written in
+:mod:`bridge_hri.files`.
 """
 
 from __future__ import annotations
