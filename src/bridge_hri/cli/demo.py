@@ -1,0 +1,233 @@
+"""``bridge demo`` (a scripted conversation with a simulated robot: the main job) and
+``bridge run`` (the same loop, utterances typed live while the robot moves)."""
+
+from __future__ import annotations
+
+import argparse
+import queue
+import sys
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+from bridge_hri.cli.common import add_verb
+from bridge_hri.errors import BackendError, ConfigError
+
+STRATEGIES = ("bidirectional", "unidirectional", "baseline")
+DEFAULT_OUT = "bridge-demo-out"
+FAST_SCALE = 10.0  # simulated seconds per real second by default in the demo
+
+
+def _interpreter_args(p: argparse.ArgumentParser) -> None:
+    try:
+        from bridge_hri.interpret.factory import add_interpreter_args
+    except ModuleNotFoundError:  # the pipeline's factory is not installed: the flag alone
+        p.add_argument("--interpreter", "-i", default="local", metavar="NAME")
+        return
+    add_interpreter_args(p)
+
+
+def _common(p: argparse.ArgumentParser, *, scale: float) -> None:
+    _interpreter_args(p)
+    p.add_argument("--strategy", choices=STRATEGIES, default="bidirectional",
+                   help="study strategy: BRIDGE, the silent ablation, or no modification")
+    p.add_argument("--robot", default="sim", metavar="NAME",
+                   help="robot backend: sim (kinematic simulator, default) or fake")
+    p.add_argument("--speak", action="store_true",
+                   help="say the robot's sentences (or write WAVs into --out when there is no "
+                        "loudspeaker); never holds up the motion")
+    p.add_argument("--voice", default="auto", metavar="TTS",
+                   help="text-to-speech: auto (piper, else espeak-ng), piper, espeak, fake")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--realtime", dest="time_scale", action="store_const", const=1.0,
+                   help="simulated time runs at wall-clock speed")
+    g.add_argument("--fast", dest="time_scale", action="store_const", const=FAST_SCALE,
+                   help=f"simulated time runs {FAST_SCALE:g}x faster than the wall clock")
+    g.add_argument("--time-scale", dest="time_scale", type=float, metavar="X",
+                   help="simulated seconds per wall-clock second")
+    p.set_defaults(time_scale=scale)
+
+
+def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    p = add_verb(
+        sub, "demo", "scripted conversation with a simulated robot: dialogue, log and Figure 6",
+        ["bridge demo", "bridge demo scratching --out out/ --realtime",
+         "bridge demo bathing --speak", "bridge demo --listen commands.wav",
+         "bridge demo feeding --interpreter openai:gpt-4.1", "bridge demo --script my-lines.txt"],
+        description="Run a task in simulation while a scripted person talks to the robot, as in "
+                    "the study: each utterance pauses the motion, is interpreted and spliced into "
+                    "the running trajectory. Writes DIR/session.jsonl and DIR/progress.png.")
+    p.add_argument("scenario", nargs="?", default="scratching",
+                   help="built-in scenario or trajectory file (default: scratching)")
+    p.add_argument("--out", default=DEFAULT_OUT, metavar="DIR",
+                   help=f"where session.jsonl and progress.png go (default: ./{DEFAULT_OUT})")
+    p.add_argument("--script", default=None, metavar="FILE",
+                   help="lines 'PROGRESS TEXT' (e.g. '0.25 Go slower.') instead of the built-in "
+                        "script")
+    p.add_argument("--listen", default=None, metavar="FILE.wav|mic",
+                   help="take utterances from speech (a WAV file or the microphone) instead of "
+                        "the script (needs the [speech] extra)")
+    p.add_argument("--stt", default="whisper", metavar="NAME",
+                   help="speech-to-text for --listen (default: whisper, the bundled tiny.en)")
+    _common(p, scale=FAST_SCALE)
+    p.set_defaults(func=run_demo)
+
+    q = add_verb(
+        sub, "run", "run a trajectory on a robot and change it by typing while it moves",
+        ["bridge run scratching", "bridge run my-trajectory.yaml --robot sim --strategy baseline",
+         "printf 'Go slower.\\nStop.\\n' | bridge run feeding --fast"],
+        description="Utterances are read line by line from stdin while the robot moves. "
+                    "'/undo' undoes the last change, '/start' runs the current trajectory again, "
+                    "'quit' or end of input stops the robot and ends.")
+    q.add_argument("trajectory", help="built-in scenario name or trajectory file")
+    q.add_argument("--out", default=None, metavar="DIR",
+                   help="also write session.jsonl and progress.png here")
+    _common(q, scale=1.0)
+    q.set_defaults(func=run_live)
+
+
+# building --------------------------------------------------------------------------------------
+def _interpreter(args: argparse.Namespace) -> Any:
+    try:
+        from bridge_hri.interpret.factory import interpreter_from_args
+    except ModuleNotFoundError as e:
+        raise BackendError(f"no interpreter factory in this installation ({e.name})") from None
+    return interpreter_from_args(args)
+
+
+def _speaker(args: argparse.Namespace, out_dir: Path | None) -> Any:
+    if not args.speak:
+        return None
+    try:
+        from bridge_hri.speech.factory import make_tts
+        from bridge_hri.speech.speaker import Speaker
+    except ModuleNotFoundError as e:
+        raise BackendError(f"speech is not available ({e.name}): "
+                           "pip install 'bridge-hri[speech]'") from None
+    notes: list[str] = []
+    tts = make_tts(args.voice, note=notes.append)
+    tts.connect()
+    for n in notes:
+        print(f"speech: {n}", file=sys.stderr)
+    return Speaker(tts, out_dir=out_dir)
+
+
+def _stt_utterances(listen: str, stt_name: str) -> Iterable[str]:
+    """Texts heard from a WAV file or the microphone (a generator run in the reader thread)."""
+    try:
+        from bridge_hri.speech.factory import make_stt
+    except ModuleNotFoundError as e:
+        raise BackendError(f"speech is not available ({e.name}): "
+                           "pip install 'bridge-hri[speech]'") from None
+    if stt_name.startswith("whisper"):
+        from bridge_hri.speech import whisper
+
+        if not whisper.available():
+            raise BackendError(f"--listen needs speech-to-text: {whisper.INSTALL_HINT}")
+    stt = make_stt(stt_name)
+    stt.connect()
+    if listen == "mic":
+        from bridge_hri.speech.devices import Microphone
+
+        mic = Microphone()
+        mic.connect()
+        source: Iterable[Any] = mic
+    else:
+        if not Path(listen).is_file():
+            raise ConfigError(f"--listen: no such file '{listen}' (give a WAV file or 'mic')")
+        from bridge_hri.speech.endpoint import file_source
+
+        source = file_source(listen)
+
+    def texts() -> Iterable[str]:
+        for tr in stt.listen(source):
+            yield tr.text
+
+    return texts()
+
+
+def _rig(args: argparse.Namespace, ref: str, out_dir: Path | None) -> Any:
+    from bridge_hri.files import load_scene
+    from bridge_hri.runtime.demo import build_rig
+
+    if not args.time_scale > 0:
+        raise ConfigError(f"--time-scale must be > 0, got {args.time_scale}")
+    scene = load_scene(ref)
+    interpreter = _interpreter(args)
+    speaker = _speaker(args, out_dir)
+    return build_rig(scene, interpreter, robot=args.robot, strategy=args.strategy,
+                     time_scale=args.time_scale,
+                     log_path=None if out_dir is None else out_dir / "session.jsonl",
+                     speaker=speaker)
+
+
+def _report(rig: Any, summary: Any, out_dir: Path | None) -> None:
+    con = rig.console
+    con.line(f"motion {summary.phase} at {summary.progress * 100:.0f}% of the task after "
+             f"{summary.turns} utterances (trajectory version {summary.version})")
+    if summary.closest_to_goal_m is not None and rig.goal is not None:
+        con.line(f"closest approach to the {rig.goal.name}: {summary.closest_to_goal_m * 100:.1f}"
+                 " cm")
+    if summary.jitter_ms_p99 is not None:
+        con.line(f"control period jitter p99: {summary.jitter_ms_p99:.2f} ms (wall clock)")
+    if out_dir is not None:
+        con.line(f"log:  {out_dir / 'session.jsonl'}")
+        if summary.plot is not None:
+            con.line(f"plot: {summary.plot.png or summary.plot.csv}" +
+                     ("" if summary.plot.png else f"  ({summary.plot.message})"))
+    if rig.speaker is not None:
+        written = [s.path for s in getattr(rig.speaker, "said", []) if s.path is not None]
+        if written:
+            con.line(f"speech: {len(written)} sentences written as WAV in {written[0].parent}")
+
+
+# verbs -----------------------------------------------------------------------------------------
+def run_demo(args: argparse.Namespace) -> int:
+    from bridge_hri.runtime import demo
+    from bridge_hri.runtime.script import read_script, script_for
+
+    out_dir = Path(args.out)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    utterances = None
+    if args.listen:
+        utterances = _stt_utterances(args.listen, args.stt)
+    rig = _rig(args, args.scenario, out_dir)
+    lines = read_script(args.script) if args.script else script_for(rig.scene.name)
+    rig.console.line(f"bridge demo: {rig.scene.name or args.scenario} on robot '{args.robot}', "
+                     f"interpreter {getattr(rig.session.interpreter, 'name', '?')}, "
+                     f"strategy {args.strategy}, time x{args.time_scale:g}")
+    demo.start(rig)
+    try:
+        if utterances is not None:
+            inbox: queue.Queue[str | None] = queue.Queue()
+            demo.reader(utterances, inbox)
+            demo.run_source(rig, inbox, until_done=True, at_end="finish")
+        else:
+            demo.run_script(rig, lines)
+    finally:
+        if not rig.executor.done:
+            rig.executor.stop("demo interrupted")
+        summary = demo.finish(rig, out_dir, title=f"{rig.scene.name}: {args.strategy}")
+    _report(rig, summary, out_dir)
+    return 0
+
+
+def run_live(args: argparse.Namespace) -> int:
+    from bridge_hri.runtime import demo
+
+    out_dir = None if args.out is None else Path(args.out)
+    rig = _rig(args, args.trajectory, out_dir)
+    rig.console.line(f"bridge run: {rig.scene.name or args.trajectory} on robot '{args.robot}' "
+                     f"({rig.scene.trajectory.duration:.1f} s); type to change the motion, "
+                     "'quit' to end")
+    inbox: queue.Queue[str | None] = queue.Queue()
+    demo.start(rig)
+    demo.reader(sys.stdin, inbox)
+    try:
+        demo.run_source(rig, inbox, until_done=False, at_end="stop")
+    finally:
+        if not rig.executor.done:
+            rig.executor.stop("run ended")
+        summary = demo.finish(rig, out_dir, title=f"{rig.scene.name}: {args.strategy}")
+    _report(rig, summary, out_dir)
+    return 0

@@ -1,0 +1,34 @@
+"""``make_robot(name)``: backend name -> connected-later robot; heavy SDKs import lazily."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from bridge_hri.errors import ConfigError
+from bridge_hri.robots.base import Robot
+
+AVAILABLE = ("sim", "fake")
+PLANNED = ("mujoco", "stretch", "ros2")  # named in DESIGN.md; not built yet
+
+
+def robot_names() -> list[str]:
+    return list(AVAILABLE)
+
+
+def make_robot(name: str = "sim", **opts: Any) -> Robot:
+    """A robot backend by name; ``opts`` go to its constructor (home, landmarks, clock)."""
+    key = name.strip().lower()
+    if key == "sim":
+        from bridge_hri.robots.sim import SimRobot
+
+        return SimRobot(**opts)
+    if key == "fake":
+        from bridge_hri.robots.fake import FakeRobot
+
+        opts.pop("landmarks", None)
+        return FakeRobot(**opts)
+    if key in PLANNED:
+        raise ConfigError(f"robot '{name}' is not available yet; available: {', '.join(AVAILABLE)}"
+                          f" (planned: {', '.join(PLANNED)})")
+    raise ConfigError(f"unknown robot '{name}'; available: {', '.join(AVAILABLE)}"
+                      f" (planned: {', '.join(PLANNED)})")
