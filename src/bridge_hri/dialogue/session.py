@@ -94,6 +94,17 @@ class Session:
                       n_waypoints=len(scene.trajectory),
                       landmarks=list(scene.landmarks.names), params=vars(params))
 
+    def close(self) -> None:
+        """Close the log (the interpreter belongs to the caller)."""
+        if self.log is not None:
+            self.log.close()
+
+    def __enter__(self) -> Session:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
     # state ----------------------------------------------------------------------------------
     @property
     def scene(self) -> Scene:

@@ -57,7 +57,7 @@ class FakeInterpreter:
         if raw is None:
             raw = self.replies.get(utterance.strip(), "")
         try:
-            parsed = parse_for(raw, context)
+            parsed = parse_for(raw, context, strict=False)
         except ModificationError as e:
             return Reply.didnt_catch(raw=raw, error=str(e), source=self.name,
                                      timings={"parse": time.perf_counter() - t0})

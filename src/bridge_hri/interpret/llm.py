@@ -26,8 +26,12 @@ STOP_SENTENCE = "Stopping now."
 RAW_SEPARATOR = "\n--- re-asked ---\n"  # joins every attempt's text in a fallback's ``raw``
 
 
-def parse_for(raw: str, context: Context) -> Parsed:
-    """Parse ``raw`` and check it against the scene; raises ModificationError."""
+def parse_for(raw: str, context: Context, *, strict: bool = True) -> Parsed:
+    """Parse ``raw`` and check it against the scene; raises ModificationError.
+
+    ``strict`` also rejects a sentence that comes with no change and no flag: a model that says
+    "I'm slowing down." but forgot the YAML block must not be taken at its word.
+    """
     scene = context.scene
     parsed = parse_reply(raw, landmarks=scene.landmarks, n_waypoints=len(scene.trajectory))
     for axis, dist in parsed.modification.shift.items():
@@ -39,6 +43,9 @@ def parse_for(raw: str, context: Context) -> Parsed:
     if mod.clarification and not parsed.sentence:
         raise ModificationError("clarification: true needs a question after the YAML block",
                                 raw=raw, key="global.clarification")
+    if strict and parsed.sentence and mod.is_identity() and not (mod.stop or mod.clarification):
+        raise ModificationError("a sentence without a YAML change; write the ```yaml block, or "
+                                "output nothing at all when nothing changes", raw=raw)
     return parsed
 
 

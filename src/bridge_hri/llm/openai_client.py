@@ -133,13 +133,20 @@ class OpenAIClient(ClientContext):
             where = self.azure_endpoint or self.base_url or "api.openai.com"
             raise LLMServerError(f"{self.model}: cannot reach {where}: {_short(str(e))}",
                                  model=self.model) from None
-        except openai.OpenAIError as e:  # malformed body and other SDK-side failures
+        except openai.OpenAIError as e:  # other SDK-side failures
             raise LLMServerError(f"{self.model}: {_short(str(e))}", model=self.model) from None
+        except ValueError as e:  # a body that is not JSON (a proxy's HTML page, ...)
+            raise LLMServerError(f"{self.model}: the response is not JSON: {_short(str(e))}",
+                                 model=self.model) from None
         latency = time.perf_counter() - t0
-        choices = getattr(resp, "choices", None)
-        if not choices:
-            raise LLMServerError(f"{self.model}: the response holds no choices", model=self.model)
-        text = choices[0].message.content or ""
+        try:
+            text = resp.choices[0].message.content or ""
+        except (AttributeError, IndexError, TypeError):
+            raise LLMServerError(f"{self.model}: the response holds no message "
+                                 f"(choices[0].message.content)", model=self.model) from None
+        if not isinstance(text, str):
+            raise LLMServerError(f"{self.model}: the message content is not text",
+                                 model=self.model)
         usage = getattr(resp, "usage", None)
         return Completion(
             text=text, latency_s=latency, model=getattr(resp, "model", None) or self.model,
