@@ -159,14 +159,14 @@ class LlamaClient(ClientContext):
     # requests -------------------------------------------------------------------------------
     def _format(self, messages: list[ChatMessage], *, add_generation_prompt: bool) -> str:
         """Apply the model's own chat template (from the GGUF metadata)."""
-        from llama_cpp.llama_chat_format import Jinja2ChatFormatter
-
         meta = getattr(self._llm, "metadata", {}) or {}
         template = meta.get("tokenizer.chat_template")
         if not template:
             # No template in the file: a plain ChatML layout (Qwen, many others).
             text = "".join(f"<|im_start|>{m.role}\n{m.content}<|im_end|>\n" for m in messages)
             return text + ("<|im_start|>assistant\n" if add_generation_prompt else "")
+        from llama_cpp.llama_chat_format import Jinja2ChatFormatter
+
         fmt = Jinja2ChatFormatter(template=template, eos_token="", bos_token="",
                                   add_generation_prompt=add_generation_prompt)
         return str(fmt(messages=[m.as_dict() for m in messages]).prompt)
