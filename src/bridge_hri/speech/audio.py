@@ -128,11 +128,11 @@ def frame_dbfs(audio: Audio, frame_s: float = FRAME_S) -> np.ndarray:
     x = audio.samples.astype(np.float64)
     if len(x) == 0:
         return np.zeros(0)
-    pad = (-len(x)) % n
-    if pad:
-        x = np.concatenate([x, np.zeros(pad)])
-    frames = x.reshape(-1, n)
-    return to_dbfs(np.sqrt(np.mean(frames * frames, axis=1)))
+    full = len(x) - len(x) % n
+    power = np.mean(np.square(x[:full]).reshape(-1, n), axis=1)
+    if full < len(x):  # the partial last frame, over the samples it has
+        power = np.append(power, np.mean(np.square(x[full:])))
+    return to_dbfs(np.sqrt(power))
 
 
 @dataclass(frozen=True)

@@ -3,7 +3,9 @@
 Why energy and not a neural VAD here: it costs microseconds per 30 ms frame, needs no model, and
 its only job is to decide *when to hand a chunk to Whisper*; Whisper's own VAD (silero, inside
 faster-whisper) and the hallucination filter then judge what is in the chunk. The threshold adapts
-to the room: ``max(threshold_dbfs, noise floor + margin_db)``.
+to the room: ``max(threshold_dbfs, noise floor + margin_db)``, the floor being the 10th percentile
+of the last :data:`FLOOR_WINDOW_S` of frames (pauses between words keep it at the room's level
+even while someone talks; a steady fan then never reads as speech).
 """
 
 from __future__ import annotations
@@ -17,13 +19,16 @@ import numpy as np
 from bridge_hri.speech.audio import FRAME_S, frame_dbfs, read_wav, resample
 from bridge_hri.speech.base import RATE_STT, Audio, SpeechError
 
+FLOOR_WINDOW_S = 5.0  # [s] history the noise floor is taken over
+FLOOR_MIN_S = 0.3  # [s] history needed before the floor is trusted (before: threshold_dbfs alone)
+
 
 @dataclass(frozen=True)
 class EndpointConfig:
     """When an utterance starts and ends (all times in seconds)."""
 
     threshold_dbfs: float = -45.0  # [dBFS] voiced: louder than this and the adaptive floor
-    margin_db: float = 12.0  # [dB] voiced means this far above the running noise floor
+    margin_db: float = 10.0  # [dB] voiced means this far above the running noise floor
     start_s: float = 0.09  # [s] voiced time in a row that opens an utterance
     end_silence_s: float = 0.6  # [s] unvoiced time in a row that closes it
     pre_roll_s: float = 0.2  # [s] kept before the opening frame (soft onsets)
@@ -54,15 +59,17 @@ class Endpointer:
         self._candidate: list[np.ndarray] = []
         self._voiced_run = 0
         self._silent_run = 0
-        self._floor: float | None = None
+        self._history: deque[float] = deque(maxlen=round(FLOOR_WINDOW_S / FRAME_S))
         self.in_speech = False
 
     @property
     def threshold_dbfs(self) -> float:
         """The current voiced/unvoiced threshold [dBFS]."""
         c = self.config
-        return c.threshold_dbfs if self._floor is None else max(c.threshold_dbfs,
-                                                                self._floor + c.margin_db)
+        if len(self._history) * FRAME_S < FLOOR_MIN_S - 1e-9:
+            return c.threshold_dbfs
+        floor = float(np.percentile(np.fromiter(self._history, float), 10))
+        return max(c.threshold_dbfs, floor + c.margin_db)
 
     def feed(self, block: np.ndarray) -> list[Audio]:
         """Add samples (float32 mono at ``rate``); the utterances completed by them."""
@@ -86,6 +93,7 @@ class Endpointer:
     def _frame(self, frame: np.ndarray) -> Audio | None:
         c = self.config
         db = float(frame_dbfs(Audio(frame, self.rate), FRAME_S)[0])
+        self._history.append(db)
         voiced = db > self.threshold_dbfs
         if not self.in_speech:
             if voiced:
@@ -100,12 +108,11 @@ class Endpointer:
                 self._pre.extend(self._candidate)
                 self._pre.append(frame)
                 self._candidate, self._voiced_run = [], 0
-                self._floor = db if self._floor is None else 0.95 * self._floor + 0.05 * db
             return None
         self._utt.append(frame)
         self._silent_run = 0 if voiced else self._silent_run + 1
         if (self._silent_run * FRAME_S >= c.end_silence_s - 1e-9
-                or len(self._utt) * FRAME_S >= c.max_s - 1e-9):
+                or (len(self._utt) + 1) * FRAME_S > c.max_s + 1e-9):
             return self._close()
         return None
 
