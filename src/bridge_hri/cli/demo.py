@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 import queue
 import sys
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -112,8 +112,7 @@ def _speaker(args: argparse.Namespace, out_dir: Path | None) -> Any:
     return Speaker(tts, out_dir=out_dir)
 
 
-def _stt_utterances(listen: str, stt_name: str) -> Iterable[str]:
-    """Texts heard from a WAV file or the microphone (a generator run in the reader thread)."""
+def _stt(stt_name: str) -> Any:
     try:
         from bridge_hri.speech.factory import make_stt
     except ModuleNotFoundError as e:
@@ -126,24 +125,41 @@ def _stt_utterances(listen: str, stt_name: str) -> Iterable[str]:
             raise BackendError(f"--listen needs speech-to-text: {whisper.INSTALL_HINT}")
     stt = make_stt(stt_name)
     stt.connect()
-    if listen == "mic":
-        from bridge_hri.speech.devices import Microphone
+    return stt
 
-        mic = Microphone()
-        mic.connect()
-        source: Iterable[Any] = mic
-    else:
+
+def _heard_from_file(listen: str, stt: Any) -> list[tuple[str, float]]:
+    """(text, seconds to transcribe) for each utterance in a WAV file (a fake STT: its script)."""
+    source: Iterable[Any] | None = None
+    if getattr(stt, "name", "") != "fake":
         if not Path(listen).is_file():
             raise ConfigError(f"--listen: no such file '{listen}' (give a WAV file or 'mic')")
         from bridge_hri.speech.endpoint import file_source
 
         source = file_source(listen)
+    return [(t.text, t.latency_s) for t in stt.listen(source)]
 
-    def texts() -> Iterable[str]:
-        for tr in stt.listen(source):
-            yield tr.text
 
-    return texts()
+def _mic_texts(stt: Any) -> Iterable[str]:
+    """Texts heard on the microphone, as each utterance ends (run in the reader thread)."""
+    from bridge_hri.speech.devices import Microphone
+
+    mic = Microphone()
+    mic.connect()
+    for t in stt.listen(mic):
+        yield t.text
+
+
+def _paced(texts: list[str], slots: Sequence[float]) -> tuple[Any, ...]:
+    """Heard utterances placed on the script's progress points (evenly after the last one)."""
+    from bridge_hri.runtime.script import Line
+
+    points = list(slots)
+    extra = len(texts) - len(points)
+    if extra > 0:
+        last = points[-1] if points else 0.05
+        points += [last + (0.95 - last) * (k + 1) / (extra + 1) for k in range(extra)]
+    return tuple(Line(at, text) for at, text in zip(points, texts))
 
 
 def _rig(args: argparse.Namespace, ref: str, out_dir: Path | None) -> Any:
@@ -188,19 +204,25 @@ def run_demo(args: argparse.Namespace) -> int:
 
     out_dir = Path(args.out)
     out_dir.mkdir(parents=True, exist_ok=True)
-    utterances = None
-    if args.listen:
-        utterances = _stt_utterances(args.listen, args.stt)
+    stt = _stt(args.stt) if args.listen else None
     rig = _rig(args, args.scenario, out_dir)
     lines = read_script(args.script) if args.script else script_for(rig.scene.name)
+    live: Iterable[str] | None = None
+    if stt is not None and args.listen == "mic" and getattr(stt, "name", "") != "fake":
+        live = _mic_texts(stt)
+    elif stt is not None:
+        heard = _heard_from_file(args.listen, stt)
+        for text, took in heard:
+            rig.console.line(f"heard: {text!r} (speech-to-text {took * 1000:.0f} ms)")
+        lines = _paced([t for t, _ in heard], [ln.at for ln in lines])
     rig.console.line(f"bridge demo: {rig.scene.name or args.scenario} on robot '{args.robot}', "
                      f"interpreter {getattr(rig.session.interpreter, 'name', '?')}, "
                      f"strategy {args.strategy}, time x{args.time_scale:g}")
     demo.start(rig)
     try:
-        if utterances is not None:
+        if live is not None:
             inbox: queue.Queue[str | None] = queue.Queue()
-            demo.reader(utterances, inbox)
+            demo.reader(live, inbox)
             demo.run_source(rig, inbox, until_done=True, at_end="finish")
         else:
             demo.run_script(rig, lines)
