@@ -41,7 +41,7 @@ def test_chat_session(monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFix
     assert "robot: I've undone the last change." in out
     assert "robot: What would you like me to change?" in out
     assert "Sorry, I didn't catch that." in out and "not a landmark" in out
-    assert "STOP" in out and " ms (" in out and "trajectory version" in out
+    assert "STOP" in out and " ms" in out and "trajectory version" in out
     assert out.count("robot: I'm slowing down by half.") == 1  # nothing after /quit
     kinds = [e["kind"] for e in read_log(log)]
     assert kinds == ["session", "turn", "turn", "undo", "turn", "turn", "turn", "turn"]
@@ -70,3 +70,13 @@ def test_chat_help_has_examples(capsys: pytest.CaptureFixture[str]) -> None:
         main(["chat", "--help"])
     out = capsys.readouterr().out
     assert "bridge chat bathing --interpreter openai:gpt-4.1" in out and "--base-url" in out
+
+
+def test_chat_without_a_key_fails_at_start(monkeypatch: pytest.MonkeyPatch,
+                                           capsys: pytest.CaptureFixture[str]) -> None:
+    pytest.importorskip("openai", reason="the openai SDK (extra [llm]) is not installed")
+    monkeypatch.delenv("OPENAI_API_KEY", raising=False)
+    monkeypatch.delenv("OPENAI_BASE_URL", raising=False)
+    monkeypatch.setattr("sys.stdin", io.StringIO("Go slower.\n"))
+    assert main(["chat", "bathing", "--interpreter", "openai:gpt-4.1"]) == 2
+    assert "OPENAI_API_KEY" in capsys.readouterr().err

@@ -180,3 +180,20 @@ def test_read_log_skips_a_torn_last_line(tmp_path: Path) -> None:
     path.write_text('{"seq": 0, "ki\n{"seq": 1, "kind": "turn"}\n')
     with pytest.raises(ConfigError, match=":1:"):
         read_log(path)
+
+
+def test_replay_from_the_log_ends_on_the_same_trajectory(line_scene: Scene,
+                                                         tmp_path: Path) -> None:
+    from bridge_hri.dialogue.session import replay
+
+    path = tmp_path / "s.jsonl"
+    with Session(line_scene, fake(), log=SessionLog(path)) as s:
+        for text in ("Go slower.", "Stop!", "Closer to my wrist.", "Harder.", "hello",
+                     "This doesn't feel right.", "It's too rough."):
+            s.handle(text)
+        s.undo()
+        s.handle("Stop.")
+    again = replay(read_log(path), line_scene)
+    assert again.trajectory.allclose(s.trajectory, atol=1e-9)
+    assert again.version == s.version
+    assert [t.utterance for t in again.history] == [t.utterance for t in s.history]

@@ -116,13 +116,18 @@ def print_turn(turn: Turn, out: TextIO) -> None:
     if r.error:
         print(f"  [{r.error}]", file=out)
     caps = f", capped: {', '.join(sorted(turn.capped))}" if turn.capped else ""
-    print(f"  {turn.latency_s * 1000:.0f} ms ({r.source or 'interpreter'}), "
-          f"trajectory version {turn.version}{caps}", file=out)
+    stages = ", ".join(f"{k} {v * 1000:.0f} ms" for k, v in turn.timings.items()
+                       if k != "total" and v >= 0.0005)
+    print(f"  {turn.latency_s * 1000:.0f} ms{f' ({stages})' if stages else ''} "
+          f"via {r.source or 'interpreter'}, trajectory version {turn.version}{caps}", file=out)
 
 
 def run(args: argparse.Namespace) -> int:
     scene = load_scene(args.trajectory)
     interpreter = interpreter_from_args(args)
+    connect = getattr(interpreter, "connect", None)
+    if callable(connect):
+        connect()  # fail now on a bad key or model file, not on the first utterance
     log = SessionLog(args.log) if args.log else None
     session = Session(scene, interpreter, strategy=args.strategy, params=preset(args.params),
                       log=log)

@@ -228,3 +228,41 @@ class Session:
             version=turn.version,
             strategy=self.strategy,
         )
+
+
+class _Replayer:
+    """Answers with the replies a log recorded, in order (the model is not needed to replay)."""
+
+    name = "replay"
+
+    def __init__(self, replies: list[str]) -> None:
+        self._replies = list(replies)
+
+    def interpret(self, utterance: str, context: Context) -> Reply:
+        from bridge_hri.modification import parse_reply
+
+        raw = self._replies.pop(0) if self._replies else ""
+        parsed = parse_reply(raw, landmarks=context.scene.landmarks,
+                             n_waypoints=len(context.scene.trajectory))
+        return Reply(parsed.modification, parsed.sentence, raw, 1.0, {}, self.name)
+
+
+def replay(events: list[dict[str, object]], scene: Scene, *,
+           params: EditParams = DEFAULT) -> Session:
+    """Re-run a logged session on ``scene`` from its events (see :func:`~.log.read_log`).
+
+    Each logged reply (wire format) is applied again in order and undos are redone, so the
+    returned session ends on the trajectory the logged one ended on.
+    """
+    strategy = next((str(e.get("strategy")) for e in events if e.get("kind") == "session"),
+                    "bidirectional")
+    turns = [e for e in events if e.get("kind") in ("turn", "undo")]
+    replayer = _Replayer([str(e.get("reply") or "") for e in turns if e["kind"] == "turn"
+                          and not is_explicit_stop(str(e.get("utterance") or ""))])
+    session = Session(scene, replayer, strategy=strategy, params=params)
+    for e in turns:
+        if e["kind"] == "undo":
+            session.undo()
+        else:
+            session.handle(str(e.get("utterance") or ""))
+    return session

@@ -14,11 +14,11 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 
-from bridge_hri.errors import ModificationError
+from bridge_hri.errors import BackendError, ModificationError
 from bridge_hri.interpret import prompt
 from bridge_hri.interpret.base import Context, Reply
 from bridge_hri.interpret.stop import is_explicit_stop
-from bridge_hri.llm.base import ChatMessage, LLMClient, LLMError
+from bridge_hri.llm.base import ChatMessage, LLMClient
 from bridge_hri.llm.grammar import wire_grammar
 from bridge_hri.modification import Modification, Parsed, parse_reply, to_wire
 
@@ -77,7 +77,11 @@ class LLMInterpreter:
         self.clock = clock
 
     def connect(self) -> None:
+        """Open the client, and load or compute the fixed prompt's state where it keeps one."""
         self.client.connect()
+        warm = getattr(self.client, "warm", None)
+        if callable(warm):
+            warm(prompt.SYSTEM_PROMPT)
 
     def close(self) -> None:
         self.client.close()
@@ -105,7 +109,7 @@ class LLMInterpreter:
             t1 = self.clock()
             try:
                 done = self.client.complete(msgs, grammar=gbnf, max_tokens=self.max_tokens)
-            except LLMError as e:
+            except BackendError as e:  # timeouts, server errors, a backend not installed
                 t_llm += self.clock() - t1
                 return Reply.didnt_catch(raw=RAW_SEPARATOR.join(raws), error=str(e),
                                          source=self.name,
