@@ -1,0 +1,70 @@
+"""References to earlier turns: "more", "less", "undo", "no, the other way", and answers.
+
+The appendix prompt: an utterance without a target that refers to the last change amplifies or
+de-amplifies it; an undo applies the reciprocal multipliers. Here these are powers of the last
+change (:meth:`Modification.power`), so scope and quantity carry over exactly.
+"""
+
+from __future__ import annotations
+
+import math
+
+from bridge_hri.interpret.base import Context
+from bridge_hri.interpret.local.lexicon import DEFAULT_K
+from bridge_hri.modification import LandmarkChange, Modification, WaypointChange
+
+LOOKBACK = 4  # how many turns back "more" / "undo" may reach past questions and small talk
+
+
+def last_change(context: Context) -> Modification | None:
+    """The most recent change the robot made (skipping questions, stops and ignored turns)."""
+    for ex in reversed(context.history[-LOOKBACK:]):
+        mod = ex.reply.modification
+        if not mod.is_identity() and not mod.stop and not mod.clarification:
+            return mod.without_flags()
+    return None
+
+
+def _trend(mod: Modification) -> float:
+    """Sum of log multipliers (and signed shift steps): < 0 means the change reduced things."""
+    s = math.log(mod.velocity) + math.log(mod.force)
+    for c in mod.landmarks.values():
+        s += math.log(c.velocity) + math.log(c.force) + math.log(c.attract)
+    for w in mod.waypoints.values():
+        s += math.log(w.velocity) + math.log(w.force)
+    return s
+
+
+def reference_change(kind: str, k: float, graded: bool, last: Modification) -> Modification:
+    """The change an utterance referring to ``last`` asks for.
+
+    ``k`` is the graded magnitude of the reference ("a bit more": 1.4); ungraded means "as much
+    again" for more/less, and a full undo.
+    """
+    p = math.log(k) / math.log(DEFAULT_K) if graded else 1.0
+    if kind == "undo":
+        return last.inverse()
+    if kind == "other_way":
+        return last.power(-2.0)
+    if kind == "partial_undo":
+        return last.power(-0.5 * p)
+    if kind == "more":
+        return last.power(p)
+    if kind == "less":
+        # "less" after "less pressure" is more of the same (appendix example 2); after "faster"
+        # it is a partial step back.
+        return last.power(p) if _trend(last) < 0 else last.power(-0.5 * p)
+    raise ValueError(kind)
+
+
+def rescope(quantity: str, factor: float, last: Modification) -> Modification | None:
+    """"Even slower" after "slower near my wrist": the new factor at the last change's scope."""
+    lms = {n: c for n, c in last.landmarks.items() if getattr(c, quantity) != 1.0}
+    wps = {i: w for i, w in last.waypoints.items() if getattr(w, quantity) != 1.0}
+    if getattr(last, quantity) != 1.0 or not (lms or wps):
+        return None
+    if quantity == "velocity":
+        return Modification(landmarks={n: LandmarkChange(velocity=factor) for n in lms},
+                            waypoints={i: WaypointChange(velocity=factor) for i in wps})
+    return Modification(landmarks={n: LandmarkChange(force=factor) for n in lms},
+                        waypoints={i: WaypointChange(force=factor) for i in wps})

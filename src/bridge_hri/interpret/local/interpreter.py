@@ -1,0 +1,317 @@
+"""LocalInterpreter: the appendix prompt's rules as code, in about a millisecond, offline.
+
+Pipeline per utterance: explicit stop (before anything else) -> normalization and speech repair
+-> clause parsing into intents -> conversation references and clarification answers -> the
+:class:`Modification`, one sentence, and a confidence. Unclear utterances never change anything.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import time
+from dataclasses import replace
+
+from bridge_hri.editing import DEFAULT, EditParams
+from bridge_hri.errors import ConfigError
+from bridge_hri.interpret.base import Context, Reply
+from bridge_hri.interpret.local import lexicon as lx
+from bridge_hri.interpret.local.history import last_change, reference_change, rescope
+from bridge_hri.interpret.local.normalize import normalize
+from bridge_hri.interpret.local.parser import Intent, Parse, parse
+from bridge_hri.interpret.local.scope import SceneInfo, cached_info, is_body
+from bridge_hri.interpret.local.sentences import (
+    STAGE_PHRASES,
+    VERBOSITIES,
+    Said,
+    assurance,
+    question,
+)
+from bridge_hri.interpret.stop import is_explicit_stop
+from bridge_hri.modification import (
+    LandmarkChange,
+    Modification,
+    WaypointChange,
+    shift_from_direction,
+    to_wire,
+)
+
+SHIFT_STEP = 0.02  # [m] default directional move ("move left")
+_KNOWN = frozenset(
+    w for pat in (*(p for p, _ in lx.VELOCITY_CUES), *(p for p, _ in lx.FORCE_CUES), lx.UNDO,
+                  lx.OTHER_WAY, lx.PARTIAL_UNDO, lx.MORE, lx.LESS, lx.UNCLEAR, lx.NOUN_UP,
+                  lx.NOUN_DOWN, lx.REPEL, lx.ATTRACT, lx.UP_WORDS, lx.DOWN_WORDS,
+                  *(p for p, _ in lx.GRADES))
+    for w in re.findall(r"[a-z]+", pat)
+) | frozenset(lx.BODY_WORDS) | frozenset(lx.SHIFT_DIRS) | frozenset(lx.QUANTITY_NOUNS)
+_YES = re.compile(r"^(?:yes|yeah|yep|sure|please|okay|ok|correct|right|exactly|do that|"
+                  r"yes please|please do|go ahead)(?: please| do that| that)*$")
+_NO = re.compile(r"^(?:no|nope|nah|no thanks|no thank you|not really)$")
+_EVEN = re.compile(r"\b(?:even|still|again)\b")
+
+
+def shift_distance(k: float) -> float:
+    """Metres for a directional move: 0.02 by default, 0.01 "a little", 0.04 "a lot"."""
+    if k <= 1.2:
+        return 0.005
+    if k <= 1.6:
+        return 0.01
+    if k >= 2.4:
+        return 0.04
+    return SHIFT_STEP
+
+
+def _clamp(k: float) -> float:
+    return min(max(k, lx.K_MIN), lx.K_MAX)
+
+
+def _display(names: tuple[str, ...], p: Parse, info: SceneInfo) -> str:
+    """"your wrist" / "your arm" / "the coffee mug" for landmark names, as the person said it."""
+    word = None
+    for w in p.mentioned:
+        if any(w.split()[-1] in n.lower() for n in names):
+            word = w
+            break
+    if word is None and len(names) > 1:
+        word = p.mentioned[0] if p.mentioned else None
+    if word is None:
+        word = names[0] if names else "that"
+        if info.side is not None and word.startswith(info.side + " "):
+            word = word[len(info.side) + 1:]
+    body = any(is_body(n) for n in names) or word in lx.BODY_WORDS
+    if not body:
+        return f"the {names[0]}" if len(names) == 1 else f"the {word}"
+    return f"your {word}"
+
+
+def build(intents: list[Intent]) -> Modification:
+    """The modification for a list of intents (multipliers clamped to [1/3, 3])."""
+    vel = force = 1.0
+    lms: dict[str, LandmarkChange] = {}
+    wps: dict[int, WaypointChange] = {}
+    shift: dict[str, float] = {}
+    for it in intents:
+        f = _clamp(it.k ** it.sign)
+        if it.quantity == "position":
+            if it.mode == "shift" and it.direction:
+                for axis, d in shift_from_direction(it.direction, shift_distance(it.k)).items():
+                    shift[axis] = shift.get(axis, 0.0) + d
+            else:
+                for n in it.names:
+                    c = lms.get(n, LandmarkChange())
+                    lms[n] = replace(c, attract=_clamp(c.attract * f))
+            continue
+        if it.where == "global":
+            if it.quantity == "velocity":
+                vel = _clamp(vel * f)
+            else:
+                force = _clamp(force * f)
+        elif it.where == "landmark":
+            for n in it.names:
+                c = lms.get(n, LandmarkChange())
+                lms[n] = replace(c, **{it.quantity: _clamp(getattr(c, it.quantity) * f)})
+        else:
+            for i in it.waypoints:
+                w = wps.get(i, WaypointChange())
+                wps[i] = replace(w, **{it.quantity: _clamp(getattr(w, it.quantity) * f)})
+    return Modification(velocity=vel, force=force, shift=shift, landmarks=lms,
+                        waypoints=dict(sorted(wps.items())))
+
+
+def _said_intents(intents: list[Intent], p: Parse, info: SceneInfo) -> list[Said]:
+    out: list[Said] = []
+    for it in intents:
+        w = abs(math.log(it.k))
+        if it.quantity == "position":
+            if it.mode == "shift":
+                out.append(Said("shift", it.k, direction=it.direction or "", weight=w))
+            elif it.mode == "step":
+                out.append(Said(it.direction or "up", it.k, target=_display(it.names, p, info),
+                                weight=w))
+            else:
+                out.append(Said("attract" if it.sign > 0 else "repel", it.k,
+                                target=_display(it.names, p, info), weight=w))
+            continue
+        where = ""
+        if it.where == "landmark":
+            where = f"around {_display(it.names, p, info)}"
+        elif it.where == "stage" and it.stage:
+            where = STAGE_PHRASES[it.stage]
+        out.append(Said(f"{it.quantity}{'+' if it.sign > 0 else '-'}", it.k, where, weight=w))
+    return out
+
+
+def _said_mod(mod: Modification, info: SceneInfo) -> list[Said]:
+    """Describe a modification that came from history (more / less / undo)."""
+    out: list[Said] = []
+    p = Parse()
+    for q in ("velocity", "force"):
+        g = getattr(mod, q)
+        if g != 1.0:
+            out.append(Said(f"{q}{'+' if g > 1 else '-'}", max(g, 1 / g), weight=abs(math.log(g))))
+            continue
+        loc = [(n, getattr(c, q)) for n, c in mod.landmarks.items() if getattr(c, q) != 1.0]
+        if loc:
+            k = loc[0][1]
+            names = tuple(n for n, _ in loc)
+            out.append(Said(f"{q}{'+' if k > 1 else '-'}", max(k, 1 / k),
+                            f"around {_display(names, p, info)}", weight=abs(math.log(k))))
+            continue
+        wk = [getattr(w, q) for w in mod.waypoints.values() if getattr(w, q) != 1.0]
+        if wk:
+            k = wk[0]
+            where = ""
+            for st, wps in info.stages.items():
+                if set(wps) == {i for i, w in mod.waypoints.items() if getattr(w, q) != 1.0}:
+                    where = STAGE_PHRASES[st]
+                    break
+            out.append(Said(f"{q}{'+' if k > 1 else '-'}", max(k, 1 / k), where,
+                            weight=abs(math.log(k))))
+    for n, c in mod.landmarks.items():
+        if c.attract != 1.0:
+            out.append(Said("attract" if c.attract > 1 else "repel",
+                            max(c.attract, 1 / c.attract), target=_display((n,), p, info),
+                            weight=abs(math.log(c.attract))))
+    for axis, d in mod.shift.items():
+        if d:
+            name = axis if d > 0 else {"up": "down", "left": "right", "forward": "back"}[axis]
+            out.append(Said("shift", 2.0 if abs(d) < 0.03 else 3.0, direction=name,
+                            weight=abs(d) / SHIFT_STEP * math.log(2)))
+    return out
+
+
+class LocalInterpreter:
+    """Rule-based interpreter (no model): follows the appendix prompt's rules."""
+
+    name = "local"
+
+    def __init__(self, *, verbosity: str = "full", params: EditParams | None = None) -> None:
+        if verbosity not in VERBOSITIES:
+            raise ConfigError(f"unknown verbosity '{verbosity}'; valid: {', '.join(VERBOSITIES)}")
+        self.verbosity = verbosity
+        self.params = params or DEFAULT
+
+    # ------------------------------------------------------------------------------------------
+    def interpret(self, utterance: str, context: Context) -> Reply:
+        t0 = time.perf_counter()
+        try:
+            mod, sentence, conf = self._interpret(utterance, context)
+        except Exception as e:  # an interpreter must never raise on odd input
+            dt = time.perf_counter() - t0
+            return Reply.didnt_catch(error=f"local interpreter failed: {e!r}", source=self.name,
+                                     timings={"local": dt})
+        dt = time.perf_counter() - t0
+        return Reply(mod, sentence, to_wire(mod, sentence), round(conf, 3), {"local": dt},
+                     self.name)
+
+    def _stop(self) -> tuple[Modification, str, float]:
+        s = {"full": "Stopping now.", "short": "Stopping.", "silent": ""}[self.verbosity]
+        return Modification(stop=True), s, 1.0
+
+    def _ask(self, seed: str, landmark: str | None = None, kind: str = "unclear",
+             conf: float = 0.5) -> tuple[Modification, str, float]:
+        return (Modification(clarification=True), question(seed, self.verbosity, landmark, kind),
+                conf)
+
+    def _interpret(self, utterance: str, context: Context) -> tuple[Modification, str, float]:
+        if is_explicit_stop(utterance):
+            return self._stop()
+        info = cached_info(context.scene, context.labels)
+        extra = tuple(info.object_words)
+        norm = normalize(utterance, _KNOWN, extra)
+        text = norm.text
+        if norm.repairs and is_explicit_stop(text):
+            return self._stop()
+        seed = text or utterance
+        p = parse(text, info)
+        question_names: tuple[str, ...] = ()
+        if context.pending_question and not p.intents and p.reference is None:
+            p, question_names = self._answer(text, p, context, info)
+        elif context.pending_question:
+            question_names = self._question_names(context, info)
+        conf = max(0.55, 0.93 - 0.08 * len(norm.repairs) - 0.04 * min(norm.unknown, 3))
+        if p.alt_reference and all(it.mode == "shift" and it.direction == "back"
+                                   for it in p.intents) and last_change(context) is not None:
+            p.reference, p.intents = p.alt_reference, []
+        if p.intents:
+            intents = p.intents
+            if question_names:
+                intents = [self._rescoped(it, question_names) for it in intents]
+            mod = build(intents)
+            even = bool(_EVEN.search(text))
+            last = last_change(context) if even else None
+            if last is not None and len(intents) == 1 and intents[0].where == "global" \
+                    and intents[0].quantity != "position" and not intents[0].explicit_global:
+                it = intents[0]
+                again = rescope(it.quantity, _clamp(it.k ** it.sign), last)
+                if again is not None:
+                    mod = again
+                    return mod, assurance(_said_mod(mod, info), seed, self.verbosity,
+                                          even=True), conf
+            if mod.is_identity():
+                return Modification(), "", 0.6
+            said = _said_intents(intents, p, info)
+            return mod, assurance(said, seed, self.verbosity, even=even), conf
+        if p.reference is not None:
+            last = last_change(context)
+            if last is None:
+                return self._ask(seed, conf=0.4)
+            mod = reference_change(p.reference, p.ref_k, p.ref_graded, last).clamped(
+                lx.K_MIN, lx.K_MAX)
+            undo = p.reference in ("undo", "partial_undo", "other_way")
+            even = p.reference in ("more", "less")
+            said = _said_mod(mod, info)
+            return mod, assurance(said, seed, self.verbosity, even=even and not undo,
+                                  undo=p.reference == "undo"), min(conf, 0.9)
+        if p.stop_here:
+            return self._ask(seed, kind="here", conf=0.6)
+        if p.ack:
+            return Modification(), "", 0.9
+        if p.missing:
+            return self._ask(seed, f"your {p.missing[0]}", kind="cannot", conf=0.6)
+        if p.blocked:
+            lm = _display(tuple(p.mentioned_names), p, info) if p.mentioned_names else None
+            return self._ask(seed, lm, kind="cannot", conf=0.55)
+        if p.unclear:
+            lm = _display(tuple(p.mentioned_names), p, info) if p.mentioned_names else None
+            return self._ask(seed, lm, conf=0.5)
+        if context.pending_question and _NO.match(text):
+            return Modification(), "", 0.7
+        return Modification(), "", 0.75 if norm.unknown < 2 else 0.6
+
+    # clarification answers --------------------------------------------------------------------
+    def _question_names(self, context: Context, info: SceneInfo) -> tuple[str, ...]:
+        names: list[str] = []
+        for txt in (context.pending_question or "",
+                    context.last.utterance if context.last else ""):
+            q = parse(normalize(txt, _KNOWN, info.object_words).text, info, question=True)
+            names.extend(n for n in q.mentioned_names if n not in names)
+            if names:
+                break
+        return tuple(names)
+
+    def _answer(self, text: str, p: Parse, context: Context, info: SceneInfo
+                ) -> tuple[Parse, tuple[str, ...]]:
+        """Read an answer to the robot's question in that question's context."""
+        qtext = normalize(context.pending_question or "", _KNOWN, info.object_words).text
+        if _YES.match(text):
+            q = parse(re.sub(r"\b(?:would you like|do you want|should i|shall i|me to|"
+                             r"you want me to)\b", " ", qtext), info)
+            if len(q.intents) == 1:
+                return q, ()
+            return p, ()
+        prev = context.last.utterance if context.last else ""
+        if prev:
+            both = parse(f"{normalize(prev, _KNOWN, info.object_words).text} {text}", info)
+            if both.intents:
+                return both, ()
+            if both.mentioned and not p.mentioned:
+                p.mentioned, p.mentioned_names = both.mentioned, both.mentioned_names
+                p.unclear = True
+        return p, self._question_names(context, info)
+
+    @staticmethod
+    def _rescoped(it: Intent, names: tuple[str, ...]) -> Intent:
+        if it.quantity == "position" or it.where != "global" or it.explicit_global:
+            return it
+        return replace(it, where="landmark", names=names)

@@ -1,0 +1,184 @@
+"""Domain vocabulary of the local interpreter: quantity cues, graded words, numbers, body words.
+
+Everything the parser recognises is written here as data, so the speech-recognition repair in
+:mod:`.normalize` can build its protected and target vocabularies from the same lists.
+Multipliers follow the appendix prompt: default 2 (or 1/2), bounded by 3 (or 1/3).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping
+
+DEFAULT_K = 2.0  # the paper's default change: double or half
+K_MAX = 3.0  # the paper's bound on one change
+K_MIN = 1.0 / 3.0
+
+# Graded words -> multiplier (as an increase; a decrease uses the reciprocal). Longest first.
+GRADES: tuple[tuple[str, float], ...] = (
+    (r"(?:a |the )?(?:tiny|teeny|wee|little tiny) (?:little )?(?:bit|touch|amount)", 1.15),
+    (r"(?:a )?(?:hair|smidge|smidgen|tad|touch|notch)", 1.2),
+    (r"ever so slightly|(?:just )?barely|marginally|very slightly", 1.15),
+    (r"(?:quite |rather )?a lot|lots|loads|a great deal|a ton|tons|heaps", 2.5),
+    (r"way too|far too|much too|way(?= (?:more|less|too|\w+er\b))|far(?= (?:more|less|\w+er\b))"
+     r"|by far|so much|a whole lot|extremely|super|hugely|massively"
+     r"|as (?:\w+ )?as (?:you can|possible)|really really|tremendously|drastically", 3.0),
+    (r"(?:a )?(?:little|wee|small) bit|a little|a bit|slightly|somewhat|a touch|just a little"
+     r"|a smidge|kind of|kinda|sort of|a little more|a little less|mildly|gradually", 1.4),
+    (r"much|really|very|quite|significantly|considerably|substantially|a good deal|plenty"
+     r"|seriously|totally|too too|noticeably", 2.5),
+)
+
+# Exact factors from numbers and number words ("twice", "by half", "20 percent").
+_NUM_WORDS = {"two": 2.0, "three": 3.0, "four": 4.0, "five": 5.0, "six": 6.0, "seven": 7.0,
+              "eight": 8.0, "nine": 9.0, "ten": 10.0, "hundred": 100.0, "a hundred": 100.0,
+              "one and a half": 1.5, "1.5": 1.5}
+
+# Words that flip a cue: "not so fast", "less hard", "stop rushing", "too fast".
+NEGATIONS = ("not", "no", "never", "stop", "quit", "without", "nor")
+
+# Quantity cues: (regex, quantity, sign). sign +1 means "more of it" (faster, harder, closer,
+# up), -1 "less of it". Complaint words ("too fast") flip the sign in the parser.
+VELOCITY_CUES: tuple[tuple[str, int], ...] = (
+    (r"speed (?:it |things |this )?up|hurry(?: up)?|rush(?:ing)?|pick up the pace"
+     r"|pick (?:it|the pace|things) up|step it up|accelerate|get a move on|move it", +1),
+    (r"slow (?:it |things |this |yourself )?down|take (?:your|its|it|more|the) time"
+     r"|decelerate|ease (?:off|up) (?:on )?the (?:speed|pace)", -1),
+    (r"fast(?:er)?|quick(?:er|ly)?|rapid(?:ly)?|speedi(?:er|ly)|speedy|brisk(?:er|ly)?"
+     r"|swift(?:er|ly)?|hast(?:y|ier)|zippier|sluggish|snappier", +1),
+    (r"slow(?:er|ly)?|leisurely|unhurried|steadier|dawdl(?:e|ing)", -1),
+)
+FORCE_CUES: tuple[tuple[str, int], ...] = (
+    (r"press(?:ing)? (?:down )?(?:harder|more(?! \w+ly| gentl| soft| light| careful)|firmer|in)"
+     r"|push(?:ing)? (?:harder|more(?! \w+ly| gentl| soft| light)|in)"
+     r"|dig in|bear down|put (?:some )?(?:more )?(?:weight|muscle|effort) (?:into|in)", +1),
+    (r"ease (?:up|off)|go easy|easy on|back off (?:the )?(?:pressure|force)|lighten up"
+     r"|let up", -1),
+    (r"hard(?:er)?|firm(?:er|ly)?|strong(?:er|ly)?|deep(?:er|ly)?|heav(?:ier|y|ily)"
+     r"|rough(?:er|ly)?|intense|vigorous(?:ly)?|tight(?:er|ly)?|forceful(?:ly)?|brutal", +1),
+    (r"gentl(?:e|er|y)|soft(?:er|ly)?|light(?:er|ly)?|weak(?:er)?|tender(?:ly)?"
+     r"|delicate(?:ly)?|feather(?:y)?|softl?i?er|smoother", -1),
+    (r"(?:can ?not|barely|hardly) feel (?:it|that|anything|you)", +1),
+)
+# Nouns that name a quantity; the direction then comes from a nearby verb/adjective.
+QUANTITY_NOUNS: Mapping[str, str] = {
+    "speed": "velocity", "pace": "velocity", "velocity": "velocity", "tempo": "velocity",
+    "pressure": "force", "force": "force", "strength": "force", "intensity": "force",
+    "weight": "force",
+}
+NOUN_UP = (r"too little|not enough|(?:could|can) (?:not|barely) feel|increase|increasing|raise"
+           r"|more|higher|boost|up|add|bump|crank|extra|greater"
+           r"|double|triple|turn up|bring up|pump")
+NOUN_DOWN = (r"too much|too (?:strong|high|big|intense)|excessive|decrease|decreasing|reduce"
+             r"|reducing|lower|less|fewer|down|drop|cut|lessen"
+             r"|turn down|bring down|halve|minimi[sz]e|lighten|ease")
+
+# Position cues.
+ATTRACT = (r"closer|nearer|close|near|toward(?:s)?|approach|in closer|come in|move in|get in"
+           r"|lean in|stay (?:on|with)|focus (?:on|more on)|concentrate on|more on|over to"
+           r"|go to|move to|aim for|head (?:for|to)")
+REPEL = (r"away|further from|farther from|back off|back away|keep (?:your |some )?distance"
+         r"|give me (?:some |more )?(?:space|room)|avoid|stay off|keep off|keep clear|clear of"
+         r"|too close|so close|off (?:of )?my|distance|further away|farther away|not near")
+UP_WORDS = r"further up|farther up|higher up|higher|up(?:ward|wards)?|above|upper|raise"
+DOWN_WORDS = r"further down|farther down|lower down|lower|down(?:ward|wards)?|below|beneath"
+SHIFT_DIRS: Mapping[str, str] = {
+    "left": "left", "right": "right", "forward": "forward", "forwards": "forward",
+    "ahead": "forward", "backward": "back", "backwards": "back", "back": "back",
+    "up": "up", "upward": "up", "upwards": "up", "higher": "up", "down": "down",
+    "downward": "down", "downwards": "down", "lower": "down",
+}
+
+# Body words -> the base name used by bridge_hri.landmarks (chains and groups).
+BODY_WORDS: Mapping[str, str] = {
+    "hand": "hand", "hands": "hand", "palm": "hand", "fingers": "fingers", "finger": "fingers",
+    "wrist": "wrist", "wrists": "wrist", "forearm": "forearm", "forearms": "forearm",
+    "lower arm": "forearm", "elbow": "elbow", "elbows": "elbow", "upper arm": "upper arm",
+    "bicep": "upper arm", "biceps": "upper arm", "arm": "arm", "arms": "arm",
+    "shoulder": "shoulder", "shoulders": "shoulder", "mouth": "mouth", "lips": "mouth",
+    "lip": "mouth", "face": "face", "chin": "chin", "cheek": "cheek", "cheeks": "cheek",
+    "nose": "nose", "head": "head", "forehead": "forehead", "eyes": "eyes", "eye": "eyes",
+    "neck": "neck", "chest": "chest", "stomach": "stomach", "belly": "stomach",
+    "tummy": "stomach", "waist": "waist", "hip": "hip", "hips": "hip", "leg": "leg",
+    "legs": "leg", "thigh": "thigh", "knee": "knee", "knees": "knee", "shin": "shin",
+    "ankle": "ankle", "ankles": "ankle", "foot": "foot", "feet": "foot", "toes": "toes",
+    "lower leg": "lower leg", "torso": "torso", "skin": "skin",
+}
+LIMB_BASES = frozenset({"fingers", "hand", "wrist", "forearm", "elbow", "upper arm", "shoulder",
+                        "toes", "foot", "ankle", "shin", "knee", "thigh", "hip", "arm", "leg",
+                        "lower leg"})
+
+# Common object synonyms (scene landmarks are free text).
+OBJECT_SYNONYMS: Mapping[str, tuple[str, ...]] = {
+    "mug": ("cup", "coffee"), "cup": ("mug", "glass"), "laptop": ("computer", "notebook", "pc"),
+    "plate": ("dish",), "vase": ("flowers", "flower", "vase"), "bowl": ("dish",),
+    "glass": ("cup",), "bottle": ("flask",), "phone": ("cellphone", "mobile"),
+    "book": ("books",), "keyboard": ("keys",), "spoon": ("utensil",),
+}
+
+# Conversation references.
+UNDO = (r"undo|un do|forget (?:that|it|this|what i (?:just )?said|about it|i said that)"
+        r"|never ?mind|cancel (?:that|it|the last)|revert|scratch that|take (?:that|it) back"
+        r"|reverse (?:that|it|the last)|put it back"
+        r"|(?:go|change it|set it) back to (?:how|the way|what) it was"
+        r"|(?:back to|like) (?:before|how it was|the way it was|normal)|the way it was|as it was"
+        r"|go back to before|i changed my mind|ignore (?:that|what i said)|disregard (?:that|it)"
+        r"|was better before|liked it better before")
+OTHER_WAY = (r"(?:the )?other way(?: around| round)?|(?:the )?opposite(?: way| direction)?"
+             r"|wrong (?:way|direction)|other direction|reverse direction"
+             r"|i (?:meant|said) the opposite")
+PARTIAL_UNDO = (r"too much|(?:a bit|a little|slightly|just a bit) too (?:much|far)|overdid it"
+                r"|not (?:that|so|quite that) much|not as much|went too far|that is too far"
+                r"|too far|back a (?:little|bit)|go back (?:a little|a bit|slightly|partway)"
+                r"|(?:a bit|a little|halfway) back|tone it down")
+MORE = (r"more|again|keep going|even more|further|some more|a bit more|a little more|same again"
+        r"|do (?:that|it) again|once more|do more|keep it up|continue|still not enough"
+        r"|not enough|more of that|still|that direction|go on|turn it up")
+LESS = r"less|a bit less|a little less|turn it down|not as much|fewer"
+
+# An utterance with these and no cue is an unclear request about the motion (ask, never act).
+UNCLEAR = (r"feel(?:s|ing)? (?:weird|strange|odd|off|wrong|bad|funny|not right|uncomfortable)"
+           r"|(?:does not|do not|not) feel (?:good|right|great|nice|okay|ok)|uncomfortable"
+           r"|not (?:right|good|great|quite right|comfortable|nice|ideal|working)"
+           r"|weird|strange|odd|something is off|off somehow|i do not like|do not like"
+           r"|(?:can|could|would) you (?:change|adjust|fix|do something|tweak)"
+           r"|change (?:it|that|this|something)"
+           r"|adjust|fix (?:it|that|this)|different(?:ly)?|wrong|not like (?:that|this)"
+           r"|hurt(?:s|ing)?|pain(?:ful)?|ouch|ow|ugh|hmm+|um+|uh+|what about|how about"
+           r"|careful(?:ly)?|better|improve|annoying|bother(?:s|ing)?|tickl(?:e|es|ing)"
+           r"|stings?|pinch(?:es|ing)?|scratchy|itchy|(?:too|so) much|i (?:am|feel) not sure")
+
+_COMPLAINT = re.compile(r"\b(?:too|overly|way too|far too|so|excessively)\s+$")
+
+
+def complaint_before(prefix: str) -> bool:
+    """True when the text just before a cue makes it a complaint ("too fast" = slow down)."""
+    return bool(_COMPLAINT.search(prefix))
+
+
+def number_factor(text: str) -> float | None:
+    """An exact factor named by a number phrase, as an increase (>1); None when there is none.
+
+    "twice" / "two times" / "double" -> 2; "triple" -> 3; "by half" / "half" -> 2 (the parser
+    applies the direction); "20 percent" -> 1.2; "1.5 times" -> 1.5.
+    """
+    m = re.search(r"(\d+(?:\.\d+)?)\s*(?:percent|per cent|%)", text)
+    if m:
+        p = float(m.group(1)) / 100.0
+        return 1.0 + p if p > 0 else None
+    m = re.search(r"(\d+(?:\.\d+)?|one and a half|two|three|four|five|six|seven|eight|nine"
+                  r"|ten|a hundred|hundred)\s*(?:times|x)\b", text)
+    if m:
+        g = m.group(1)
+        return _NUM_WORDS.get(g) or float(g)
+    if re.search(r"\btwice\b|\bdouble\b|\bdoubled\b", text):
+        return 2.0
+    if re.search(r"\btriple\b|\btripled\b|\bthrice\b", text):
+        return 3.0
+    if re.search(r"\bhalf\b|\bhalve\b|\bhalved\b", text):
+        return 2.0
+    if re.search(r"\ba third\b|\bone third\b", text):
+        return 3.0
+    if re.search(r"\ba quarter\b", text):
+        return 1.25
+    return None

@@ -1,0 +1,190 @@
+"""Text clean-up and speech-recognition repair before parsing.
+
+Speech-to-text damages exactly the words that matter ("fast or" for "faster", "jen tell" for
+"gentle", "risk" for "wrist"). Each unknown word, and each pair of words that may be one split
+word, is compared with the domain vocabulary (the lexicon's words plus this scene's landmark
+names) by edit distance (rapidfuzz, C++, about a microsecond a pair) and by a small phonetic key
+(a simplified metaphone written here, so no extra dependency). Words the parser knows are never
+replaced, so a clean utterance comes through unchanged.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable
+from dataclasses import dataclass
+from functools import lru_cache
+
+from rapidfuzz import process
+from rapidfuzz.distance import Levenshtein
+
+_CONTRACTIONS = (
+    (r"\bcan't\b|\bcannot\b", "can not"), (r"\bwon't\b", "will not"), (r"\bain't\b", "is not"),
+    (r"\bshan't\b", "shall not"), (r"n't\b", " not"), (r"'re\b", " are"), (r"'m\b", " am"),
+    (r"\b(it|that|this|there|what|he|she|who|where|how|here)'s\b", r"\1 is"), (r"'ll\b", " will"),
+    (r"'d\b", " would"), (r"'ve\b", " have"), (r"'s\b", ""), (r"\bgonna\b", "going to"),
+    (r"\bwanna\b", "want to"), (r"\bgotta\b", "have to"), (r"\bya\b", "you"),
+    (r"\bok\b|\bokay\b", "okay"),
+)
+_CONTRACTIONS_RE = tuple((re.compile(a), b) for a, b in _CONTRACTIONS)
+_NUMBERS = {
+    "zero": 0, "one": 1, "ten": 10, "fifteen": 15, "twenty": 20, "thirty": 30, "forty": 40,
+    "fifty": 50, "sixty": 60, "seventy": 70, "eighty": 80, "ninety": 90, "hundred": 100,
+    "five": 5, "twenty five": 25, "seventy five": 75, "a hundred": 100, "one hundred": 100,
+}
+_PERCENT_RE = re.compile(
+    r"\b(" + "|".join(sorted(_NUMBERS, key=len, reverse=True)) + r")\s+(percent|per cent)\b")
+
+# Words the parser reads (or that are too common to repair), never "corrected".
+FUNCTION_WORDS = frozenset("""
+a about above after again against all also am an and any are around as at away back be been
+before being below between both but by can could did do does doing done down during each even
+few for from further go going gone got had has have having he her here hers him his how i if in
+into is it its just keep let like little lot make me more most much my near need no nor not now
+of off on once only or other our out over own please quite really right same she should so some
+still such than that the their them then there these they this those through to too toward
+towards under until up very want was way we were what when where which while who why will with
+would you your yours yes yeah okay thanks thank hello hi hey good great nice fine well sorry
+feel feels felt like bit tiny slightly enough move moving moved get getting come coming stay
+start end beginning way back left right forward ahead side other time times percent twice half
+double triple number one two three four five ten twenty thirty fifty hundred robot doing think
+know see look looks say said tell told day today happy sad sore tired love weather lunch
+something anything nothing everything somewhere else can not will shall may might must
+""".split())  # noqa: SIM905
+# Domain words a damaged word may be repaired to.
+DOMAIN_WORDS = (
+    "faster", "slower", "quicker", "gentler", "gentle", "gently", "softer", "softly", "harder",
+    "firmer", "lighter", "lightly", "pressure", "force", "speed", "slow", "fast", "quick",
+    "closer", "nearer", "further", "farther", "higher", "lower", "away", "stop", "undo",
+    "wrist", "elbow", "shoulder", "forearm", "mouth", "arm", "hand", "knee", "ankle", "fingers",
+    "slowly", "quickly", "strong", "stronger", "weaker", "hurry", "rough", "firm", "hard",
+    "soft", "light", "pace", "forget", "again", "less", "more", "upper", "face", "chin",
+)
+# Known damage that edit distance alone would not catch safely (homophones in this domain).
+CONFUSIONS = {
+    "risk": "wrist", "wrest": "wrist", "rist": "wrist", "wrists": "wrist", "rests": "wrist",
+    "elbo": "elbow", "elboe": "elbow", "soldier": "shoulder", "solder": "shoulder",
+    "boulder": "shoulder", "pleasure": "pressure", "pressur": "pressure", "presser": "pressure",
+    "mouse": "mouth", "mouths": "mouth", "gentile": "gentle", "gentil": "gentle",
+    "jentle": "gentle", "gentlier": "gentler", "genteel": "gentle", "softa": "softer",
+    "farmer": "firmer", "former": "firmer", "fasta": "faster", "fastor": "faster",
+    "slowa": "slower", "hardr": "harder", "forarm": "forearm", "fourarm": "forearm",
+    "foreman": "forearm", "lighta": "lighter", "clothes": "closer", "closure": "closer",
+    "sped": "speed", "spead": "speed", "unto": "undo", "and do": "undo", "un do": "undo",
+    "quick her": "quicker", "slow her": "slower", "fast her": "faster", "hard her": "harder",
+    "soft her": "softer", "light her": "lighter", "firm her": "firmer", "gentle her": "gentler",
+    "fast or": "faster", "slow or": "slower", "hard or": "harder", "soft or": "softer",
+    "press sure": "pressure", "press your": "pressure", "el bow": "elbow", "elle bow": "elbow",
+    "fore arm": "forearm", "four arm": "forearm", "for arm": "forearm", "jen tell": "gentle",
+    "gent ler": "gentler", "jen tler": "gentler", "gentle or": "gentler", "shoulda": "shoulder",
+    "shoal der": "shoulder", "mount": "mouth", "stap": "stop", "stob": "stop",
+}
+# Second halves of a word the recogniser split in two ("fast or", "jen tell").
+_FRAGMENTS = frozenset({"or", "er", "her", "a", "tell", "bow", "arm", "sure", "ler", "der",
+                        "ter", "ther", "tle", "low", "ist", "ow"})
+
+
+@dataclass(frozen=True)
+class Normalized:
+    """The cleaned utterance and how much repair it needed."""
+
+    text: str  # lower case, contractions expanded, repaired; single spaces
+    repairs: tuple[tuple[str, str], ...]  # (heard, read) for every repaired word or pair
+    unknown: int  # words neither known nor repaired (a hint that the text is damaged)
+
+
+def phonetic(word: str) -> str:
+    """A small metaphone-like key: similar-sounding words share it ("gentle", "jentell")."""
+    w = re.sub(r"[^a-z]", "", word.lower())
+    if not w:
+        return ""
+    for a, b in (("^wr", "r"), ("^kn", "n"), ("^gn", "n"), ("^ps", "s"), ("ph", "f"),
+                 ("gh", ""), ("ck", "k"), ("tch", "x"), ("ch", "x"), ("sh", "x"), ("sch", "sk"),
+                 ("th", "0"), ("dg", "j"), ("c(?=[eiy])", "s"), ("c", "k"), ("g(?=[eiy])", "j"),
+                 ("q", "k"), ("x", "ks"), ("z", "s"), ("v", "f")):
+        w = re.sub(a, b, w)
+    first = "a" if w[0] in "aeiou" else w[0]
+    rest = re.sub(r"[aeiouyhw]", "", w[1:])
+    key = first + rest
+    return re.sub(r"(.)\1+", r"\1", key)
+
+
+def basic(text: str) -> str:
+    """Lower case, contractions expanded, punctuation dropped, number words for percentages."""
+    t = text.lower().replace("’", "'").replace("‘", "'")
+    t = t.replace("%", " percent ")
+    for rx, rep in _CONTRACTIONS_RE:
+        t = rx.sub(rep, t)
+    t = re.sub(r"(?<!\d)\.(?!\d)|[^a-z0-9.'/ -]", " ", t)
+    t = t.replace("'", " ").replace("-", " ")
+    t = " ".join(t.split())
+    return _PERCENT_RE.sub(lambda m: f"{_NUMBERS[m.group(1)]} percent", t)
+
+
+@lru_cache(maxsize=64)
+def _targets(extra: tuple[str, ...]) -> tuple[tuple[str, ...], dict[str, str], frozenset[str]]:
+    words = tuple(dict.fromkeys((*DOMAIN_WORDS, *extra)))
+    keys: dict[str, str] = {}
+    for w in words:
+        keys.setdefault(phonetic(w), w)
+    return words, keys, frozenset(words)
+
+
+def _best(token: str, words: tuple[str, ...], keys: dict[str, str], strict: bool) -> str | None:
+    """The domain word ``token`` most likely is, or None."""
+    key = phonetic(token)
+    same = keys.get(key)
+    if same is not None and len(key) >= 3 and Levenshtein.normalized_similarity(token, same) >= 0.5:
+        return same
+    hit = process.extractOne(token, words, scorer=Levenshtein.normalized_similarity,
+                             score_cutoff=0.84 if strict else 0.8)
+    if hit is not None and len(token) >= 5:
+        return str(hit[0])
+    return None
+
+
+def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = ()) -> Normalized:
+    """Clean ``text`` and repair recognition damage.
+
+    ``known``: extra words never to repair; ``extra``: extra repair targets (landmark words).
+    """
+    t = basic(text)
+    toks = t.split()
+    if not toks:
+        return Normalized("", (), 0)
+    words, keys, targets = _targets(extra)
+    protected = FUNCTION_WORDS | targets | frozenset(known)
+    out: list[str] = []
+    repairs: list[tuple[str, str]] = []
+    unknown = 0
+    i = 0
+    while i < len(toks):
+        tok = toks[i]
+        if i + 1 < len(toks):
+            pair = f"{tok} {toks[i + 1]}"
+            fixed = CONFUSIONS.get(pair)
+            if fixed is None and (toks[i + 1] in _FRAGMENTS or tok not in protected) \
+                    and not tok.isdigit() and toks[i + 1] not in targets:
+                joined = tok + toks[i + 1]
+                cand = _best(joined, words, keys, strict=True)
+                if cand is not None and (tok not in protected or toks[i + 1] in _FRAGMENTS) \
+                        and cand != tok:
+                    fixed = cand
+            if fixed is not None:
+                out.append(fixed)
+                repairs.append((pair, fixed))
+                i += 2
+                continue
+        if tok in protected or tok.isdigit() or len(tok) < 3:
+            out.append(tok)
+            i += 1
+            continue
+        fixed = CONFUSIONS.get(tok) or _best(tok, words, keys, strict=False)
+        if fixed is not None and fixed != tok:
+            out.append(fixed)
+            repairs.append((tok, fixed))
+        else:
+            out.append(tok)
+            unknown += 1
+        i += 1
+    return Normalized(" ".join(out), tuple(repairs), unknown)

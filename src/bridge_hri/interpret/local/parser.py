@@ -1,0 +1,515 @@
+"""Utterance -> intents: quantity, direction, magnitude and scope, clause by clause.
+
+The parser reads normalized text (see :mod:`.normalize`). An utterance is split into clauses at
+"and" / "but" / commas; each clause yields at most one intent per quantity. A clause names its
+scope (a landmark, a stage, or "overall"), otherwise the change is global (appendix prompt).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field
+
+from bridge_hri.interpret.local import lexicon as lx
+from bridge_hri.interpret.local.scope import SceneInfo, body_word_pattern
+
+_W = r"(?<![a-z0-9])"
+_E = r"(?![a-z0-9])"
+
+
+def _rx(pattern: str) -> re.Pattern[str]:
+    return re.compile(_W + "(?:" + pattern + ")" + _E)
+
+
+_VEL = tuple((_rx(p), s) for p, s in lx.VELOCITY_CUES)
+_FOR = tuple((_rx(p), s) for p, s in lx.FORCE_CUES)
+_NOUN = _rx("|".join(lx.QUANTITY_NOUNS))
+_NOUN_UP = _rx(lx.NOUN_UP)
+_NOUN_DOWN = _rx(lx.NOUN_DOWN)
+_ATTRACT_STRONG = _rx(r"closer|nearer|toward(?:s)?|approach|in closer|more on|focus(?: more)? on"
+                      r"|concentrate on|over to|aim for|head (?:for|to)|lean in|come in|move in")
+_ATTRACT_WEAK = _rx(r"near|close to|on|at|to|around|by|over|with")
+_REPEL = _rx(lx.REPEL)
+_UP = _rx(lx.UP_WORDS)
+_DOWN = _rx(lx.DOWN_WORDS)
+_SHIFT = _rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|further|farther"
+             r"|over|wipe|work|stay|keep)(?: \w+)?(?: to)? (?:the |your |my )?|to (?:the|your|my) )"
+             r"(left|right)(?! now| away| there| here)|(left|right)wards?"
+             r"|(?:move|go|shift|slide|scoot|come|step|lean|more|bit|little|further|farther) "
+             r"(forward|forwards|ahead)"
+             r"|(?:move|go|shift|slide|scoot|come|step|a bit|a little|more|further|farther) "
+             r"(back|backward|backwards)")
+_BODY = re.compile(_W + r"(?:(left|right|other)\s+)?(" + body_word_pattern() + ")" + _E)
+_STAGES = (
+    ("retreat", _rx(r"(?:when|while|as|whenever|once|if|after) (?:you are |you |it is |it )?"
+                    r"(?:mov(?:e|es|ing) away|go(?:ing)? away|pull(?:s|ing)? (?:away|back|out)"
+                    r"|leav(?:e|es|ing)|retreat(?:s|ing)?|back(?:s|ing)? (?:away|off|out)"
+                    r"|com(?:e|es|ing) back|go(?:ing)? back|head(?:s|ing)? back|return(?:s|ing)?"
+                    r"|withdraw(?:s|ing)?|(?:are )?done|finish(?:ed)?|lift(?:s|ing)? (?:off|up))"
+                    r"(?: from (?:me|my \w+|the \w+))?"
+                    r"|on the way (?:back|out|away)|(?:on|during) (?:the |your )?(?:way back|return"
+                    r"|retreat|withdrawal)|going back|moving away from me|away from me after"
+                    r"|on your way (?:back|out)|after (?:touching|feeding|wiping|scratching)")),
+    ("approach", _rx(r"(?:when|while|as|whenever|before|if) (?:you are |you |it is |it )?"
+                     r"(?:com(?:e|es|ing)|mov(?:e|es|ing)|go(?:ing)?|head(?:s|ing)?|reach(?:es|ing)?"
+                     r"|approach(?:es|ing)?|get(?:s|ting)?|bring(?:s|ing)? (?:it|the spoon)?)"
+                     r"(?: (?:in|closer|over|up))?(?: (?:to|toward|towards|at|near|up to) "
+                     r"(?:me|my \w+|the \w+|your target))?"
+                     r"|on the way (?:in|to me|toward me|towards me|over|there)"
+                     r"|(?:on|during) (?:the |your )?(?:approach|way in|way to me|way over)"
+                     r"|coming (?:toward|towards|to|at) me|before (?:you )?(?:touch|reach)\w*"
+                     r"(?: me| my \w+)?|on your way (?:in|to me|over)")),
+    ("contact", _rx(r"(?:when|while|as|whenever) (?:you are |you |it is )?"
+                    r"(?:touch(?:es|ing)? me|in contact|on my \w+|(?:wip|scrub|wash|scratch|rubb|"
+                    r"clean|feed|press|work)\w*(?: me| my \w+)?)|during (?:the )?(?:contact|wiping"
+                    r"|scrubbing|washing|scratching|cleaning|feeding)")),
+    ("start", _rx(r"(?:at|in|near|towards?|for) (?:the )?(?:very )?(?:start|beginning)"
+                  r"(?: of (?:it|the \w+|each \w+))?|at first|to begin with|first part|early on")),
+    ("end", _rx(r"(?:at|in|near|towards?|for) (?:the )?(?:very )?end(?: of (?:it|the \w+))?"
+                r"|last part|at the finish|when (?:you are )?finishing|final part")),
+)
+_GLOBAL = _rx(r"overall|everywhere|in general|generally|the whole (?:time|way|thing|trajectory)"
+              r"|all (?:the time|over|the way|along)|throughout|elsewhere|otherwise|the rest"
+              r"|everywhere else|in total|on the whole|across the board")
+_GRADES = tuple((_rx(p), k) for p, k in lx.GRADES)
+_NEG = _rx(r"not|no|never|stop|quit|nor|without|do not|can not|avoid")
+_ENOUGH = _rx(r"enough")
+_SPLIT = re.compile(r"\s*(?:,|;|\band\b|\bbut\b|\balso\b|\bplus\b|\bthen\b|\bas well as\b"
+                    r"|\bwhile also\b|\band also\b)\s*")
+_UNDO = _rx(lx.UNDO)
+_OTHER = _rx(lx.OTHER_WAY)
+_PARTIAL = _rx(lx.PARTIAL_UNDO)
+_MORE = _rx(lx.MORE)
+_LESS = _rx(lx.LESS)
+_UNCLEAR = _rx(lx.UNCLEAR)
+_ACK = re.compile(r"^(?:oh |yes |yeah |okay |ah |wow |great |good )*(?:that is |this is |it is |"
+                  r"now )?(?:much |way |a lot |so )?(?:good|great|better|perfect|fine|nice|"
+                  r"lovely|okay|excellent|wonderful|right|just right|awesome|comfortable|much "
+                  r"better)(?: now| thanks| thank you| like that| keep it like that)*$")
+_SELF = re.compile(r"(?:\bi (?:feel|am|was|felt|get)|\bi am feeling|\bwe are|\bhe is|\bshe is"
+                   r"|\bthey are|\bmy (?!\w+ (?:is|feels) (?:too|so))\w+ (?:is|was))"
+                   r"(?: (?:so|very|really|kind of|a bit|pretty))?\s*$")
+_ADDRESS = _rx(r"you|it|this|that|go|move|be|please|could|can|would|the robot|make|keep|get")
+_QUESTION_START = re.compile(r"^(?:how|what|why|when|where|who|are you|is it|is that|do you|"
+                             r"did you|have you)\b")
+_SATISFIED = _rx(r"(?:is|are|feels|seems) (?:fine|good|okay|great|perfect|right|just right)"
+                 r"|(?<!not )(?:fast|slow|hard|soft|gentle|firm|strong) enough")
+_STOP_HERE = _rx(r"stop (?:right )?(?:here|there)|stay (?:right )?(?:here|there)|right there"
+                 r"|that (?:spot|place) is (?:good|right)"
+                 r"|(?:keep|stay) (?:at |on )?this (?:spot|place)")
+_ME = _rx(r"me|my body|my skin|you|the person|person|myself|him|her|them")
+_MOVE_VERB = _rx(r"go(?:es|ing)?|mov(?:e|es|ing)|stay(?:ing)?|com(?:e|ing)|get(?:ting)?"
+                 r"|keep(?:ing)?|scratch(?:ing)?|wip(?:e|ing)|work(?:ing)?|be|being|stick"
+                 r"|remain|rub(?:bing)?|wash(?:ing)?|scrub(?:bing)?|clean(?:ing)?|aim|put"
+                 r"|bring|hold|press(?:ing)?|massag(?:e|ing)|spend|touch(?:ing)?|stop|avoid")
+
+
+@dataclass(frozen=True)
+class Intent:
+    """One change the person asked for."""
+
+    quantity: str  # "velocity" | "force" | "position"
+    sign: int  # +1: more / faster / attract / up; -1: less / slower / repel / down
+    k: float  # magnitude as an increase, in [1, 3]
+    graded: bool = False  # the magnitude came from a word or number
+    where: str = "global"  # "global" | "landmark" | "stage"
+    names: tuple[str, ...] = ()  # scope landmarks, or attract/repel targets for position
+    stage: str | None = None
+    waypoints: tuple[int, ...] = ()
+    mode: str = ""  # position: "attract" | "step" | "shift"
+    direction: str | None = None  # shift direction (frame name)
+    explicit_global: bool = False
+
+
+@dataclass
+class Parse:
+    """Everything the parser read in one utterance."""
+
+    intents: list[Intent] = field(default_factory=list)
+    reference: str | None = None  # "undo" | "partial_undo" | "other_way" | "more" | "less"
+    alt_reference: str | None = None  # an undo phrase seen next to a cue ("go back a little")
+    ref_k: float = lx.DEFAULT_K
+    ref_graded: bool = False
+    mentioned: list[str] = field(default_factory=list)  # words for landmarks mentioned
+    mentioned_names: list[str] = field(default_factory=list)  # resolved landmark names
+    missing: list[str] = field(default_factory=list)  # body/object words not in the scene
+    unclear: bool = False
+    ack: bool = False
+    stop_here: bool = False
+    blocked: list[str] = field(default_factory=list)  # requests we cannot carry out here
+    evidence: int = 0  # words explained by the parse (for confidence)
+
+
+@dataclass
+class _Mention:
+    start: int
+    end: int
+    names: tuple[str, ...]
+    word: str
+
+
+def _grade(text: str) -> tuple[float, bool]:
+    for rx, k in _GRADES:
+        if rx.search(text):
+            return k, True
+    return lx.DEFAULT_K, False
+
+
+def _magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
+               ) -> tuple[int, float, bool]:
+    """(sign, k, graded) from numbers, then graded words near the cue."""
+    if re.search(r"\bhalf (?:as|the|of the|speed|pace|pressure|force)\b", clause):
+        return -1, 2.0, True
+    m = re.search(r"(\d+(?:\.\d+)?)\s*percent", clause)
+    if m:
+        p = float(m.group(1)) / 100.0
+        if p <= 0:
+            return sign, 1.0, True
+        if sign > 0:
+            return sign, min(1.0 + p, lx.K_MAX), True
+        return sign, lx.K_MAX if p >= 1 - lx.K_MIN else 1.0 / (1.0 - p), True
+    if re.search(r"\bby (?:a )?half\b", clause):
+        return sign, (2.0 if sign < 0 else 1.5), True
+    if re.search(r"\bby a third\b", clause):
+        return sign, (1.5 if sign < 0 else 4.0 / 3.0), True
+    num = lx.number_factor(clause)
+    if num is not None:
+        return sign, min(max(num, 1.0), lx.K_MAX), True
+    near = " ".join(prefix.split()[-5:]) + f" {cue} " + " ".join(suffix.split()[:4])
+    k, graded = _grade(near)
+    return sign, k, graded
+
+
+def _find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[_Mention]:
+    out: list[_Mention] = []
+    taken: list[tuple[int, int]] = []
+    for m in _BODY.finditer(clause):
+        side, word = m.group(1), m.group(2)
+        if word == "back":
+            continue
+        base = lx.BODY_WORDS[word]
+        names = tuple(info.body_part(base, side))
+        shown = f"{side} {word}" if side and side != "other" else word
+        if names:
+            out.append(_Mention(m.start(), m.end(), names, shown))
+            parse.mentioned.append(shown)
+            parse.mentioned_names.extend(n for n in names if n not in parse.mentioned_names)
+        else:
+            parse.missing.append(shown)
+            out.append(_Mention(m.start(), m.end(), (), shown))
+        taken.append((m.start(), m.end()))
+    if info.objects:
+        for m in re.finditer(r"[a-z0-9]+", clause):
+            w = m.group(0)
+            if w in info.objects and not any(a <= m.start() < b for a, b in taken):
+                # group adjacent words of one multi-word name ("coffee mug")
+                if out and out[-1].end >= m.start() - 1 and set(out[-1].names) & set(
+                        info.objects[w]):
+                    prev = out[-1]
+                    out[-1] = _Mention(prev.start, m.end(), tuple(
+                        n for n in prev.names if n in info.objects[w]), f"{prev.word} {w}")
+                    continue
+                names = info.objects[w]
+                out.append(_Mention(m.start(), m.end(), tuple(names), w))
+        for mm in out:
+            if mm.names and mm.word not in parse.mentioned:
+                parse.mentioned.append(mm.word)
+                parse.mentioned_names.extend(n for n in mm.names if n not in parse.mentioned_names)
+    return out
+
+
+def _free(span: tuple[int, int], used: list[tuple[int, int]]) -> bool:
+    a, b = span
+    return all(b <= x or a >= y for x, y in used)
+
+
+def _polarity(prefix: str, suffix: str, sign: int) -> int | None:
+    """The sign after negation / complaint / "less"; None when the cue is a satisfied remark."""
+    words = prefix.split()[-4:]
+    pre = " ".join(words)
+    if re.match(r"^\s*enough\b", suffix):
+        return sign if _NEG.search(pre) else None
+    flip = False
+    if _NEG.search(pre) or lx.complaint_before(prefix):
+        flip = not flip
+    if re.search(r"\bless\s+$", prefix) or re.search(r"\bless (?:a bit |so )?$", pre):
+        flip = not flip
+    return -sign if flip else sign
+
+
+def _cues(clause: str, used: list[tuple[int, int]]) -> list[tuple[str, int, int, int, bool]]:
+    """(quantity, sign, start, end, is_noun) for velocity/force cues, longest patterns first."""
+    found: list[tuple[str, int, int, int, bool]] = []
+    for quantity, table in (("velocity", _VEL), ("force", _FOR)):
+        for rx, sign in table:
+            for m in rx.finditer(clause):
+                if _free(m.span(), used):
+                    used.append(m.span())
+                    found.append((quantity, sign, m.start(), m.end(), False))
+    for m in _NOUN.finditer(clause):
+        if not _free(m.span(), used):
+            continue
+        quantity = lx.QUANTITY_NOUNS[m.group(0)]
+        window_a = clause[max(0, m.start() - 40):m.start()]
+        window_b = clause[m.end():m.end() + 30]
+        ups = [u for u in _NOUN_UP.finditer(window_a)] + [u for u in _NOUN_UP.finditer(window_b)]
+        downs = [d for d in _NOUN_DOWN.finditer(window_a)] + [
+            d for d in _NOUN_DOWN.finditer(window_b)]
+        if not ups and not downs:
+            continue
+        # the closest direction word wins
+        na = len(window_a)
+        best_up = min((na - u.end() if u.string is window_a else u.start() for u in ups),
+                      default=999)
+        best_dn = min((na - d.end() if d.string is window_a else d.start() for d in downs),
+                      default=999)
+        sign = 1 if best_up < best_dn else -1
+        used.append(m.span())
+        for wmatch in (*ups, *downs):
+            off = max(0, m.start() - 40) if wmatch.string is window_a else m.end()
+            used.append((wmatch.start() + off, wmatch.end() + off))
+        found.append((quantity, sign, m.start(), m.end(), True))
+    return sorted(found, key=lambda c: c[2])
+
+
+def _stage(clause: str, used: list[tuple[int, int]]) -> tuple[str | None, tuple[int, int] | None]:
+    for name, rx in _STAGES:
+        m = rx.search(clause)
+        if m and _free(m.span(), used):
+            used.append(m.span())
+            return name, m.span()
+    return None, None
+
+
+def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> list[Intent]:
+    used: list[tuple[int, int]] = []
+    stage, _ = _stage(clause, used)
+    mentions = _find_mentions(clause, info, parse)
+    for mm in mentions:
+        used.append((mm.start, mm.end))
+    explicit_global = bool(_GLOBAL.search(clause))
+    if _STOP_HERE.search(clause):
+        parse.stop_here = True
+        return []
+    out: list[Intent] = []
+    cues = _cues(clause, used)
+    position_targets: set[int] = set()
+    # position: attract / repel with a named target
+    pos: list[Intent] = []
+    neg_clause = bool(_NEG.search(clause))
+    for rx, sign in ((_REPEL, -1), (_ATTRACT_STRONG, 1)):
+        for m in rx.finditer(clause):
+            if not _free(m.span(), used):
+                continue
+            used.append(m.span())
+            targets = [i for i, mm in enumerate(mentions) if mm.start >= m.start()
+                       and i not in position_targets] or [
+                i for i, mm in enumerate(mentions) if i not in position_targets]
+            s = sign
+            pre = clause[:m.start()]
+            if sign > 0 and (re.search(r"\b(?:not|no|never|stop|do not)\b(?: \w+){0,3}\s*$", pre)
+                             or lx.complaint_before(pre)):
+                s = -s
+            _, k, graded = _magnitude(clause, pre, clause[m.end():], s)
+            if targets:
+                i = targets[0]
+                position_targets.add(i)
+                names = mentions[i].names
+                if not names:
+                    continue
+            elif _ME.search(clause[m.end():]) or not mentions:
+                names = info.person or info.visited[:1]
+                if not names or (not info.person and not _ME.search(clause[m.end():])):
+                    parse.unclear = True
+                    continue
+            else:
+                continue
+            pos.append(Intent("position", s, k, graded, "landmark", tuple(names), mode="attract"))
+    # weak attract ("stay near my elbow", "stop going near my wrist") when no v/f cue
+    if not cues and not pos and mentions:
+        for m in _ATTRACT_WEAK.finditer(clause):
+            if not _free(m.span(), used) or not _MOVE_VERB.search(clause[:m.start()]):
+                continue
+            after = [i for i, mm in enumerate(mentions) if mm.start >= m.end()]
+            if not after or not mentions[after[0]].names:
+                continue
+            pre = clause[:m.start()]
+            s = -1 if (neg_clause and re.search(r"\b(?:not|no|never|stop|do not|avoid)\b", pre)
+                       ) else 1
+            _, k, graded = _magnitude(clause, pre, clause[m.end():], s)
+            position_targets.add(after[0])
+            used.append(m.span())
+            pos.append(Intent("position", s, k, graded, "landmark", mentions[after[0]].names,
+                              mode="attract"))
+            break
+    # up / down
+    if not pos:
+        for rx, sign in ((_UP, 1), (_DOWN, -1)):
+            um = rx.search(clause)
+            if um is None or not _free(um.span(), used):
+                continue
+            m = um
+            if re.search(r"\b(?:turn|speed|hurry|pick|ease|slow|let|lighten|calm|give)(?: \w+)? $",
+                         clause[:m.start()]):
+                continue
+            used.append(m.span())
+            pre = clause[:m.start()]
+            _, k, graded = _magnitude(clause, pre, clause[m.end():], 1)
+            limb_words = [mm for mm in mentions if mm.names and any(
+                w in mm.word for w in ("arm", "leg", "wrist", "elbow", "hand", "shoulder",
+                                       "forearm", "knee", "ankle", "foot", "thigh"))]
+            anchor = info.anchor(sign)
+            targeted = [mm for mm in mentions if mm.names and mm.start > m.start()
+                        and not any(w in mm.word for w in ("arm", "leg"))
+                        and re.search(r"\b(?:to|toward|towards|onto)\b", clause[m.end():mm.start])]
+            if targeted:
+                pos.append(Intent("position", 1, k, graded, "landmark", targeted[0].names,
+                                  mode="attract"))
+                break
+            if (limb_words or info.anchor_is_limb()) and anchor is not None:
+                target = info.landmarks.step(anchor, sign)
+                if target is not None:
+                    pos.append(Intent("position", 1, k, graded, "landmark", (target,),
+                                      mode="step", direction="up" if sign > 0 else "down"))
+                    break
+            d = "up" if sign > 0 else "down"
+            if d in info.frame_dirs:
+                pos.append(Intent("position", 1, k, graded, "global", mode="shift", direction=d))
+            else:
+                parse.blocked.append(d)
+            break
+    # left / right / forward / back in the frame
+    if not pos:
+        sm = _SHIFT.search(clause)
+        if sm and _free(sm.span(), used) and not re.search(r"\bon (?:my|the|your) $",
+                                                          clause[:sm.start()]):
+            m = sm
+            word = next(g for g in m.groups() if g)
+            nxt = clause[m.end():m.end() + 12]
+            if not re.match(r"\s*(?:wrist|elbow|shoulder|arm|hand|side of)", nxt):
+                d = lx.SHIFT_DIRS[word]
+                used.append(m.span())
+                _, k, graded = _magnitude(clause, clause[:m.end()], clause[m.end():], 1)
+                if d in info.frame_dirs:
+                    pos.append(Intent("position", 1, k, graded, "global", mode="shift",
+                                      direction=d))
+                else:
+                    parse.blocked.append(d)
+    # velocity / force
+    scope_names = tuple(n for i, mm in enumerate(mentions) if i not in position_targets
+                        for n in mm.names)
+    scope_missing = any(not mm.names for i, mm in enumerate(mentions) if i not in position_targets)
+    seen: set[str] = set()
+    for quantity, sign, a, b, noun in cues:
+        if quantity in seen:
+            continue
+        prefix, suffix = clause[:a], clause[b:]
+        if raw_question and not re.search(r"\b(?:too|so)\b", prefix):
+            continue
+        if _SELF.search(prefix) and not _ADDRESS.search(prefix + " " + suffix):
+            continue
+        pol = sign if noun else _polarity(prefix, suffix, sign)
+        if pol is None or (_SATISFIED.search(clause[a:b + 25]) and not re.search(
+                r"\b(?:too|not|more|less|er)\b", prefix)):
+            continue
+        s, k, graded = _magnitude(clause, prefix, suffix, pol, clause[a:b])
+        seen.add(quantity)
+        if scope_missing and not scope_names:
+            parse.blocked.append(quantity)
+            continue
+        if stage is not None and not scope_names:
+            wps = info.stages.get(stage, ())
+            if wps:
+                out.append(Intent(quantity, s, k, graded, "stage", stage=stage, waypoints=wps))
+                continue
+        if scope_names and not explicit_global:
+            out.append(Intent(quantity, s, k, graded, "landmark", scope_names))
+        else:
+            out.append(Intent(quantity, s, k, graded, explicit_global=explicit_global))
+    out.extend(pos)
+    parse.evidence += len(used)
+    return out
+
+
+def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
+    """Read ``text`` (normalized) into a :class:`Parse`."""
+    p = Parse()
+    if not text:
+        return p
+    if _ACK.match(text):
+        p.ack = True
+        return p
+    raw_question = question or bool(_QUESTION_START.match(text))
+    clauses = [c for c in _SPLIT.split(text) if c]
+    pending_scope = ""
+    intents: list[Intent] = []
+    for i, c in enumerate(clauses):
+        got = _clause(pending_scope + c, info, p, raw_question)
+        if not got and not pending_scope and i + 1 < len(clauses) and (
+                _BODY.search(c) or _GLOBAL.search(c) or any(
+                rx.search(c) for _, rx in _STAGES)) and not _UNCLEAR.search(c):
+            pending_scope = c + " "  # "near my wrist, go slower"
+            continue
+        if not got and pending_scope == "" and intents and (
+                _BODY.search(c) or any(rx.search(c) for _, rx in _STAGES)):
+            last = intents[-1]
+            if last.where == "global" and last.quantity != "position" \
+                    and not last.explicit_global:
+                again = _clause(f"{_CUE_WORD[last.quantity][last.sign]} {c}", info, Parse(),
+                                raw_question)
+                if again:
+                    intents[-1] = _replace_k(again[0], last)
+                    continue
+        pending_scope = ""
+        intents.extend(got)
+    p.intents = _merge(intents)
+    if p.intents:
+        for kind, rx in (("undo", _UNDO), ("other_way", _OTHER), ("partial_undo", _PARTIAL)):
+            if rx.search(text):
+                p.alt_reference = kind
+                p.ref_k, p.ref_graded = _grade(text)
+                break
+    if not p.intents:
+        if _UNDO.search(text):
+            p.reference = "undo"
+        elif _OTHER.search(text):
+            p.reference = "other_way"
+        elif _PARTIAL.search(text):
+            p.reference = "partial_undo"
+        elif _LESS.search(text):
+            p.reference = "less"
+        elif _MORE.search(text) and not _QUESTION_START.match(text):
+            p.reference = "more"
+        if p.reference is not None:
+            p.ref_k, p.ref_graded = _grade(text)
+    if not p.intents and p.reference is None:
+        p.unclear = bool(p.mentioned or p.missing or _UNCLEAR.search(text) or _NOUN.search(text)
+                         or p.blocked or p.unclear)
+    return p
+
+
+_CUE_WORD = {"velocity": {1: "faster", -1: "slower"}, "force": {1: "harder", -1: "gentler"}}
+
+
+def _replace_k(new: Intent, old: Intent) -> Intent:
+    return Intent(new.quantity, new.sign, old.k, old.graded, new.where, new.names, new.stage,
+                  new.waypoints, new.mode, new.direction, new.explicit_global)
+
+
+def _merge(intents: list[Intent]) -> list[Intent]:
+    """Drop exact repeats ("slow down, slower"): one intent per quantity and scope."""
+    out: list[Intent] = []
+    keys: set[tuple[object, ...]] = set()
+    for it in intents:
+        key = (it.quantity, it.where, it.names, it.waypoints, it.mode, it.direction)
+        if key in keys:
+            continue
+        keys.add(key)
+        out.append(it)
+    return out
+
+
+def log_power(k: float) -> float:
+    """How many "default changes" a multiplier is: log(k) / log(2)."""
+    return math.log(k) / math.log(lx.DEFAULT_K)

@@ -1,0 +1,196 @@
+"""What the scene offers to talk about: landmark words, sides, the anchor, and the stages.
+
+Computed once per (trajectory, landmarks) pair and cached, so an utterance costs a few dict
+look-ups. Stages follow the appendix prompt: waypoints that are not near a landmark but come
+before ones that are approach the person; those after move away (retreat); the rest are contact.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from bridge_hri.interpret.local.lexicon import BODY_WORDS, LIMB_BASES, OBJECT_SYNONYMS
+from bridge_hri.landmarks import CHAINS, GROUPS, Landmarks, split_side
+from bridge_hri.scene import Scene
+
+_BODY_BASES = frozenset({b for chain in CHAINS for b in chain} | set(GROUPS) | {"lips", "cheek"})
+_STOP = frozenset({"the", "a", "an", "of", "my", "your", "and", "on", "in", "with", "to"})
+
+
+def is_body(name: str) -> bool:
+    """True for a body landmark ("left wrist", "mouth"), False for an object ("coffee mug")."""
+    return split_side(name)[1] in _BODY_BASES
+
+
+def _plurals(word: str) -> set[str]:
+    out = {word}
+    if word.endswith("s") and len(word) > 3:
+        out.add(word[:-1])
+    else:
+        out.add(word + "s")
+        out.add(word + "es")
+    return out
+
+
+@dataclass(frozen=True)
+class SceneInfo:
+    """Per-scene facts the parser needs."""
+
+    landmarks: Landmarks
+    labels: tuple[str | None, ...]
+    side: str | None  # side the trajectory works on
+    visited: tuple[str, ...]  # landmarks in the labels, most visited first
+    person: tuple[str, ...]  # body landmarks the trajectory works at (empty in object scenes)
+    stages: dict[str, tuple[int, ...]]  # approach/retreat/contact/start/end -> waypoints (from 1)
+    objects: dict[str, tuple[str, ...]]  # word -> object landmark names it may mean
+    object_words: tuple[str, ...]  # every word of object names (for repair and parsing)
+    frame_dirs: frozenset[str]
+    n: int
+
+    def anchor(self, direction: int) -> str | None:
+        """The landmark "up"/"down" starts from: the visited body landmark furthest that way."""
+        body = [n for n in self.visited if is_body(n)]
+        if not body:
+            return None
+        def rank(name: str) -> int:
+            base = split_side(name)[1]
+            for chain in CHAINS:
+                if base in chain:
+                    return chain.index(base)
+            return 0
+        return max(body, key=rank) if direction > 0 else min(body, key=rank)
+
+    def anchor_is_limb(self) -> bool:
+        a = self.anchor(+1)
+        return a is not None and split_side(a)[1] in LIMB_BASES
+
+    def body_part(self, base: str, side: str | None) -> list[str]:
+        """Landmarks for a body word: sided from the utterance, else the visited side."""
+        if side == "other" and self.side is not None:
+            side = "right" if self.side == "left" else "left"
+        elif side == "other":
+            side = None
+        names = self.landmarks.resolve(base, side or self.side)
+        if not names and side is None:
+            names = self.landmarks.resolve(base, None)
+        return names
+
+    def find_objects(self, words: Sequence[str]) -> tuple[list[str], str | None]:
+        """Object landmarks named by ``words`` (best-scoring name), and the word that named it."""
+        scores: dict[str, int] = {}
+        first: str | None = None
+        for w in words:
+            for name in self.objects.get(w, ()):
+                scores[name] = scores.get(name, 0) + 1
+                first = first or w
+        if not scores:
+            return [], None
+        top = max(scores.values())
+        return [n for n, s in scores.items() if s == top], first
+
+
+def _stages(labels: Sequence[str | None], x: np.ndarray, f: np.ndarray,
+            person: Sequence[str], landmarks: Landmarks) -> dict[str, tuple[int, ...]]:
+    n = len(labels)
+    contact = [lab in person for lab in labels] if person else [bool(fi > 0) for fi in f]
+    if not any(contact):
+        contact = [lab is not None for lab in labels]
+    pts = np.array([landmarks.position(p) for p in person]) if person else None
+    if pts is not None and len(pts):
+        dist = np.min(np.linalg.norm(x[:, None, :] - pts[None, :, :], axis=2), axis=1)
+    else:
+        dist = np.zeros(n)
+    free = [not c and (labels[i] is None or not person) for i, c in enumerate(contact)]
+    approach: set[int] = set()
+    retreat: set[int] = set()
+    idx = [i for i, c in enumerate(contact) if c]
+    runs: list[tuple[int, int]] = []  # [a, b) of non-contact waypoints
+    i = 0
+    while i < n:
+        if contact[i]:
+            i += 1
+            continue
+        j = i
+        while j < n and not contact[j]:
+            j += 1
+        runs.append((i, j))
+        i = j
+    for a, b in runs:
+        lead, trail = a == 0, b == n
+        if lead and not idx:
+            continue
+        if not lead:  # retreat prefix: moving away from the last contact
+            k = a
+            while k < b and free[k] and (trail or k == a or dist[k] > dist[k - 1] + 1e-6):
+                retreat.add(k)
+                k += 1
+        if not trail:  # approach suffix: closing in on the next contact
+            k = b - 1
+            while k >= a and free[k] and (lead or k == b - 1 or dist[k] > dist[k + 1] + 1e-6):
+                approach.add(k)
+                k -= 1
+    cont = tuple(i + 1 for i in idx)
+    start = tuple(range(1, idx[0] + 1)) if idx and idx[0] > 0 else tuple(range(1, min(n, 3) + 1))
+    end = tuple(range(idx[-1] + 2, n + 1)) if idx and idx[-1] < n - 1 else \
+        tuple(range(max(1, n - 2), n + 1))
+    return {"approach": tuple(sorted(i + 1 for i in approach)),
+            "retreat": tuple(sorted(i + 1 for i in retreat)), "contact": cont,
+            "start": start, "end": end}
+
+
+def scene_info(scene: Scene, labels: Sequence[str | None]) -> SceneInfo:
+    """Compute the facts (uncached); use :func:`cached_info` in the hot path."""
+    lms = scene.landmarks
+    counts: dict[str, int] = {}
+    for lab in labels:
+        if lab is not None:
+            counts[lab] = counts.get(lab, 0) + 1
+    visited = tuple(sorted(counts, key=lambda k: -counts[k]))
+    person = tuple(v for v in visited if is_body(v))
+    objects: dict[str, list[str]] = {}
+    words: list[str] = []
+    for name in lms.names:
+        if is_body(name):
+            continue
+        toks = [t for t in re.findall(r"[a-z0-9]+", name.lower()) if t not in _STOP]
+        head = toks[-1] if toks else name.lower()
+        for t in toks:
+            words.append(t)
+            for form in _plurals(t):
+                objects.setdefault(form, []).append(name)
+        for syn in OBJECT_SYNONYMS.get(head, ()):
+            for form in _plurals(syn):
+                if name not in objects.setdefault(form, []):
+                    objects[form].append(name)
+    traj = scene.trajectory
+    stages = _stages(labels, traj.x, traj.f, person, lms)
+    return SceneInfo(lms, tuple(labels), lms.visited_side(labels), visited, person, stages,
+                     {k: tuple(v) for k, v in objects.items()}, tuple(dict.fromkeys(words)),
+                     frozenset(scene.frame.names()), len(traj))
+
+
+_CACHE: dict[tuple[int, int], tuple[Scene, tuple[str | None, ...], SceneInfo]] = {}
+
+
+def cached_info(scene: Scene, labels: Sequence[str | None]) -> SceneInfo:
+    """:func:`scene_info`, memoised on the scene's trajectory and landmarks objects."""
+    key = (id(scene.trajectory), id(scene.landmarks))
+    hit = _CACHE.get(key)
+    lab = tuple(labels)
+    if hit is not None and hit[0].trajectory is scene.trajectory \
+            and hit[0].landmarks is scene.landmarks and hit[1] == lab:
+        return hit[2]
+    info = scene_info(scene, lab)
+    if len(_CACHE) > 32:
+        _CACHE.clear()
+    _CACHE[key] = (scene, lab, info)
+    return info
+
+
+def body_word_pattern() -> str:
+    """Regex alternation of body words, longest first."""
+    return "|".join(sorted((re.escape(w) for w in BODY_WORDS), key=len, reverse=True))
