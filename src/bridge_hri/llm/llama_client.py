@@ -17,6 +17,7 @@ Two things make it usable for a dialogue:
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import os
 import pickle
@@ -151,7 +152,7 @@ class LlamaClient(ClientContext):
             path.parent.mkdir(parents=True, exist_ok=True)
             tmp = path.with_suffix(".tmp")
             with tmp.open("wb") as fh:
-                pickle.dump(self._llm.save_state(), fh)
+                pickle.dump(_compact(self._llm.save_state()), fh)
             os.replace(tmp, path)
         self.last_warm = "computed"
         return self.last_warm
@@ -193,3 +194,17 @@ class LlamaClient(ClientContext):
         usage = out.get("usage") or {}
         return Completion(str(choice.get("text", "")), latency, self.model,
                           usage.get("prompt_tokens"), usage.get("completion_tokens"))
+
+
+def _compact(state: Any) -> Any:
+    """Drop the saved logits of all but the last prefix token (hundreds of MB for a large vocab).
+
+    A request always evaluates at least one token after the prefix, so the prefix's own logits
+    are never read; ``load_state`` broadcasts the one kept row.
+    """
+    scores = getattr(state, "scores", None)
+    shape = getattr(scores, "shape", ())
+    if scores is not None and len(shape) == 2 and shape[0] > 1:
+        with contextlib.suppress(AttributeError):  # a read-only state: keep it whole
+            state.scores = scores[-1:].copy()
+    return state
