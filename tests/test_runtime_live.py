@@ -157,3 +157,17 @@ def test_scripts_and_goal(tmp_path: Path) -> None:
 
     with pytest.raises(ConfigError, match=":1:"):
         read_script(f)
+
+
+def test_bench_functions_report_numbers() -> None:
+    from bridge_hri.bench import runtime as bench
+
+    scene = load_scene("scratching")
+    stops = bench.stop_latency_ms(scene, 3)
+    assert len(stops) == 3 and all(s >= 0 for s in stops)
+    jitter = bench.control_jitter_ms(scene, 0.2)
+    assert jitter and all(j >= 0 for j in jitter)
+    motion = bench.utterance_to_motion_ms(scene, 2)
+    if motion is not None:
+        installed, first = motion
+        assert len(installed) == len(first)

@@ -11,7 +11,7 @@ import threading
 import time
 from typing import Protocol, runtime_checkable
 
-SPIN_S = 0.0015  # [s] real time before a deadline spent polling instead of sleeping
+SPIN_S = 0.002  # [s] real time before a deadline spent polling instead of sleeping
 
 
 @runtime_checkable
