@@ -145,3 +145,12 @@ def test_cli_flags_and_env_at_the_edge(monkeypatch: pytest.MonkeyPatch) -> None:
     assert client.timeout == 7 and client.max_retries == 0 and client.model == "qwen2.5:1.5b"
     args = parse(["-i", "openai:m", "--base-url", "http://h:1/v1"])
     assert interpreter_from_args(args).client.base_url == "http://h:1/v1"  # type: ignore[attr-defined]
+
+
+def test_azure_classic_options_pass_through() -> None:
+    interp: Any = make_interpreter("openai:my-deployment", api_key="k",
+                                   azure_endpoint="https://res.openai.azure.com",
+                                   api_version="2024-10-21")
+    assert interp.client.azure_endpoint == "https://res.openai.azure.com"
+    with pytest.raises(ConfigError, match="api_version"):
+        make_interpreter("openai:d", azure_endpoint="https://res.openai.azure.com")

@@ -47,8 +47,9 @@ def make_interpreter(name: str, **opts: Any) -> Interpreter:
     """The interpreter called ``name``.
 
     Options (ignored by names that do not use them): ``base_url``, ``api_key``, ``timeout`` [s],
-    ``retries``, ``grammar_param`` (openai); ``n_ctx``, ``n_threads``, ``state_dir`` (llama);
-    ``max_reasks`` (openai, llama).
+    ``retries``, ``grammar_param``, ``azure_endpoint`` + ``api_version`` (openai, the classic
+    Azure deployment API; Azure's v1 API needs only ``base_url``); ``n_ctx``, ``n_threads``,
+    ``state_dir`` (llama); ``max_reasks`` (openai, llama).
     """
     name = name.strip()
     kind, _, arg = name.partition(":")
@@ -86,6 +87,8 @@ def make_interpreter(name: str, **opts: Any) -> Interpreter:
             max_retries=int(opts["retries"] if opts.get("retries") is not None
                             else DEFAULT_RETRIES),
             grammar_param=opts.get("grammar_param") or None,
+            azure_endpoint=opts.get("azure_endpoint") or None,
+            api_version=opts.get("api_version") or None,
         )
         return LLMInterpreter(client, max_reasks=max_reasks,
                               grammar=bool(client.grammar_param), name=f"openai:{arg}")
