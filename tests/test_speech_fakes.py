@@ -16,7 +16,7 @@ from bridge_hri.speech import devices
 from bridge_hri.speech.audio import read_wav
 from bridge_hri.speech.base import Audio, SpeechError, SpeechToText, TextToSpeech
 from bridge_hri.speech.espeak import EspeakConfig, EspeakTTS
-from bridge_hri.speech.factory import make_stt, make_tts
+from bridge_hri.speech.factory import make_source, make_stt, make_tts
 from bridge_hri.speech.fake import RecordingTTS, ScriptedSTT
 from bridge_hri.speech.speaker import Speaker
 
@@ -55,6 +55,17 @@ def test_factories_build_without_io_and_list_names_on_error() -> None:
         make_tts("festival")
     with pytest.raises(ConfigError, match="bad option"):
         make_stt("whisper", beam=3)
+
+
+def test_make_source(tmp_path: Path) -> None:
+    from bridge_hri.speech.audio import write_wav
+
+    assert isinstance(make_source("mic"), devices.Microphone)  # not opened yet
+    assert make_source("mic:2").device == 2  # type: ignore[attr-defined]
+    path = write_wav(tmp_path / "quiet.wav", Audio.silence(1.0))
+    assert list(make_source(str(path))) == []
+    with pytest.raises(ConfigError, match="'mic'"):
+        make_source(str(tmp_path / "missing.wav"))
 
 
 def test_piper_falls_back_to_espeak_with_a_note(monkeypatch: pytest.MonkeyPatch) -> None:

@@ -130,7 +130,7 @@ def test_a_hallucinated_tail_after_a_real_command_is_cut() -> None:
 
 def test_repeated_commands_are_collapsed_not_dropped() -> None:
     verdict = filter_segments([seg("Stop, stop, stop!", 0.0, 1.0)], voiced())
-    assert verdict.text == "stop"
+    assert verdict.text == "Stop"
 
 
 # ---------------------------------------------------------------- WhisperSTT with a stand-in model

@@ -13,7 +13,7 @@ from bridge_hri.speech.base import (
     TextToSpeech,
     Transcript,
 )
-from bridge_hri.speech.factory import STT_NAMES, TTS_NAMES, make_stt, make_tts
+from bridge_hri.speech.factory import STT_NAMES, TTS_NAMES, make_source, make_stt, make_tts
 from bridge_hri.speech.measure import measure_stt_rtf, measure_tts_ms
 
 __all__ = [
@@ -25,6 +25,7 @@ __all__ = [
     "SpeechToText",
     "TextToSpeech",
     "Transcript",
+    "make_source",
     "make_stt",
     "make_tts",
     "measure_stt_rtf",

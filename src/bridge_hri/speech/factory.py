@@ -4,6 +4,7 @@ Names (an optional ``:ARG`` after the name):
 
 - speech-to-text: ``whisper`` (bundled tiny.en), ``whisper:MODEL_DIR``, ``fake`` (scripted, empty),
   ``fake:one|two|three`` (those texts in order).
+- audio sources (:func:`make_source`): ``mic`` / ``mic:DEVICE`` (live microphone), or a WAV path.
 - text-to-speech: ``piper`` (bundled joe voice; falls back to espeak when piper or the voice is not
   installed), ``piper:VOICE.onnx``, ``espeak``, ``espeak:VOICE``, ``fake``, and ``auto``
   (piper, else espeak, else fake).
@@ -14,10 +15,11 @@ Nothing is loaded here: the caller's ``connect()`` does that.
 from __future__ import annotations
 
 import logging
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
+from pathlib import Path
 
 from bridge_hri.errors import ConfigError
-from bridge_hri.speech.base import SpeechError, SpeechToText, TextToSpeech
+from bridge_hri.speech.base import Audio, SpeechError, SpeechToText, TextToSpeech
 
 STT_NAMES = ("whisper", "fake")
 TTS_NAMES = ("piper", "espeak", "fake", "auto")
@@ -86,3 +88,20 @@ def make_tts(name: str = "piper", *, fallback: bool = True,
         return RecordingTTS()
     raise ConfigError(f"unknown text-to-speech {name!r}; valid: {', '.join(TTS_NAMES)} "
                       "(piper:VOICE.onnx, espeak:VOICE)")
+
+
+def make_source(spec: str) -> Iterable[Audio]:
+    """Utterances to transcribe, from ``--listen SPEC``: ``mic`` (default input), ``mic:DEVICE``
+    (a sounddevice index or name), or a WAV file cut at its pauses. A missing file is a
+    ConfigError; the microphone's errors come when iteration opens it."""
+    kind, arg = _split(spec)
+    if kind == "mic":
+        from bridge_hri.speech.devices import Microphone
+
+        device: int | str | None = int(arg) if arg.isdigit() else (arg or None)
+        return Microphone(device=device)
+    if not Path(spec).is_file():
+        raise ConfigError(f"--listen takes 'mic', 'mic:DEVICE' or a WAV file; {spec!r} is neither")
+    from bridge_hri.speech.endpoint import file_source
+
+    return file_source(spec)

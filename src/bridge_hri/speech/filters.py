@@ -177,7 +177,8 @@ class Verdict:
         if not joined:
             return ""
         collapsed, unit = collapse_repeats(joined)
-        return collapsed if unit else joined
+        text = collapsed if unit else joined
+        return text[:1].upper() + text[1:]
 
     @property
     def reason(self) -> str:
