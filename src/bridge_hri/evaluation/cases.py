@@ -305,7 +305,9 @@ def load_case_file(path: str | Path, *, params: EditParams = DEFAULT,
         try:
             model = _CaseModel.model_validate(item)
         except ValidationError as e:
-            err = e.errors()[0]
+            # an unknown field explains a "missing" one (a typo), so it is reported first
+            errs = sorted(e.errors(), key=lambda x: x["type"] != "extra_forbidden")
+            err = errs[0]
             loc = [p for p in err["loc"] if not (isinstance(p, str) and p.startswith("function"))]
             where = ".".join(str(p) for p in loc) or "case"
             msg = "unknown field" if err["type"] == "extra_forbidden" else (
@@ -365,7 +367,8 @@ def _expectation(m: _CaseModel, scene: Scene,
     effects = {"velocity": e.velocity, "force": e.force, "position": e.position}
     given = [k for k, v in effects.items() if v is not None]
     if e.outcome != "change" and given:
-        raise fail(f"effects ({', '.join(given)}) go only with outcome: change", ["expect"])
+        raise fail(f"effects ({', '.join(given)}) go only with outcome: change",
+                   ["expect", given[0]])
     if e.outcome == "change" and not given:
         raise fail("outcome: change needs at least one effect (velocity, force, position)",
                    ["expect"])
