@@ -171,3 +171,22 @@ def test_bench_functions_report_numbers() -> None:
     if motion is not None:
         installed, first = motion
         assert len(installed) == len(first)
+
+
+def test_console_progress_line_on_a_tty_and_plain_lines_otherwise() -> None:
+    import io
+
+    from bridge_hri.runtime.console import Console
+
+    _, _, ex, _ = setup()
+    tty = io.StringIO()
+    con = Console(tty, tty=True, min_interval_s=0.0)
+    con.progress(ex)
+    con.line("you:   hello")
+    assert tty.getvalue().startswith("\r\033[K[")
+    assert "\r\033[Kyou:   hello\n" in tty.getvalue()
+    plain = io.StringIO()
+    con = Console(plain, tty=False)
+    for _ in range(3):
+        con.progress(ex)
+    assert "\r" not in plain.getvalue() and plain.getvalue().count("\n") == 1

@@ -162,8 +162,10 @@ def _paced(texts: list[str], slots: Sequence[float]) -> tuple[Any, ...]:
     return tuple(Line(at, text) for at, text in zip(points, texts))
 
 
-def _rig(args: argparse.Namespace, ref: str, out_dir: Path | None) -> Any:
+def _rig(args: argparse.Namespace, ref: str, out_dir: Path | None, *,
+         tty: bool | None = None) -> Any:
     from bridge_hri.files import load_scene
+    from bridge_hri.runtime.console import Console
     from bridge_hri.runtime.demo import build_rig
 
     if not args.time_scale > 0:
@@ -174,7 +176,7 @@ def _rig(args: argparse.Namespace, ref: str, out_dir: Path | None) -> Any:
     return build_rig(scene, interpreter, robot=args.robot, strategy=args.strategy,
                      time_scale=args.time_scale,
                      log_path=None if out_dir is None else out_dir / "session.jsonl",
-                     speaker=speaker)
+                     speaker=speaker, console=Console(tty=tty))
 
 
 def _report(rig: Any, summary: Any, out_dir: Path | None) -> None:
@@ -207,6 +209,9 @@ def run_demo(args: argparse.Namespace) -> int:
     stt = _stt(args.stt) if args.listen else None
     rig = _rig(args, args.scenario, out_dir)
     lines = read_script(args.script) if args.script else script_for(rig.scene.name)
+    rig.console.line(f"bridge demo: {rig.scene.name or args.scenario} on robot '{args.robot}', "
+                     f"interpreter {getattr(rig.session.interpreter, 'name', '?')}, "
+                     f"strategy {args.strategy}, time x{args.time_scale:g}")
     live: Iterable[str] | None = None
     if stt is not None and args.listen == "mic" and getattr(stt, "name", "") != "fake":
         live = _mic_texts(stt)
@@ -215,9 +220,6 @@ def run_demo(args: argparse.Namespace) -> int:
         for text, took in heard:
             rig.console.line(f"heard: {text!r} (speech-to-text {took * 1000:.0f} ms)")
         lines = _paced([t for t, _ in heard], [ln.at for ln in lines])
-    rig.console.line(f"bridge demo: {rig.scene.name or args.scenario} on robot '{args.robot}', "
-                     f"interpreter {getattr(rig.session.interpreter, 'name', '?')}, "
-                     f"strategy {args.strategy}, time x{args.time_scale:g}")
     demo.start(rig)
     try:
         if live is not None:
@@ -238,7 +240,7 @@ def run_live(args: argparse.Namespace) -> int:
     from bridge_hri.runtime import demo
 
     out_dir = None if args.out is None else Path(args.out)
-    rig = _rig(args, args.trajectory, out_dir)
+    rig = _rig(args, args.trajectory, out_dir, tty=False)  # a \r line would eat typed input
     rig.console.line(f"bridge run: {rig.scene.name or args.trajectory} on robot '{args.robot}' "
                      f"({rig.scene.trajectory.duration:.1f} s); type to change the motion, "
                      "'quit' to end")
