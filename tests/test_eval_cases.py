@@ -102,3 +102,46 @@ def test_relative_trajectory_path(tmp_path: Path) -> None:
             'direction: left}}\n')
     (case,) = load_case_file(write(sub, text))
     assert case.scene.landmarks.names == ("cup",)
+
+
+FORMATS_EXAMPLE = """\
+cases:
+  - id: feed-faster-after-history
+    trajectory: feeding.yaml          # path relative to this file, or a built-in scenario name
+    history:                          # optional, oldest first; applied before the utterance
+      - utterance: "Go faster."
+        reply: "global:\\n  velocity: 2.0\\nI'm going twice as fast."   # the robot's full reply in the
+                                      # paper's wire format: YAML block (fenced or not), then the sentence
+    utterance: "A bit more."
+    expect:
+      outcome: change                 # change | clarify | ignore | no_change | stop
+      velocity: {at: all, factor: [1.05, 1.8]}
+  - id: bath-gentle-elbow
+    trajectory: bathing.yaml
+    utterance: "Softer on my elbow."
+    expect:
+      outcome: change
+      force: {at: {near: left elbow}, factor: down, unchanged: {near: left wrist}}
+  - id: scratch-toward-elbow
+    trajectory: scratching.yaml
+    utterance: "Higher up my arm, please."
+    expect:
+      outcome: change
+      position: {at: {near: left wrist}, toward: left elbow}
+"""  # noqa: E501 - verbatim from FORMATS.md
+
+
+def test_the_formats_md_example_runs_as_written(tmp_path: Path) -> None:
+    from bridge_hri.evaluation.checker import check
+    from bridge_hri.interpret.base import Reply
+    from bridge_hri.modification import parse_reply
+
+    cases = load_case_file(write(tmp_path, FORMATS_EXAMPLE))
+    assert [c.scene.name for c in cases] == ["feeding", "bathing", "scratching"]
+    assert cases[0].history[0].reply.modification.velocity == 2.0
+    replies = ["global:\n    velocity: 1.5\nA bit faster again.",
+               "left elbow:\n    force: 1/2.0\nSofter on your elbow.",
+               "left elbow:\n    attract: 2.0\nMoving up your arm."]
+    for case, raw in zip(cases, replies):
+        p = parse_reply(raw, landmarks=case.scene.landmarks)
+        assert check(case, Reply(p.modification, p.sentence, raw)).passed, case.id

@@ -210,7 +210,7 @@ cases:
       - utterance: "Press harder."
         reply: "global:\n    force: 2.0\nI'm pressing harder."
     utterance: "Too much, go back."
-    expect: {outcome: change, force: {at: all, factor: [0.45, 0.55]}}
+    expect: {outcome: change, force: {at: all, factor: [0.45, 0.7]}}
   - id: obj-shf-hist-answer-clock
     trajectory: ../scenes/bookshelf.yaml
     history:

@@ -21,7 +21,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from bridge_hri.editing import DEFAULT, EditParams, edit
 from bridge_hri.errors import BridgeError, CaseFileError
-from bridge_hri.files import load_scene
+from bridge_hri.files import load_scene, scenario_names
 from bridge_hri.interpret.base import Context, Exchange, Reply
 from bridge_hri.modification import parse_reply
 from bridge_hri.scene import Scene
@@ -323,9 +323,20 @@ def load_case_file(path: str | Path, *, params: EditParams = DEFAULT,
 
 
 def _scene(ref: str, case_dir: Path, scenes: dict[str, Scene]) -> Scene:
-    key = str((case_dir / ref).resolve()) if (case_dir / ref).is_file() else ref
+    """The case's trajectory: a file relative to the case file, or a built-in scenario.
+
+    "feeding.yaml" with no such file next to the cases means the built-in "feeding", as in the
+    FORMATS.md example.
+    """
+    path = case_dir / ref
+    if path.is_file():
+        key = str(path.resolve())
+    else:
+        stem = Path(ref).stem
+        bare = Path(ref).suffix in (".yaml", ".yml") and Path(ref).name == ref
+        key = stem if bare and stem in scenario_names() else ref
     if key not in scenes:
-        scenes[key] = load_scene(ref, relative_to=case_dir)
+        scenes[key] = load_scene(ref if path.is_file() else key, relative_to=case_dir)
     return scenes[key]
 
 
