@@ -1,19 +1,28 @@
 """Explicit-stop detection: a few microseconds, checked before any interpreter or model runs.
 
-Only an explicit stop stops ("stop", "halt", "freeze", "stop now"). "Stop here" is positional and
-"stop going near my wrist" is a change, so neither is a stop (appendix prompt rule).
+Only an explicit stop stops ("stop", "halt", "freeze", "stop now", "stop wiping", "STOP STOP").
+"Stop here" is positional, "stop going near my wrist" and "stop touching the laptop" are position
+changes, and "stop pressing so hard" / "stop rushing" are force and speed changes, so none of them
+is a stop (appendix prompt rule).
 """
 
 from __future__ import annotations
 
 import re
 
-_STOP_WORDS = r"(?:stop|halt|freeze|stopp?ed|stops|quit it|enough)"
+_LEAD = r"(?:(?:please|robot|hey|ok|okay|no|oh|wait|ow|ouch|ah|just|whoa|woah|hold on)[\s,!.]*)*"
+_TAIL = r"(?:please|now|right now|immediately|at once|stop|it|this instant|there)"
+# "stop <task verb>ing": the task itself, not one of its qualities (those are changes).
+_TASK = (r"(?:moving|wiping|scratching|feeding|washing|bathing|cleaning|dusting|scrubbing|rubbing"
+         r"|everything|all motion|the motion|the task|what you are doing|what you're doing"
+         r"|working|going|it|that|this|now|the robot|right now|immediately|right there"
+         r"|the arm|your arm)")
 _EXPLICIT = re.compile(
-    rf"^(?:(?:please|robot|hey|ok|okay|no|oh|wait|ow|ouch|ah|just)[\s,!.]*)*"
-    rf"(?:{_STOP_WORDS}|stop (?:it|that|now|moving|the robot|everything|right now|immediately)"
-    rf"|(?:please )?(?:stop|halt)(?: please)?|emergency stop|e-?stop)"
-    rf"[\s,!.]*(?:please|now|right now|immediately|stop|it)?[\s,!.]*$",
+    rf"^{_LEAD}"
+    rf"(?:(?:stop|halt|freeze)(?:[\s,!.]+(?:stop|halt|freeze))*(?: {_TASK})?|stopp?ed|stops"
+    rf"|quit it|enough|emergency stop|e-?stop|cut it out"
+    rf"|(?:please )?(?:stop|halt)(?: please)?|hold it|don't move|do not move)"
+    rf"(?:[\s,!.]+{_TAIL})*[\s,!.]*$",
     re.IGNORECASE,
 )
 

@@ -17,7 +17,7 @@ K_MIN = 1.0 / 3.0
 # Graded words -> multiplier (as an increase; a decrease uses the reciprocal). Longest first.
 GRADES: tuple[tuple[str, float], ...] = (
     (r"(?:a |the )?(?:tiny|teeny|wee|little tiny) (?:little )?(?:bit|touch|amount)", 1.15),
-    (r"(?:a )?(?:hair|smidge|smidgen|tad|touch|notch)", 1.2),
+    (r"a (?:hair|smidge|smidgen|tad|touch|notch)|a tad|tad", 1.2),
     (r"ever so slightly|(?:just )?barely|marginally|very slightly", 1.15),
     (r"(?:quite |rather )?a lot|lots|loads|a great deal|a ton|tons|heaps", 2.5),
     (r"way too|far too|much too|way(?= (?:more|less|too|\w+er\b))|far(?= (?:more|less|\w+er\b))"
@@ -66,10 +66,10 @@ QUANTITY_NOUNS: Mapping[str, str] = {
     "pressure": "force", "force": "force", "strength": "force", "intensity": "force",
     "weight": "force",
 }
-NOUN_UP = (r"too little|not enough|(?:could|can) (?:not|barely) feel|increase|increasing|raise"
+NOUN_UP = (r"twice|too little|not enough|(?:could|can) (?:not|barely) feel|increase|increasing|raise"
            r"|more|higher|boost|up|add|bump|crank|extra|greater"
            r"|double|triple|turn up|bring up|pump")
-NOUN_DOWN = (r"too much|too (?:strong|high|big|intense)|excessive|decrease|decreasing|reduce"
+NOUN_DOWN = (r"half|halve|a third of|too much|too (?:strong|high|big|intense)|excessive|decrease|decreasing|reduce"
              r"|reducing|lower|less|fewer|down|drop|cut|lessen"
              r"|turn down|bring down|halve|minimi[sz]e|lighten|ease")
 
@@ -117,7 +117,8 @@ OBJECT_SYNONYMS: Mapping[str, tuple[str, ...]] = {
 }
 
 # Conversation references.
-UNDO = (r"undo|un do|forget (?:that|it|this|what i (?:just )?said|about it|i said that)"
+UNDO = (r"undo|un do|go back(?! a little| a bit| slightly| partway| some| a touch| halfway)"
+        r"|back to (?:the )?(?:old|original|previous|first) (?:way|one|setting|speed|pressure)|forget (?:that|it|this|what i (?:just )?said|about it|i said that)"
         r"|never ?mind|cancel (?:that|it|the last)|revert|scratch that|take (?:that|it) back"
         r"|reverse (?:that|it|the last)|put it back"
         r"|(?:go|change it|set it) back to (?:how|the way|what) it was"

@@ -100,8 +100,9 @@ def phonetic(word: str) -> str:
         return ""
     for a, b in (("^wr", "r"), ("^kn", "n"), ("^gn", "n"), ("^ps", "s"), ("ph", "f"),
                  ("gh", ""), ("ck", "k"), ("tch", "x"), ("ch", "x"), ("sh", "x"), ("sch", "sk"),
-                 ("th", "0"), ("dg", "j"), ("c(?=[eiy])", "s"), ("c", "k"), ("g(?=[eiy])", "j"),
-                 ("q", "k"), ("x", "ks"), ("z", "s"), ("v", "f")):
+                 ("th", "f"), ("dg", "j"), ("c(?=[eiy])", "s"), ("c", "k"), ("g(?=[eiy])", "j"),
+                 ("q", "k"), ("x", "ks"), ("z", "s"), ("v", "f"), ("b", "p"), ("d", "t"),
+                 ("g", "k")):
         w = re.sub(a, b, w)
     first = "a" if w[0] in "aeiou" else w[0]
     rest = re.sub(r"[aeiouyhw]", "", w[1:])
@@ -134,10 +135,12 @@ def _best(token: str, words: tuple[str, ...], keys: dict[str, str], strict: bool
     """The domain word ``token`` most likely is, or None."""
     key = phonetic(token)
     same = keys.get(key)
-    if same is not None and len(key) >= 3 and Levenshtein.normalized_similarity(token, same) >= 0.5:
+    if same is not None and (
+            (len(key) >= 3 and Levenshtein.normalized_similarity(token, same) >= 0.5)
+            or (len(key) == 2 and Levenshtein.normalized_similarity(token, same) >= 0.6)):
         return same
     hit = process.extractOne(token, words, scorer=Levenshtein.normalized_similarity,
-                             score_cutoff=0.84 if strict else 0.8)
+                             score_cutoff=0.8)
     if hit is not None and len(token) >= 5:
         return str(hit[0])
     return None

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from bridge_hri.interpret.local import lexicon as lx
 from bridge_hri.interpret.local.scope import SceneInfo, body_word_pattern
@@ -30,6 +30,9 @@ _NOUN_DOWN = _rx(lx.NOUN_DOWN)
 _ATTRACT_STRONG = _rx(r"closer|nearer|toward(?:s)?|approach|in closer|more on|focus(?: more)? on"
                       r"|concentrate on|over to|aim for|head (?:for|to)|lean in|come in|move in")
 _ATTRACT_WEAK = _rx(r"near|close to|on|at|to|around|by|over|with")
+_CONTACT_VERB = _rx(r"touch(?:es|ing)?|hit(?:s|ting)?|knock(?:s|ing)?(?: over| into)?"
+                    r"|bump(?:s|ing)?(?: into)?|brush(?:es|ing)?(?: against)?|graz(?:e|es|ing)"
+                    r"|poke|poking|run into|crash into|smack(?:ing)?|nudg(?:e|ing)")
 _REPEL = _rx(lx.REPEL)
 _UP = _rx(lx.UP_WORDS)
 _DOWN = _rx(lx.DOWN_WORDS)
@@ -42,7 +45,8 @@ _SHIFT = _rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|fu
              r"(back|backward|backwards)")
 _BODY = re.compile(_W + r"(?:(left|right|other)\s+)?(" + body_word_pattern() + ")" + _E)
 _STAGES = (
-    ("retreat", _rx(r"(?:when|while|as|whenever|once|if|after) (?:you are |you |it is |it )?"
+    ("retreat", _rx(r"on the way back from (?:my|the|your) \w+"
+                    r"|(?:when|while|as|whenever|once|if|after) (?:you are |you |it is |it )?"
                     r"(?:mov(?:e|es|ing) away|go(?:ing)? away|pull(?:s|ing)? (?:away|back|out)"
                     r"|leav(?:e|es|ing)|retreat(?:s|ing)?|back(?:s|ing)? (?:away|off|out)"
                     r"|com(?:e|es|ing) back|go(?:ing)? back|head(?:s|ing)? back|return(?:s|ing)?"
@@ -59,6 +63,7 @@ _STAGES = (
                      r"|on the way (?:in|to me|toward me|towards me|over|there)"
                      r"|(?:on|during) (?:the |your )?(?:approach|way in|way to me|way over)"
                      r"|coming (?:toward|towards|to|at) me|before (?:you )?(?:touch|reach)\w*"
+                     r"|com(?:e|ing) in|mov(?:e|ing) in|on the way (?:back )?to (?:my|the|your) \w+"
                      r"(?: me| my \w+)?|on your way (?:in|to me|over)")),
     ("contact", _rx(r"(?:when|while|as|whenever) (?:you are |you |it is )?"
                     r"(?:touch(?:es|ing)? me|in contact|on my \w+|(?:wip|scrub|wash|scratch|rubb|"
@@ -69,6 +74,7 @@ _STAGES = (
     ("end", _rx(r"(?:at|in|near|towards?|for) (?:the )?(?:very )?end(?: of (?:it|the \w+))?"
                 r"|last part|at the finish|when (?:you are )?finishing|final part")),
 )
+_TOWARD = _rx(r"(?:way|going|heading|coming|moving|go|back) (?:back )?(?:to|toward|towards)")
 _GLOBAL = _rx(r"overall|everywhere|in general|generally|the whole (?:time|way|thing|trajectory)"
               r"|all (?:the time|over|the way|along)|throughout|elsewhere|otherwise|the rest"
               r"|everywhere else|in total|on the whole|across the board")
@@ -83,6 +89,8 @@ _PARTIAL = _rx(lx.PARTIAL_UNDO)
 _MORE = _rx(lx.MORE)
 _LESS = _rx(lx.LESS)
 _UNCLEAR = _rx(lx.UNCLEAR)
+_SMALLTALK = _rx(r"love|like|nice|pretty|beautiful|lovely|favou?rite|bought|gift|old|new"
+                 r"|thanks|thank you|hello|hi")
 _ACK = re.compile(r"^(?:oh |yes |yeah |okay |ah |wow |great |good )*(?:that is |this is |it is |"
                   r"now )?(?:much |way |a lot |so )?(?:good|great|better|perfect|fine|nice|"
                   r"lovely|okay|excellent|wonderful|right|just right|awesome|comfortable|much "
@@ -149,10 +157,18 @@ class _Mention:
     word: str
 
 
-def _grade(text: str) -> tuple[float, bool]:
+def _grade(text: str, at: int | None = None) -> tuple[float, bool]:
+    """The graded word nearest to position ``at`` (the cue), else the first listed; default 2."""
+    best: tuple[int, float] | None = None
     for rx, k in _GRADES:
-        if rx.search(text):
-            return k, True
+        for m in rx.finditer(text):
+            if at is None:
+                return k, True
+            d = min(abs(m.end() - at), abs(m.start() - at))
+            if best is None or d < best[0]:
+                best = (d, k)
+    if best is not None:
+        return best[1], True
     return lx.DEFAULT_K, False
 
 
@@ -176,8 +192,9 @@ def _magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
     num = lx.number_factor(clause)
     if num is not None:
         return sign, min(max(num, 1.0), lx.K_MAX), True
-    near = " ".join(prefix.split()[-5:]) + f" {cue} " + " ".join(suffix.split()[:4])
-    k, graded = _grade(near)
+    head = " ".join(prefix.split()[-5:])
+    near = head + f" {cue} " + " ".join(suffix.split()[:4])
+    k, graded = _grade(near, len(head) + 1)
     return sign, k, graded
 
 
@@ -284,8 +301,19 @@ def _stage(clause: str, used: list[tuple[int, int]]) -> tuple[str | None, tuple[
 
 def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> list[Intent]:
     used: list[tuple[int, int]] = []
-    stage, _ = _stage(clause, used)
+    stage, stage_span = _stage(clause, used)
     mentions = _find_mentions(clause, info, parse)
+    stage_target: tuple[str, ...] = ()
+    if stage_span is not None:
+        inside = [mm for mm in mentions if stage_span[0] <= mm.start < stage_span[1] + 12]
+        dest = inside and re.search(
+            r"\b(?:to|toward|towards|from|leave|leaving|reach|reaching|near|at) (?:my |the |your )?$",
+            clause[stage_span[0]:inside[0].start])
+        if inside and dest:
+            stage_target = inside[0].names
+            mentions = [mm for mm in mentions if mm is not inside[0]]
+            stage_span = (stage_span[0], max(stage_span[1], inside[0].end))
+            used.append(stage_span)
     for mm in mentions:
         used.append((mm.start, mm.end))
     explicit_global = bool(_GLOBAL.search(clause))
@@ -294,6 +322,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         return []
     out: list[Intent] = []
     cues = _cues(clause, used)
+    if stage is not None and not cues and stage_span in used:
+        used.remove(stage_span)
+        stage = None
     position_targets: set[int] = set()
     # position: attract / repel with a named target
     pos: list[Intent] = []
@@ -328,15 +359,17 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             pos.append(Intent("position", s, k, graded, "landmark", tuple(names), mode="attract"))
     # weak attract ("stay near my elbow", "stop going near my wrist") when no v/f cue
     if not cues and not pos and mentions:
-        for m in _ATTRACT_WEAK.finditer(clause):
-            if not _free(m.span(), used) or not _MOVE_VERB.search(clause[:m.start()]):
+        weak = [*_CONTACT_VERB.finditer(clause), *_ATTRACT_WEAK.finditer(clause)]
+        for m in weak:
+            verb = m.re is _CONTACT_VERB
+            if not _free(m.span(), used) or not (verb or _MOVE_VERB.search(clause[:m.start()])):
                 continue
             after = [i for i, mm in enumerate(mentions) if mm.start >= m.end()]
             if not after or not mentions[after[0]].names:
                 continue
             pre = clause[:m.start()]
-            s = -1 if (neg_clause and re.search(r"\b(?:not|no|never|stop|do not|avoid)\b", pre)
-                       ) else 1
+            s = -1 if (neg_clause and re.search(r"\b(?:not|no|never|stop|do not|avoid|without)\b",
+                                                pre)) else 1
             _, k, graded = _magnitude(clause, pre, clause[m.end():], s)
             position_targets.add(after[0])
             used.append(m.span())
@@ -419,7 +452,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             parse.blocked.append(quantity)
             continue
         if stage is not None and not scope_names:
-            wps = info.stages.get(stage, ())
+            wps = info.stages_for(stage, stage_target, toward=_TOWARD.search(clause) is not None)
             if wps:
                 out.append(Intent(quantity, s, k, graded, "stage", stage=stage, waypoints=wps))
                 continue
@@ -443,26 +476,38 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     raw_question = question or bool(_QUESTION_START.match(text))
     clauses = [c for c in _SPLIT.split(text) if c]
     pending_scope = ""
-    intents: list[Intent] = []
+    groups: list[tuple[str, list[Intent]]] = []
     for i, c in enumerate(clauses):
         got = _clause(pending_scope + c, info, p, raw_question)
         if not got and not pending_scope and i + 1 < len(clauses) and (
-                _BODY.search(c) or _GLOBAL.search(c) or any(
+                _has_place(c, info) or _GLOBAL.search(c) or any(
                 rx.search(c) for _, rx in _STAGES)) and not _UNCLEAR.search(c):
             pending_scope = c + " "  # "near my wrist, go slower"
             continue
-        if not got and pending_scope == "" and intents and (
-                _BODY.search(c) or any(rx.search(c) for _, rx in _STAGES)):
-            last = intents[-1]
+        if not got and pending_scope == "" and groups and groups[-1][1] and (
+                _has_place(c, info) or any(rx.search(c) for _, rx in _STAGES)):
+            last = groups[-1][1][-1]
             if last.where == "global" and last.quantity != "position" \
                     and not last.explicit_global:
                 again = _clause(f"{_CUE_WORD[last.quantity][last.sign]} {c}", info, Parse(),
                                 raw_question)
                 if again:
-                    intents[-1] = _replace_k(again[0], last)
+                    groups[-1][1][-1] = _replace_k(again[0], last)
                     continue
         pending_scope = ""
-        intents.extend(got)
+        groups.append((c, got))
+    # "slower and gentler near my mouth": a bare first change shares the next one's place
+    for i in range(len(groups) - 1):
+        c, got = groups[i]
+        nxt = [it for it in groups[i + 1][1] if it.quantity != "position"
+               and it.where in ("landmark", "stage")]
+        if len(c.split()) <= 3 and got and nxt and all(
+                it.where == "global" and not it.explicit_global and it.quantity != "position"
+                for it in got):
+            ref = nxt[0]
+            groups[i] = (c, [replace(it, where=ref.where, names=ref.names, stage=ref.stage,
+                                     waypoints=ref.waypoints) for it in got])
+    intents = [it for _, got in groups for it in got]
     p.intents = _merge(intents)
     if p.intents:
         for kind, rx in (("undo", _UNDO), ("other_way", _OTHER), ("partial_undo", _PARTIAL)):
@@ -484,9 +529,17 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         if p.reference is not None:
             p.ref_k, p.ref_graded = _grade(text)
     if not p.intents and p.reference is None:
-        p.unclear = bool(p.mentioned or p.missing or _UNCLEAR.search(text) or _NOUN.search(text)
-                         or p.blocked or p.unclear)
+        short = len(text.split()) <= 4 and not _SMALLTALK.search(text)
+        p.unclear = bool((p.mentioned or p.missing) and short or _UNCLEAR.search(text)
+                         or _NOUN.search(text) or p.blocked or p.unclear)
     return p
+
+
+def _has_place(clause: str, info: SceneInfo) -> bool:
+    """True when ``clause`` names a body part or one of the scene's objects."""
+    if _BODY.search(clause):
+        return True
+    return any(w in info.objects for w in clause.split())
 
 
 _CUE_WORD = {"velocity": {1: "faster", -1: "slower"}, "force": {1: "harder", -1: "gentler"}}

@@ -36,7 +36,7 @@ def _plurals(word: str) -> set[str]:
     return out
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class SceneInfo:
     """Per-scene facts the parser needs."""
 
@@ -50,6 +50,22 @@ class SceneInfo:
     object_words: tuple[str, ...]  # every word of object names (for repair and parsing)
     frame_dirs: frozenset[str]
     n: int
+    x: np.ndarray  # (n, 3) waypoint positions [m]
+    f: np.ndarray  # (n,) forces [N]
+
+    def stages_for(self, stage: str, target: tuple[str, ...] = (), toward: bool = False
+                   ) -> tuple[int, ...]:
+        """Waypoints of ``stage``; relative to ``target`` landmarks when the person named one.
+
+        "on the way to my mouth" / "on the way back to the bowl" (``toward``) is the approach to
+        the target; "when you leave my mouth" the retreat from it.
+        """
+        if not target:
+            return self.stages.get(stage, ())
+        if toward:
+            stage = "approach"
+        st = _stages(self.labels, self.x, self.f, tuple(target), self.landmarks)
+        return st.get(stage, ())
 
     def anchor(self, direction: int) -> str | None:
         """The landmark "up"/"down" starts from: the visited body landmark furthest that way."""
@@ -95,6 +111,7 @@ class SceneInfo:
 
 def _stages(labels: Sequence[str | None], x: np.ndarray, f: np.ndarray,
             person: Sequence[str], landmarks: Landmarks) -> dict[str, tuple[int, ...]]:
+    """approach / retreat / contact / start / end waypoints (from 1) around ``person``."""
     n = len(labels)
     contact = [lab in person for lab in labels] if person else [bool(fi > 0) for fi in f]
     if not any(contact):
@@ -170,7 +187,7 @@ def scene_info(scene: Scene, labels: Sequence[str | None]) -> SceneInfo:
     stages = _stages(labels, traj.x, traj.f, person, lms)
     return SceneInfo(lms, tuple(labels), lms.visited_side(labels), visited, person, stages,
                      {k: tuple(v) for k, v in objects.items()}, tuple(dict.fromkeys(words)),
-                     frozenset(scene.frame.names()), len(traj))
+                     frozenset(scene.frame.names()), len(traj), traj.x, traj.f)
 
 
 _CACHE: dict[tuple[int, int], tuple[Scene, tuple[str | None, ...], SceneInfo]] = {}
