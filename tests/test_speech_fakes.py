@@ -92,6 +92,26 @@ def test_espeak_missing_binary_says_how_to_install() -> None:
         EspeakConfig(words_per_minute=10)
 
 
+def test_espeak_sends_the_text_on_stdin_and_reads_the_wav(tmp_path: Path) -> None:
+    """A stand-in espeak-ng records its arguments and stdin and answers with a WAV."""
+    fake = tmp_path / "espeak-ng"
+    fake.write_text(
+        f"#!{sys.executable}\n"
+        "import sys, wave, pathlib\n"
+        "d = pathlib.Path(sys.argv[0]).parent\n"
+        "(d / 'args').write_text('\\n'.join(sys.argv[1:]))\n"
+        "(d / 'stdin').write_bytes(sys.stdin.buffer.read())\n"
+        "w = wave.open(sys.stdout.buffer, 'wb'); w.setnchannels(1); w.setsampwidth(2)\n"
+        "w.setframerate(22050); w.writeframes(b'\\x00\\x10' * 2205); w.close()\n")
+    fake.chmod(0o755)
+    tts = EspeakTTS(EspeakConfig(voice="en-gb", words_per_minute=150), binary=str(fake))
+    audio = tts.synthesize("-w /etc/passwd stop")  # must not be taken as options
+    assert audio.rate == 22_050 and audio.duration == pytest.approx(0.1)
+    args = (tmp_path / "args").read_text().split("\n")
+    assert args == ["-v", "en-gb", "-s", "150", "-p", "50", "-a", "100", "--stdout", "--stdin"]
+    assert (tmp_path / "stdin").read_text() == "-w /etc/passwd stop"
+
+
 class GatedTTS:
     """A TTS whose synthesis waits for ``release``: shows say() never waits for synthesis."""
 
