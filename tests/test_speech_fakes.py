@@ -239,3 +239,14 @@ def test_microphone_yields_endpointed_utterances(monkeypatch: pytest.MonkeyPatch
         utt = next(iter(mic))
     assert fake.streams[0].kw["samplerate"] == 16_000 and fake.streams[0].kw["channels"] == 1
     assert utt.rate == 16_000 and 0.5 < utt.duration < 1.0 and fake.stopped
+
+
+def test_piper_voice_checks_say_what_is_wrong(tmp_path: Path) -> None:
+    from bridge_hri.speech.piper import PiperConfig, PiperTTS
+
+    with pytest.raises(SpeechError, match="length_scale"):
+        PiperConfig(length_scale=10)
+    (tmp_path / "v.onnx").write_bytes(b"")
+    tts = PiperTTS(PiperConfig(model_path=str(tmp_path / "v.onnx")))  # no I/O yet
+    with pytest.raises(SpeechError, match=r"v\.onnx\.json"):
+        tts.connect()
