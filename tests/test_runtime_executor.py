@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+import threading
 
 import numpy as np
 import pytest
@@ -12,6 +13,7 @@ from hypothesis import strategies as st
 from bridge_hri.editing import apply
 from bridge_hri.files import load_scene
 from bridge_hri.modification import LandmarkChange, Modification
+from bridge_hri.robots.base import Setpoint
 from bridge_hri.robots.fake import FakeRobot
 from bridge_hri.robots.sim import SimRobot
 from bridge_hri.runtime.clock import FakeClock
@@ -279,3 +281,41 @@ def test_bad_arguments(line_scene: Scene) -> None:
     bot = FakeRobot()
     with pytest.raises(ValueError, match="rate_hz"):
         Executor(bot, line_scene.trajectory, rate_hz=0)
+
+
+class SlowRobot(FakeRobot):
+    """A command that blocks until released: a slow arm driver mid-call."""
+
+    def __init__(self, **kw: object) -> None:
+        super().__init__(**kw)  # type: ignore[arg-type]
+        self.entered = threading.Event()
+        self.release = threading.Event()
+
+    def command(self, setpoint: Setpoint) -> None:
+        self.entered.set()
+        assert self.release.wait(10)
+        super().command(setpoint)
+
+
+def test_stop_does_not_wait_for_a_command_in_flight(line_scene: Scene) -> None:
+    clock = FakeClock()
+    bot = SlowRobot(home=line_scene.trajectory.x[0], clock=clock.now)
+    bot.connect()
+    ex = Executor(bot, line_scene.trajectory, clock=clock)
+    ex.start()
+    clock.advance(DT)
+    ticker = threading.Thread(target=ex.tick)
+    ticker.start()
+    assert bot.entered.wait(10)
+    stopper = threading.Thread(target=ex.stop)
+    stopper.start()
+    for _ in range(10_000):
+        if bot.stops:
+            break
+        threading.Event().wait(0.001)
+    assert len(bot.stops) == 1  # robot.stop() ran while the command was still blocked
+    bot.release.set()
+    ticker.join(10)
+    stopper.join(10)
+    assert [c.kind for c in bot.calls][-3:] == ["stop", "command", "stop"]  # ends stopped
+    assert ex.stopped

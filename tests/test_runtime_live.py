@@ -57,7 +57,9 @@ class Recorder:
     def __init__(self) -> None:
         self.said: list[str] = []
 
-    def say(self, text: str) -> None:
+    def say(self, text: str, *, interrupt: bool = False) -> None:
+        if interrupt:
+            self.said.clear()
         self.said.append(text)
 
 
@@ -78,11 +80,14 @@ def setup(edit: bool = False) -> tuple[FakeClock, FakeRobot, Executor, StandInSe
 
 def test_explicit_stop_reaches_the_robot_before_the_session() -> None:
     _, _bot, ex, session = setup()
-    loop = LiveLoop(session, ex)
+    speaker = Recorder()
+    speaker.said.append("a sentence still queued")
+    loop = LiveLoop(session, ex, speaker=speaker)
     turn = loop.say("Stop!")
     assert session.seen == [("Stop!", 1)]  # robot.stop() had already been called
     assert turn.stop and ex.stopped
     assert turn.total_s == turn.stages["stop"]
+    assert speaker.said == ["Stopping."]  # the stop interrupts older sentences
 
 
 def test_a_stop_found_by_the_interpreter_also_stops() -> None:

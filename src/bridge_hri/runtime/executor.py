@@ -116,6 +116,8 @@ class Executor:
         self._thread: threading.Thread | None = None
         self._quit = threading.Event()
         self._done = threading.Event()
+        self._halt = threading.Event()  # set by stop() before it takes the lock
+        self._sent = 0  # commands sent to the robot
 
     # observers ---------------------------------------------------------------------------------
     def add_listener(self, fn: Listener) -> None:
@@ -189,6 +191,7 @@ class Executor:
             self._phase = Phase.RUNNING
             self._last = self.clock.now()
             self._done.clear()
+            self._halt.clear()
             ev = self._event("started", f"{len(self._traj)} waypoints, {self._traj.duration:.1f} s")
         self._emit([ev])
 
@@ -240,11 +243,20 @@ class Executor:
         self._u = 0.0
 
     def stop(self, reason: str = "") -> None:
-        """Halt now: robot.stop() in this thread, and latch until start()."""
+        """Halt now: robot.stop() in this thread, and latch until start().
+
+        robot.stop() is called *before* waiting for the control lock, so a slow command in flight
+        on the control thread never delays it; a command that slipped out in between is followed
+        by a second robot.stop() once the lock is held (stop is idempotent on every backend).
+        """
+        self._halt.set()
+        sent = self._sent
+        self.robot.stop()
         with self._lock:
             self._phase = Phase.STOPPED
             self._s = self._s_target = 0.0
-            self.robot.stop()
+            if self._sent != sent:
+                self.robot.stop()
             self._done.set()
             ev = self._event("stopped", reason)
         self._emit([ev])
@@ -254,7 +266,7 @@ class Executor:
         """One control step at the clock's current time; None when there is nothing to command."""
         pending: list[ExecutorEvent] = []
         with self._lock:
-            if self._phase in (Phase.IDLE, Phase.STOPPED, Phase.FINISHED):
+            if self._phase in (Phase.IDLE, Phase.STOPPED, Phase.FINISHED) or self._halt.is_set():
                 return None
             self._tick_times.append(time.perf_counter())
             now = self.clock.now()
@@ -281,7 +293,10 @@ class Executor:
             self._cmd = self._cmd + step
             speed = 0.0 if dt <= 0 else float(np.linalg.norm(step)) / dt
             measured = self.robot.state()
+            if self._halt.is_set():  # stop() is running in another thread: send nothing
+                return None
             self.robot.command(Setpoint(self._cmd.copy(), min(ref.v * self._s, self.v_max), ref.f))
+            self._sent += 1
             if self._phase is Phase.PAUSING and self._s <= 0.0:
                 self._phase = Phase.PAUSED
                 if limited:

@@ -38,7 +38,9 @@ class SessionLike(Protocol):
 
 
 class SpeakerLike(Protocol):
-    def say(self, text: str) -> None: ...
+    """:class:`bridge_hri.speech.speaker.Speaker`: queues a sentence and returns at once."""
+
+    def say(self, text: str, *, interrupt: bool = False) -> Any: ...
 
 
 @dataclass(frozen=True)
@@ -148,7 +150,7 @@ class LiveLoop:
         live = LiveTurn(text, spoken, progress, at, stop, bool(getattr(turn, "changed", False)),
                         _clarification(turn), int(getattr(turn, "version", 0)), stages, total)
         if spoken and self.speaker is not None:
-            self.speaker.say(spoken)
+            self.speaker.say(spoken, interrupt=stop)  # "Stopping" drops sentences still queued
         self.turns.append(live)
         if self.on_turn is not None:
             self.on_turn(live)
