@@ -12,7 +12,7 @@ import time
 from pathlib import Path
 
 from bridge_hri.cli.common import add_verb
-from bridge_hri.errors import CaseFileError
+from bridge_hri.errors import CaseFileError, ConfigError
 from bridge_hri.evaluation.cases import load_cases
 from bridge_hri.evaluation.runner import run_cases, select
 from bridge_hri.files import atomic_write
@@ -88,6 +88,9 @@ def run(args: argparse.Namespace) -> int:
         if not r.passed:
             print(r.line())
     if args.report is not None:
-        atomic_write(args.report, report.to_json())
+        try:
+            atomic_write(args.report, report.to_json())
+        except OSError as e:
+            raise ConfigError(f"cannot write the report {args.report}: {e.strerror}") from None
     print(report.summary_line())
     return 0
