@@ -23,7 +23,7 @@ GRADES: tuple[tuple[str, float], ...] = (
     (r"way too|far too|much too|way(?= (?:more|less|too|\w+er\b))|far(?= (?:more|less|\w+er\b))"
      r"|by far|so much|a whole lot|extremely|super|hugely|massively"
      r"|as (?:\w+ )?as (?:you can|possible)|really really|tremendously|drastically", 3.0),
-    (r"(?:a )?(?:little|wee|small) bit|a little|a bit|slightly|somewhat|a touch|just a little"
+    (r"(?:a )?(?:little |wee |small )?bit|a little|slightly|somewhat|a touch|just a little"
      r"|a smidge|kind of|kinda|sort of|a little more|a little less|mildly|gradually", 1.4),
     (r"much|really|very|quite|significantly|considerably|substantially|a good deal|plenty"
      r"|seriously|totally|too too|noticeably", 2.5),
@@ -35,13 +35,14 @@ _NUM_WORDS = {"two": 2.0, "three": 3.0, "four": 4.0, "five": 5.0, "six": 6.0, "s
               "one and a half": 1.5, "1.5": 1.5}
 
 # Words that flip a cue: "not so fast", "less hard", "stop rushing", "too fast".
-NEGATIONS = ("not", "no", "never", "stop", "quit", "without", "nor")
+NEGATIONS = ("not", "never", "stop", "quit", "without", "nor")
 
 # Quantity cues: (regex, quantity, sign). sign +1 means "more of it" (faster, harder, closer,
 # up), -1 "less of it". Complaint words ("too fast") flip the sign in the parser.
 VELOCITY_CUES: tuple[tuple[str, int], ...] = (
     (r"speed (?:it |things |this )?up|hurry(?: up)?|rush(?:ing)?|pick up the pace"
-     r"|pick (?:it|the pace|things) up|step it up|accelerate|get a move on|move it", +1),
+     r"|pick (?:it|the pace|things) up|step it up|accelerate|get a move on"
+     r"|dragg?(?:ing|s)?(?: on)?|taking (?:forever|too long|ages|so long)|too long", +1),
     (r"slow (?:it |things |this |yourself )?down|take (?:your|its|it|more|the) time"
      r"|decelerate|ease (?:off|up) (?:on )?the (?:speed|pace)", -1),
     (r"fast(?:er)?|quick(?:er|ly)?|rapid(?:ly)?|speedi(?:er|ly)|speedy|brisk(?:er|ly)?"
@@ -49,6 +50,11 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
     (r"slow(?:er|ly)?|leisurely|unhurried|steadier|dawdl(?:e|ing)", -1),
 )
 FORCE_CUES: tuple[tuple[str, int], ...] = (
+    (r"(?:press|push)(?:ing)?(?: (?:a|a bit|a little|a tad|a touch|slightly|just|somewhat|much"
+     r"|a lot|way|bit|little|tad|touch|notch))+ (?:more|harder|firmer|deeper)"
+     r"(?! \w+ly| gentl| soft| light)", +1),
+    (r"(?:press|push)(?:ing)?(?: (?:a|a bit|a little|a tad|a touch|slightly|just|somewhat|much"
+     r"|a lot|way|bit|little|tad|touch|notch))* (?:less|lighter|softer)", -1),
     (r"press(?:ing)? (?:down )?(?:harder|more(?! \w+ly| gentl| soft| light| careful)|firmer|in)"
      r"|push(?:ing)? (?:harder|more(?! \w+ly| gentl| soft| light)|in)"
      r"|dig in|bear down|put (?:some )?(?:more )?(?:weight|muscle|effort) (?:into|in)", +1),
@@ -56,7 +62,7 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"|let up", -1),
     (r"hard(?:er)?|firm(?:er|ly)?|strong(?:er|ly)?|deep(?:er|ly)?|heav(?:ier|y|ily)"
      r"|rough(?:er|ly)?|intense|vigorous(?:ly)?|tight(?:er|ly)?|forceful(?:ly)?|brutal", +1),
-    (r"gentl(?:e|er|y)|soft(?:er|ly)?|light(?:er|ly)?|weak(?:er)?|tender(?:ly)?"
+    (r"gentl(?:e|er|y)|soft(?:er|ly)?|light(?:er|ly)?|weak(?:er)?|tender(?:ly)?|eas(?:ier|ily)"
      r"|delicate(?:ly)?|feather(?:y)?|softl?i?er|smoother", -1),
     (r"(?:can ?not|barely|hardly) feel (?:it|that|anything|you)", +1),
 )
@@ -80,8 +86,10 @@ ATTRACT = (r"closer|nearer|close|near|toward(?:s)?|approach|in closer|come in|mo
 REPEL = (r"away|further from|farther from|back off|back away|keep (?:your |some )?distance"
          r"|give me (?:some |more )?(?:space|room)|avoid|stay off|keep off|keep clear|clear of"
          r"|too close|so close|off (?:of )?my|distance|further away|farther away|not near")
-UP_WORDS = r"further up|farther up|higher up|higher|up(?:ward|wards)?|above|upper|raise"
-DOWN_WORDS = r"further down|farther down|lower down|lower|down(?:ward|wards)?|below|beneath"
+UP_WORDS = (r"further up|farther up|higher up|higher|up(?:ward|wards)?|above|upper|raise"
+            r"|(?<=too )high|(?<=so )high")
+DOWN_WORDS = (r"further down|farther down|lower down|lower|down(?:ward|wards)?|below|beneath"
+              r"|(?<=too )low|(?<=so )low")
 SHIFT_DIRS: Mapping[str, str] = {
     "left": "left", "right": "right", "forward": "forward", "forwards": "forward",
     "ahead": "forward", "backward": "back", "backwards": "back", "back": "back",
@@ -124,14 +132,16 @@ UNDO = (r"undo|un do|go back(?! a little| a bit| slightly| partway| some| a touc
         r"|(?:go|change it|set it) back to (?:how|the way|what) it was"
         r"|(?:back to|like) (?:before|how it was|the way it was|normal)|the way it was|as it was"
         r"|go back to before|i changed my mind|ignore (?:that|what i said)|disregard (?:that|it)"
-        r"|was better before|liked it better before")
+        r"|(?:was|it was) better before|(?:liked|preferred|prefer) (?:it )?(?:better )?(?:before|the"
+        r" way it was|how it was)|(?:change|put|set|turn) it back|back the way it was")
 OTHER_WAY = (r"(?:the )?other way(?: around| round)?|(?:the )?opposite(?: way| direction)?"
              r"|wrong (?:way|direction)|other direction|reverse direction"
              r"|i (?:meant|said) the opposite")
 PARTIAL_UNDO = (r"too much|(?:a bit|a little|slightly|just a bit) too (?:much|far)|overdid it"
-                r"|not (?:that|so|quite that) much|not as much|went too far|that is too far"
+                r"|not (?:quite )?(?:that|so|as|this) much|went too far|that is too far"
                 r"|too far|back a (?:little|bit)|go back (?:a little|a bit|slightly|partway)"
-                r"|(?:a bit|a little|halfway) back|tone it down")
+                r"|(?:a bit|a little|halfway) back|tone it down|dial it (?:back|down)"
+                r"|back it (?:off|down)|rein it in")
 MORE = (r"more|again|keep going|even more|further|some more|a bit more|a little more|same again"
         r"|do (?:that|it) again|once more|do more|keep it up|continue|still not enough"
         r"|not enough|more of that|still|that direction|go on|turn it up")
@@ -147,7 +157,9 @@ UNCLEAR = (r"feel(?:s|ing)? (?:weird|strange|odd|off|wrong|bad|funny|not right|u
            r"|adjust|fix (?:it|that|this)|different(?:ly)?|wrong|not like (?:that|this)"
            r"|hurt(?:s|ing)?|pain(?:ful)?|ouch|ow|ugh|hmm+|um+|uh+|what about|how about"
            r"|careful(?:ly)?|better|improve|annoying|bother(?:s|ing)?|tickl(?:e|es|ing)"
-           r"|stings?|pinch(?:es|ing)?|scratchy|itchy|(?:too|so) much|i (?:am|feel) not sure")
+           r"|stings?|pinch(?:es|ing)?|scratchy|itchy|(?:too|so) much|i (?:am|feel) not sure"
+           r"|(?:a )?(?:bit|little) much|too|somewhere else|elsewhere|another (?:spot|place|area)"
+           r"|(?:a )?different (?:spot|place|area|way)|not (?:there|that spot|here)")
 
 _COMPLAINT = re.compile(r"\b(?:too|overly|way too|far too|so|excessively)\s+$")
 

@@ -116,9 +116,13 @@ def basic(text: str) -> str:
     t = t.replace("%", " percent ")
     for rx, rep in _CONTRACTIONS_RE:
         t = rx.sub(rep, t)
-    t = re.sub(r"(?<!\d)\.(?!\d)|[^a-z0-9.'/ -]", " ", t)
+    t = re.sub(r"(?<!\d)\.(?!\d)|[!?;:]", " , ", t)
+    t = re.sub(r"[^a-z0-9.,'/ -]", " ", t)
+    t = t.replace(",", " , ")
     t = t.replace("'", " ").replace("-", " ")
     t = " ".join(t.split())
+    t = re.sub(r"^(?:, )+|(?: ,)+$", "", re.sub(r"(?:, )+,", ",", t)).strip(" ,")
+    t = t.replace(" ,", ",")
     return _PERCENT_RE.sub(lambda m: f"{_NUMBERS[m.group(1)]} percent", t)
 
 
@@ -152,7 +156,7 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = ())
     ``known``: extra words never to repair; ``extra``: extra repair targets (landmark words).
     """
     t = basic(text)
-    toks = t.split()
+    toks = t.replace(",", " , ").split()
     if not toks:
         return Normalized("", (), 0)
     words, keys, targets = _targets(extra)
@@ -163,7 +167,11 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = ())
     i = 0
     while i < len(toks):
         tok = toks[i]
-        if i + 1 < len(toks):
+        if tok == ",":
+            out.append(tok)
+            i += 1
+            continue
+        if i + 1 < len(toks) and toks[i + 1] != ",":
             pair = f"{tok} {toks[i + 1]}"
             fixed = CONFUSIONS.get(pair)
             if fixed is None and (toks[i + 1] in _FRAGMENTS or tok not in protected) \
@@ -190,4 +198,4 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = ())
             out.append(tok)
             unknown += 1
         i += 1
-    return Normalized(" ".join(out), tuple(repairs), unknown)
+    return Normalized(" ".join(out).replace(" ,", ","), tuple(repairs), unknown)

@@ -29,7 +29,9 @@ _NOUN_UP = _rx(lx.NOUN_UP)
 _NOUN_DOWN = _rx(lx.NOUN_DOWN)
 _ATTRACT_STRONG = _rx(r"closer|nearer|toward(?:s)?|approach|in closer|more on|focus(?: more)? on"
                       r"|concentrate on|over to|aim for|head (?:for|to)|lean in|come in|move in")
-_ATTRACT_WEAK = _rx(r"near|close to|on|at|to|around|by|over|with")
+_ATTRACT_WEAK = _rx(r"near|close to|on|at|to|around")
+_FAR = _rx(r"(?:too|so|very|a bit too|a little too|way too) far (?:away|off|from)(?: from)?"
+           r"|not close enough|could be closer|not near enough")
 _CONTACT_VERB = _rx(r"touch(?:es|ing)?|hit(?:s|ting)?|knock(?:s|ing)?(?: over| into)?"
                     r"|bump(?:s|ing)?(?: into)?|brush(?:es|ing)?(?: against)?|graz(?:e|es|ing)"
                     r"|poke|poking|run into|crash into|smack(?:ing)?|nudg(?:e|ing)")
@@ -58,7 +60,7 @@ _STAGES = (
     ("approach", _rx(r"(?:when|while|as|whenever|before|if) (?:you are |you |it is |it )?"
                      r"(?:com(?:e|es|ing)|mov(?:e|es|ing)|go(?:ing)?|head(?:s|ing)?|reach(?:es|ing)?"
                      r"|approach(?:es|ing)?|get(?:s|ting)?|bring(?:s|ing)? (?:it|the spoon)?)"
-                     r"(?: (?:in|closer|over|up))?(?: (?:to|toward|towards|at|near|up to) "
+                     r"(?: (?:in|closer|close|near|over|up))?(?: (?:to|toward|towards|at|near|up to) "
                      r"(?:me|my \w+|the \w+|your target))?"
                      r"|on the way (?:in|to me|toward me|towards me|over|there)"
                      r"|(?:on|during) (?:the |your )?(?:approach|way in|way to me|way over)"
@@ -79,7 +81,7 @@ _GLOBAL = _rx(r"overall|everywhere|in general|generally|the whole (?:time|way|th
               r"|all (?:the time|over|the way|along)|throughout|elsewhere|otherwise|the rest"
               r"|everywhere else|in total|on the whole|across the board")
 _GRADES = tuple((_rx(p), k) for p, k in lx.GRADES)
-_NEG = _rx(r"not|no|never|stop|quit|nor|without|do not|can not|avoid")
+_NEG = _rx(r"not|never|stop|quit|nor|without|do not|can not|avoid|no more")
 _ENOUGH = _rx(r"enough")
 _SPLIT = re.compile(r"\s*(?:,|;|\band\b|\bbut\b|\balso\b|\bplus\b|\bthen\b|\bas well as\b"
                     r"|\bwhile also\b|\band also\b)\s*")
@@ -99,8 +101,9 @@ _SELF = re.compile(r"(?:\bi (?:feel|am|was|felt|get)|\bi am feeling|\bwe are|\bh
                    r"|\bthey are|\bmy (?!\w+ (?:is|feels) (?:too|so))\w+ (?:is|was))"
                    r"(?: (?:so|very|really|kind of|a bit|pretty))?\s*$")
 _ADDRESS = _rx(r"you|it|this|that|go|move|be|please|could|can|would|the robot|make|keep|get")
-_QUESTION_START = re.compile(r"^(?:how|what|why|when|where|who|are you|is it|is that|do you|"
-                             r"did you|have you)\b")
+_QUESTION_START = re.compile(r"^(?!how about|what about|why not|what if)(?:how|what|why|where|who"
+                             r"|when (?:is|are|will|do|does|did|can)|are you|is it|is that"
+                             r"|do you|did you|have you)\b")
 _SATISFIED = _rx(r"(?:is|are|feels|seems) (?:fine|good|okay|great|perfect|right|just right)"
                  r"|(?<!not )(?:fast|slow|hard|soft|gentle|firm|strong) enough")
 _STOP_HERE = _rx(r"stop (?:right )?(?:here|there)|stay (?:right )?(?:here|there)|right there"
@@ -108,7 +111,7 @@ _STOP_HERE = _rx(r"stop (?:right )?(?:here|there)|stay (?:right )?(?:here|there)
                  r"|(?:keep|stay) (?:at |on )?this (?:spot|place)")
 _ME = _rx(r"me|my body|my skin|you|the person|person|myself|him|her|them")
 _MOVE_VERB = _rx(r"go(?:es|ing)?|mov(?:e|es|ing)|stay(?:ing)?|com(?:e|ing)|get(?:ting)?"
-                 r"|keep(?:ing)?|scratch(?:ing)?|wip(?:e|ing)|work(?:ing)?|be|being|stick"
+                 r"|keep(?:ing)?|scratch(?:ing)?|wip(?:e|ing)|work(?:ing)?|stick"
                  r"|remain|rub(?:bing)?|wash(?:ing)?|scrub(?:bing)?|clean(?:ing)?|aim|put"
                  r"|bring|hold|press(?:ing)?|massag(?:e|ing)|spend|touch(?:ing)?|stop|avoid")
 
@@ -157,13 +160,15 @@ class _Mention:
     word: str
 
 
-def _grade(text: str, at: int | None = None) -> tuple[float, bool]:
+def _grade(text: str, at: int | None = None, cue_len: int = 0) -> tuple[float, bool]:
     """The graded word nearest to position ``at`` (the cue), else the first listed; default 2."""
     best: tuple[int, float] | None = None
     for rx, k in _GRADES:
         for m in rx.finditer(text):
             if at is None:
                 return k, True
+            if text[m.end():].startswith(" feel"):
+                continue  # "I can barely feel it" asks for more, not for a little more
             d = min(abs(m.end() - at), abs(m.start() - at))
             if best is None or d < best[0]:
                 best = (d, k)
@@ -194,7 +199,7 @@ def _magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
         return sign, min(max(num, 1.0), lx.K_MAX), True
     head = " ".join(prefix.split()[-5:])
     near = head + f" {cue} " + " ".join(suffix.split()[:4])
-    k, graded = _grade(near, len(head) + 1)
+    k, graded = _grade(near, len(head) + 1, len(cue))
     return sign, k, graded
 
 
@@ -305,7 +310,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     mentions = _find_mentions(clause, info, parse)
     stage_target: tuple[str, ...] = ()
     if stage_span is not None:
-        inside = [mm for mm in mentions if stage_span[0] <= mm.start < stage_span[1] + 12]
+        inside = [mm for mm in mentions if stage_span[0] <= mm.start < stage_span[1] + 16]
         dest = inside and re.search(
             r"\b(?:to|toward|towards|from|leave|leaving|reach|reaching|near|at) (?:my |the |your )?$",
             clause[stage_span[0]:inside[0].start])
@@ -329,7 +334,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     # position: attract / repel with a named target
     pos: list[Intent] = []
     neg_clause = bool(_NEG.search(clause))
-    for rx, sign in ((_REPEL, -1), (_ATTRACT_STRONG, 1)):
+    for rx, sign in ((_FAR, 2), (_REPEL, -1), (_ATTRACT_STRONG, 1)):
         for m in rx.finditer(clause):
             if not _free(m.span(), used):
                 continue
@@ -337,9 +342,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             targets = [i for i, mm in enumerate(mentions) if mm.start >= m.start()
                        and i not in position_targets] or [
                 i for i, mm in enumerate(mentions) if i not in position_targets]
-            s = sign
+            s = 1 if sign == 2 else sign
             pre = clause[:m.start()]
-            if sign > 0 and (re.search(r"\b(?:not|no|never|stop|do not)\b(?: \w+){0,3}\s*$", pre)
+            if sign == 1 and (re.search(r"\b(?:not|no|never|stop|do not)\b(?: \w+){0,3}\s*$", pre)
                              or lx.complaint_before(pre)):
                 s = -s
             _, k, graded = _magnitude(clause, pre, clause[m.end():], s)
@@ -357,6 +362,45 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             else:
                 continue
             pos.append(Intent("position", s, k, graded, "landmark", tuple(names), mode="attract"))
+    # up / down
+    if not pos:
+        for rx, sign in ((_UP, 1), (_DOWN, -1)):
+            um = rx.search(clause)
+            if um is None or not _free(um.span(), used):
+                continue
+            m = um
+            if re.search(r"\b(?:turn|speed|hurry|pick|ease|slow|let|lighten|calm|give)(?: \w+)? $",
+                         clause[:m.start()]):
+                continue
+            used.append(m.span())
+            pre = clause[:m.start()]
+            if lx.complaint_before(pre):
+                sign = -sign
+            _, k, graded = _magnitude(clause, pre, clause[m.end():], 1)
+            limb_words = [mm for mm in mentions if mm.names and any(
+                w in mm.word for w in ("arm", "leg", "wrist", "elbow", "hand", "shoulder",
+                                       "forearm", "knee", "ankle", "foot", "thigh"))]
+            anchor = info.anchor(sign)
+            targeted = [mm for mm in mentions if mm.names and mm.start > m.start()
+                        and not any(w in mm.word for w in ("arm", "leg"))
+                        and re.search(r"\b(?:to|toward|towards|onto)\b", clause[m.end():mm.start])]
+            if targeted:
+                pos.append(Intent("position", 1, k, graded, "landmark", targeted[0].names,
+                                  mode="attract"))
+                break
+            if (limb_words or info.anchor_is_limb()) and anchor is not None:
+                # past the end of the chain ("down" from the wrist, no hand): toward the anchor
+                target = info.landmarks.step(anchor, sign) or (anchor if sign < 0 else None)
+                if target is not None:
+                    pos.append(Intent("position", 1, k, graded, "landmark", (target,),
+                                      mode="step", direction="up" if sign > 0 else "down"))
+                    break
+            d = "up" if sign > 0 else "down"
+            if d in info.frame_dirs:
+                pos.append(Intent("position", 1, k, graded, "global", mode="shift", direction=d))
+            else:
+                parse.blocked.append(d)
+            break
     # weak attract ("stay near my elbow", "stop going near my wrist") when no v/f cue
     if not cues and not pos and mentions:
         weak = [*_CONTACT_VERB.finditer(clause), *_ATTRACT_WEAK.finditer(clause)]
@@ -375,42 +419,6 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             used.append(m.span())
             pos.append(Intent("position", s, k, graded, "landmark", mentions[after[0]].names,
                               mode="attract"))
-            break
-    # up / down
-    if not pos:
-        for rx, sign in ((_UP, 1), (_DOWN, -1)):
-            um = rx.search(clause)
-            if um is None or not _free(um.span(), used):
-                continue
-            m = um
-            if re.search(r"\b(?:turn|speed|hurry|pick|ease|slow|let|lighten|calm|give)(?: \w+)? $",
-                         clause[:m.start()]):
-                continue
-            used.append(m.span())
-            pre = clause[:m.start()]
-            _, k, graded = _magnitude(clause, pre, clause[m.end():], 1)
-            limb_words = [mm for mm in mentions if mm.names and any(
-                w in mm.word for w in ("arm", "leg", "wrist", "elbow", "hand", "shoulder",
-                                       "forearm", "knee", "ankle", "foot", "thigh"))]
-            anchor = info.anchor(sign)
-            targeted = [mm for mm in mentions if mm.names and mm.start > m.start()
-                        and not any(w in mm.word for w in ("arm", "leg"))
-                        and re.search(r"\b(?:to|toward|towards|onto)\b", clause[m.end():mm.start])]
-            if targeted:
-                pos.append(Intent("position", 1, k, graded, "landmark", targeted[0].names,
-                                  mode="attract"))
-                break
-            if (limb_words or info.anchor_is_limb()) and anchor is not None:
-                target = info.landmarks.step(anchor, sign)
-                if target is not None:
-                    pos.append(Intent("position", 1, k, graded, "landmark", (target,),
-                                      mode="step", direction="up" if sign > 0 else "down"))
-                    break
-            d = "up" if sign > 0 else "down"
-            if d in info.frame_dirs:
-                pos.append(Intent("position", 1, k, graded, "global", mode="shift", direction=d))
-            else:
-                parse.blocked.append(d)
             break
     # left / right / forward / back in the frame
     if not pos:
@@ -527,7 +535,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         elif _MORE.search(text) and not _QUESTION_START.match(text):
             p.reference = "more"
         if p.reference is not None:
-            p.ref_k, p.ref_graded = _grade(text)
+            rest = _PARTIAL.sub(" ", text) if p.reference == "partial_undo" else text
+            p.ref_k, p.ref_graded = _grade(rest)
     if not p.intents and p.reference is None:
         short = len(text.split()) <= 4 and not _SMALLTALK.search(text)
         p.unclear = bool((p.mentioned or p.missing) and short or _UNCLEAR.search(text)
