@@ -95,6 +95,10 @@ def plot_progress(ticks: Sequence[Tick], out: Path, *, markers: Sequence[Marker]
     p = cols["progress"]
     prox_label = f"proximity to {goal.name} [cm]" if goal else "distance to nearest landmark [cm]"
     axes[0].plot(p, cols["proximity_m"] * 100, color="tab:blue")
+    if goal is not None:
+        axes[0].axhspan(0, goal.radius * 100, color="tab:blue", alpha=0.08, lw=0)
+        axes[0].text(0.005, goal.radius * 50, "goal area", fontsize=7, color="tab:blue",
+                     va="center", transform=axes[0].get_yaxis_transform())
     axes[0].set_ylabel(prox_label if len(prox_label) < 30 else "to goal [cm]")
     axes[0].set_title(title or "Task progress", fontsize=10)
     axes[1].plot(p, cols["speed_mps"], color="tab:green", label="measured")

@@ -65,8 +65,9 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
                    help="lines 'PROGRESS TEXT' (e.g. '0.25 Go slower.') instead of the built-in "
                         "script")
     p.add_argument("--listen", default=None, metavar="FILE.wav|mic",
-                   help="take utterances from speech (a WAV file or the microphone) instead of "
-                        "the script (needs the [speech] extra)")
+                   help="take utterances from speech instead of the script (needs the [speech] "
+                        "extra): a WAV file's utterances are said at the script's progress "
+                        "points, the microphone's as each one ends")
     p.add_argument("--stt", default="whisper", metavar="NAME",
                    help="speech-to-text for --listen (default: whisper, the bundled tiny.en)")
     _common(p, scale=FAST_SCALE)

@@ -91,6 +91,7 @@ class Goal:
 
     name: str
     x: FloatArray  # (3,) centre [m]
+    radius: float = 0.04  # [m] the tool is "in the goal area" this close to the centre
 
 
 def goal_for(scenario: str, landmarks: Landmarks) -> Goal | None:
