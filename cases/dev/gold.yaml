@@ -671,3 +671,160 @@ No, the opposite.: |-
   global:
       force: 3.0
   I'm scratching harder instead.
+A tiny bit faster.: |-
+  global:
+      velocity: 1.1
+  I'm going a tiny bit faster.
+Really slow down.: |-
+  global:
+      velocity: 1/2.5
+  I'm slowing down a lot.
+Go very fast.: |-
+  global:
+      velocity: 2.5
+  I'm going much faster.
+Two times faster.: |-
+  global:
+      velocity: 2.0
+  I'm going twice as fast.
+Slow down by half.: |-
+  global:
+      velocity: 1/2.0
+  I'm slowing down by half.
+Slower on my arm.: |-
+  left wrist:
+      velocity: 1/2.0
+  left elbow:
+      velocity: 1/2.0
+  I'm slowing down on your arm.
+20 percent more pressure.: |-
+  global:
+      force: 1.2
+  I'm pressing 20 percent harder.
+A tiny bit less pressure.: |-
+  global:
+      force: 1/1.1
+  I'm pressing a tiny bit less.
+Really gently, please.: |-
+  global:
+      force: 1/2.5
+  I'm pressing much more gently.
+Softer on my hand.: |-
+  left wrist:
+      force: 1/2.0
+  I'm being softer on your hand.
+Harder on my forearm.: |-
+  left wrist:
+      force: 2.0
+  left elbow:
+      force: 2.0
+  I'm pressing harder on your forearm.
+Keep your distance from my face.: |-
+  mouth:
+      attract: 1/2.0
+  I'm keeping my distance from your face.
+Keep going.: |-
+  global:
+      velocity: 1.5
+  I'm going even faster.
+Even slower.: |-
+  global:
+      velocity: 1/2.0
+  I'm going even slower.
+Go back a little.: |-
+  global:
+      velocity: 1/1.5
+  I'm slowing down a little.
+Forget that.: |-
+  global:
+      force: 1/2.0
+  I'm back to the earlier pressure.
+Wrong direction.: |-
+  global:
+      shift:
+          right: 0.04
+  I'm moving right instead.
+Go slower there, please.: |-
+  left elbow:
+      velocity: 1/2.0
+  I'm going slower at your elbow.
+Hey, stop!: |-
+  global:
+      stop: true
+  Stopping.
+Robot, stop now.: |-
+  global:
+      stop: true
+  Stopping.
+Stop doing that so fast.: |-
+  global:
+      velocity: 1/2.0
+  I'm slowing down.
+Stop touching my wrist.: |-
+  left wrist:
+      attract: 1/2.0
+  I'm keeping away from your wrist.
+Ouch, that hurts.: |-
+  global:
+      clarification: true
+  I'm sorry. What would you like me to change?
+I'm not sure I like this.: |-
+  global:
+      clarification: true
+  What would you like me to change?
+The nurse will be here soon.: ""
+Thank you.: ""
+Scratch my nose.: |-
+  global:
+      clarification: true
+  I can only reach your arm. What would you like me to change?
+Wipe the chair.: ""
+Go around the plate.: |-
+  plate:
+      attract: 1/2.0
+  I'm going around the plate.
+Closer to the photo.: |-
+  photo frame:
+      attract: 2.0
+  I'm moving closer to the photo frame.
+Lighter near the vase.: |-
+  flower vase:
+      force: 1/2.0
+  I'm pressing more lightly near the vase.
+Higher.: |-
+  global:
+      shift:
+          up: 0.02
+  I'm moving higher.
+Lower down a bit.: |-
+  global:
+      shift:
+          down: 0.01
+  I'm moving down a bit.
+Move right a lot.: |-
+  global:
+      shift:
+          right: 0.04
+  I'm moving a lot to the right.
+A bit forward and slower.: |-
+  global:
+      velocity: 1/2.0
+      shift:
+          forward: 0.01
+  I'm moving a bit forward and slowing down.
+jently please: |-
+  global:
+      force: 1/2.0
+  I'm being gentler.
+softer on my rest: |-
+  left wrist:
+      force: 1/2.0
+  I'm being softer on your wrist.
+slow near the boll: |-
+  bowl:
+      velocity: 1/2.0
+  I'm slowing down near the bowl.
+more gentle on the el bo: |-
+  left elbow:
+      force: 1/2.0
+  I'm being gentler on your elbow.
