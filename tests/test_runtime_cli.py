@@ -140,3 +140,30 @@ def test_run_ends_at_end_of_input(monkeypatch: pytest.MonkeyPatch, tmp_path: Pat
     assert main(["run", "feeding", "--interpreter", fake_interpreter(tmp_path)]) == 0
     printed = capsys.readouterr().out
     assert "robot: Stopping" in printed and "motion stopped at 0%" in printed
+
+
+@pytest.mark.slow
+def test_demo_listens_to_a_wav_through_whisper(tmp_path: Path) -> None:
+    """espeak-ng says two commands into a WAV; faster-whisper reads them back into the demo."""
+    whisper = pytest.importorskip("bridge_hri.speech.whisper", reason="speech package missing")
+    from bridge_hri.speech.espeak import espeak_path
+
+    if not whisper.available() or espeak_path() is None:
+        pytest.skip("needs the [speech] extra (faster-whisper + tiny.en) and espeak-ng")
+    from bridge_hri.speech.audio import resample, write_wav
+    from bridge_hri.speech.base import Audio
+    from bridge_hri.speech.factory import make_tts
+
+    tts = make_tts("espeak")
+    tts.connect()
+    parts = [Audio.silence(0.5)]
+    for text in ("Press a bit harder.", "Stop."):
+        parts += [resample(tts.synthesize(text), 16_000), Audio.silence(1.2)]
+    wav = write_wav(tmp_path / "commands.wav", parts[0].concat(*parts[1:]))
+    out = tmp_path / "out"
+    assert main(["demo", "--out", str(out), "--interpreter", fake_interpreter(tmp_path),
+                 "--listen", str(wav)]) == 0
+    turns = [e for e in events(out / "session.jsonl") if e["kind"] == "turn"]
+    assert [str(t["utterance"]).lower().strip(" .!") for t in turns] == ["press a bit harder",
+                                                                         "stop"]
+    assert turns[-1]["stop"] is True

@@ -319,3 +319,21 @@ def test_stop_does_not_wait_for_a_command_in_flight(line_scene: Scene) -> None:
     stopper.join(10)
     assert [c.kind for c in bot.calls][-3:] == ["stop", "command", "stop"]  # ends stopped
     assert ex.stopped
+
+
+class BrokenRobot(FakeRobot):
+    def command(self, setpoint: Setpoint) -> None:
+        if len(self.commands) >= 3:
+            raise RuntimeError("arm driver lost")
+        super().command(setpoint)
+
+
+def test_a_failing_robot_is_stopped_and_the_error_kept(line_scene: Scene) -> None:
+    clock = FakeClock()
+    bot = BrokenRobot(home=line_scene.trajectory.x[0], clock=clock.now)
+    bot.connect()
+    ex = Executor(bot, line_scene.trajectory, clock=clock)
+    ex.start()
+    ex.spawn().join(10)
+    assert ex.stopped and bot.stops
+    assert isinstance(ex.error, RuntimeError)

@@ -182,6 +182,7 @@ def _rig(args: argparse.Namespace, ref: str, out_dir: Path | None, *,
 
 def _report(rig: Any, summary: Any, out_dir: Path | None) -> None:
     con = rig.console
+    error = rig.executor.error
     con.line(f"motion {summary.phase} at {summary.progress * 100:.0f}% of the task after "
              f"{summary.turns} utterances (trajectory version {summary.version})")
     if summary.closest_to_goal_m is not None and rig.goal is not None:
@@ -198,6 +199,8 @@ def _report(rig: Any, summary: Any, out_dir: Path | None) -> None:
         written = [s.path for s in getattr(rig.speaker, "said", []) if s.path is not None]
         if written:
             con.line(f"speech: {len(written)} sentences written as WAV in {written[0].parent}")
+    if error is not None:
+        raise BackendError(f"the control loop failed and the robot was stopped: {error}")
 
 
 # verbs -----------------------------------------------------------------------------------------

@@ -118,6 +118,7 @@ class Executor:
         self._done = threading.Event()
         self._halt = threading.Event()  # set by stop() before it takes the lock
         self._sent = 0  # commands sent to the robot
+        self.error: Exception | None = None  # what ended the control loop, if it failed
 
     # observers ---------------------------------------------------------------------------------
     def add_listener(self, fn: Listener) -> None:
@@ -317,10 +318,23 @@ class Executor:
 
     # the loop -----------------------------------------------------------------------------------
     def run(self) -> None:
-        """Tick at ``rate_hz`` until finished, stopped or shut down (blocking)."""
+        """Tick at ``rate_hz`` until finished, stopped or shut down (blocking).
+
+        An exception from the robot (or anywhere in a tick) stops the robot, is kept in
+        :attr:`error` and ends the loop: a failing backend never leaves the arm moving.
+        """
         deadline = self.clock.now()
         while not self._quit.is_set():
-            self.tick()
+            try:
+                self.tick()
+            except Exception as e:
+                self.error = e
+                try:
+                    self.stop(f"control loop failed: {type(e).__name__}: {e}")
+                except Exception:  # the robot cannot even stop: nothing more we can do here
+                    self._phase = Phase.STOPPED
+                    self._done.set()
+                return
             if self.done:
                 return
             deadline += self.period
