@@ -83,7 +83,7 @@ NOUN_DOWN = (r"half|halve|a third of|too much|too (?:strong|high|big|intense)|ex
 ATTRACT = (r"closer|nearer|close|near|toward(?:s)?|approach|in closer|come in|move in|get in"
            r"|lean in|stay (?:on|with)|focus (?:on|more on)|concentrate on|more on|over to"
            r"|go to|move to|aim for|head (?:for|to)")
-REPEL = (r"away|further from|farther from|back off|back away|keep (?:your |some )?distance"
+REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean) around|steer clear|away|further from|farther from|back off|back away|keep (?:your |some )?distance"
          r"|give me (?:some |more )?(?:space|room)|avoid|stay off|keep off|keep clear|clear of"
          r"|too close|so close|off (?:of )?my|distance|further away|farther away|not near")
 UP_WORDS = (r"further up|farther up|higher up|higher|up(?:ward|wards)?|above|upper|raise"
@@ -157,11 +157,15 @@ UNCLEAR = (r"feel(?:s|ing)? (?:weird|strange|odd|off|wrong|bad|funny|not right|u
            r"|adjust|fix (?:it|that|this)|different(?:ly)?|wrong|not like (?:that|this)"
            r"|hurt(?:s|ing)?|pain(?:ful)?|ouch|ow|ugh|hmm+|um+|uh+|what about|how about"
            r"|careful(?:ly)?|better|improve|annoying|bother(?:s|ing)?|tickl(?:e|es|ing)"
-           r"|stings?|pinch(?:es|ing)?|scratchy|itchy|(?:too|so) much|i (?:am|feel) not sure"
-           r"|(?:a )?(?:bit|little) much|too|somewhere else|elsewhere|another (?:spot|place|area)"
+           r"|stings?|pinch(?:es|ing)?|scratchy|itchy|too much|i (?:am|feel) not sure"
+           r"|(?:a )?(?:bit|little) much|somewhere else|elsewhere|another (?:spot|place|area)"
            r"|(?:a )?different (?:spot|place|area|way)|not (?:there|that spot|here)")
 
-_COMPLAINT = re.compile(r"\b(?:too|overly|way too|far too|so|excessively)\s+$")
+_COMPLAINT = re.compile(
+    r"\b(?:too|overly|way too|far too|so|excessively"
+    r"|(?:is|are|am|feels|feel|seems|seem|was|were|going|moving|pressing|being|getting|looks)"
+    r"(?: (?:quite|very|really|pretty|kind of|kinda|a bit|a little|rather|way|sort of|awfully"
+    r"|terribly|super|incredibly))?)\s+$")
 
 
 def complaint_before(prefix: str) -> bool:

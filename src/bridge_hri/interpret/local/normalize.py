@@ -127,25 +127,36 @@ def basic(text: str) -> str:
 
 
 @lru_cache(maxsize=64)
-def _targets(extra: tuple[str, ...]) -> tuple[tuple[str, ...], dict[str, str], frozenset[str]]:
-    words = tuple(dict.fromkeys((*DOMAIN_WORDS, *extra)))
-    keys: dict[str, str] = {}
+def _targets(extra: tuple[str, ...]) -> tuple[tuple[str, ...], dict[str, list[str]],
+                                              frozenset[str]]:
+    words = tuple(dict.fromkeys((*extra, *DOMAIN_WORDS)))
+    keys: dict[str, list[str]] = {}
     for w in words:
-        keys.setdefault(phonetic(w), w)
+        keys.setdefault(phonetic(w), []).append(w)
     return words, keys, frozenset(words)
 
 
-def _best(token: str, words: tuple[str, ...], keys: dict[str, str], strict: bool) -> str | None:
-    """The domain word ``token`` most likely is, or None."""
+def _best(token: str, words: tuple[str, ...], keys: dict[str, list[str]],
+          scene: frozenset[str] = frozenset()) -> str | None:
+    """The domain word ``token`` most likely is, or None.
+
+    Same phonetic key and a similar spelling, or a spelling within 20 % edits (words of five
+    letters or more). Scene words (object names) are accepted on a looser spelling match, since
+    they are few and the person is likely to name them.
+    """
     key = phonetic(token)
-    same = keys.get(key)
-    if same is not None and (
-            (len(key) >= 3 and Levenshtein.normalized_similarity(token, same) >= 0.5)
-            or (len(key) == 2 and Levenshtein.normalized_similarity(token, same) >= 0.6)):
-        return same
+    best: tuple[float, str] | None = None
+    for cand in keys.get(key, ()):
+        sim = Levenshtein.normalized_similarity(token, cand)
+        need = 0.5 if len(key) >= 3 or cand in scene else 0.6
+        if sim >= need and (best is None or sim > best[0]):
+            best = (sim, cand)
+    if best is not None:
+        return best[1]
     hit = process.extractOne(token, words, scorer=Levenshtein.normalized_similarity,
-                             score_cutoff=0.8)
-    if hit is not None and len(token) >= 5:
+                             score_cutoff=0.85)
+    if hit is not None and len(token) >= 5 and str(hit[0])[0] == token[0] \
+            and token not in (f"{hit[0]}s", f"{hit[0]}es"):
         return str(hit[0])
     return None
 
@@ -160,6 +171,7 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = ())
     if not toks:
         return Normalized("", (), 0)
     words, keys, targets = _targets(extra)
+    scene = frozenset(extra)
     protected = FUNCTION_WORDS | targets | frozenset(known)
     out: list[str] = []
     repairs: list[tuple[str, str]] = []
@@ -177,7 +189,7 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = ())
             if fixed is None and (toks[i + 1] in _FRAGMENTS or tok not in protected) \
                     and not tok.isdigit() and toks[i + 1] not in targets:
                 joined = tok + toks[i + 1]
-                cand = _best(joined, words, keys, strict=True)
+                cand = _best(joined, words, keys)
                 if cand is not None and (tok not in protected or toks[i + 1] in _FRAGMENTS) \
                         and cand != tok:
                     fixed = cand
@@ -190,7 +202,7 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = ())
             out.append(tok)
             i += 1
             continue
-        fixed = CONFUSIONS.get(tok) or _best(tok, words, keys, strict=False)
+        fixed = CONFUSIONS.get(tok) or _best(tok, words, keys, scene)
         if fixed is not None and fixed != tok:
             out.append(fixed)
             repairs.append((tok, fixed))

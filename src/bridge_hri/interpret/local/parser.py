@@ -58,7 +58,7 @@ _STAGES = (
                     r"|retreat|withdrawal)|going back|moving away from me|away from me after"
                     r"|on your way (?:back|out)|after (?:touching|feeding|wiping|scratching)")),
     ("approach", _rx(r"(?:when|while|as|whenever|before|if) (?:you are |you |it is |it )?"
-                     r"(?:com(?:e|es|ing)|mov(?:e|es|ing)|go(?:ing)?|head(?:s|ing)?|reach(?:es|ing)?"
+                     r"(?:com(?:e|es|ing)|mov(?:e|es|ing)|go(?:ing)?|head(?:s|ing)?"
                      r"|approach(?:es|ing)?|get(?:s|ting)?|bring(?:s|ing)? (?:it|the spoon)?)"
                      r"(?: (?:in|closer|close|near|over|up))?(?: (?:to|toward|towards|at|near|up to) "
                      r"(?:me|my \w+|the \w+|your target))?"
@@ -93,6 +93,14 @@ _LESS = _rx(lx.LESS)
 _UNCLEAR = _rx(lx.UNCLEAR)
 _SMALLTALK = _rx(r"love|like|nice|pretty|beautiful|lovely|favou?rite|bought|gift|old|new"
                  r"|thanks|thank you|hello|hi")
+_THIRD_PARTY = re.compile(
+    r"^(?:i|he|she|they|we|my (?!arm|wrist|elbow|hand|skin|forearm|shoulder|mouth|face)\w+"
+    r"|our \w+|his \w+|her \w+|people|everyone|somebody|someone)\b(?!.*\b(?:you|it|this|that"
+    r"|want|would like|like it|need|needs|prefer|wish|could use|please|robot)\b)")
+_CONTENT = _rx(r"(?:speed|pace|pressure|force|it|this|that|everything) (?:is|feels|seems) "
+               r"(?:fine|good|perfect|great|right|nice|okay|just right|comfortable|lovely|ideal)"
+               r"|i like (?:the|this|that|it|how)|(?:fast|slow|gentle|soft|firm|hard) enough"
+               r"|(?:thanks|thank you)(?: so much| very much| a lot)?")
 _ACK = re.compile(r"^(?:oh |yes |yeah |okay |ah |wow |great |good )*(?:that is |this is |it is |"
                   r"now )?(?:much |way |a lot |so )?(?:good|great|better|perfect|fine|nice|"
                   r"lovely|okay|excellent|wonderful|right|just right|awesome|comfortable|much "
@@ -355,9 +363,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 if not names:
                     continue
             elif _ME.search(clause[m.end():]) or not mentions:
-                names = info.person or info.visited[:1]
-                if not names or (not info.person and not _ME.search(clause[m.end():])):
-                    parse.unclear = True
+                names = info.person
+                if not names:  # an object scene: "closer to me" names no landmark
+                    parse.blocked.append("position")
                     continue
             else:
                 continue
@@ -450,6 +458,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             continue
         if _SELF.search(prefix) and not _ADDRESS.search(prefix + " " + suffix):
             continue
+        if _THIRD_PARTY.match(clause):
+            continue  # "my son drives too fast", "I used to run fast"
         pol = sign if noun else _polarity(prefix, suffix, sign)
         if pol is None or (_SATISFIED.search(clause[a:b + 25]) and not re.search(
                 r"\b(?:too|not|more|less|er)\b", prefix)):
@@ -495,6 +505,16 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         if not got and pending_scope == "" and groups and groups[-1][1] and (
                 _has_place(c, info) or any(rx.search(c) for _, rx in _STAGES)):
             last = groups[-1][1][-1]
+            extra = _clause(f"near {c}", info, Parse(), raw_question) if last.where == \
+                "landmark" else []
+            if last.where == "landmark" and not extra:
+                probe = Parse()
+                _find_mentions(c, info, probe)
+                add = tuple(n for n in probe.mentioned_names if n not in last.names)
+                if add and not probe.missing:
+                    groups[-1][1][-1] = replace(last, names=last.names + add)
+                    p.mentioned.extend(probe.mentioned)
+                    continue
             if last.where == "global" and last.quantity != "position" \
                     and not last.explicit_global:
                 again = _clause(f"{_CUE_WORD[last.quantity][last.sign]} {c}", info, Parse(),
@@ -537,6 +557,10 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         if p.reference is not None:
             rest = _PARTIAL.sub(" ", text) if p.reference == "partial_undo" else text
             p.ref_k, p.ref_graded = _grade(rest)
+    if not p.intents and p.reference is None and _CONTENT.search(text) and not p.missing \
+            and not re.search(r"\b(?:not|never|no|but)\b", text):
+        p.ack = True
+        return p
     if not p.intents and p.reference is None:
         short = len(text.split()) <= 4 and not _SMALLTALK.search(text)
         p.unclear = bool((p.mentioned or p.missing) and short or _UNCLEAR.search(text)
