@@ -183,7 +183,7 @@ def test_after_the_blend_the_tool_is_on_the_new_trajectory(scratching: Scene) ->
     run_to(clock, ex, 0.3)
     new = apply(ex.trajectory, scratching.landmarks, splice_mod())
     ex.replace(new)
-    blend = ex._blend.duration
+    blend = ex.blend.duration
     assert blend > 0
     step(clock, ex, int(blend / DT) + 5)
     tau = float(new.t[0]) + ex.progress * new.duration
@@ -198,7 +198,7 @@ def test_velocity_only_edit_reenters_at_the_same_place(scratching: Scene) -> Non
     old = ex.trajectory
     faster = old.replace(v=np.minimum(old.v * 2.0, V_MAX), note="faster")
     ex.replace(faster)
-    assert np.allclose(ex._blend.offset, 0.0)
+    assert np.allclose(ex.blend.offset, 0.0)
     i_old = place(old, float(old.t[0]) + 0.45 * old.duration)[0]
     step(clock, ex, 1)
     assert ex.trace is not None and ex.trace[-1].version == 2

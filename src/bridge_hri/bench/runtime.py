@@ -105,7 +105,7 @@ def utterance_to_motion_ms(scene: Scene, trials: int) -> tuple[list[float], list
 
 
 def _last_tick_wall(ex: Executor) -> float:
-    return float(ex._tick_times[-1]) if ex._tick_times else 0.0
+    return ex.last_tick_wall or 0.0
 
 
 def _ticked_since(ex: Executor, t0: float) -> bool:

@@ -32,7 +32,7 @@ def stage_line(turn: LiveTurn) -> str:
             if key == "session" and inner:
                 text += f" ({', '.join(inner)})"
             parts.append(text)
-    label = "to robot.stop()" if turn.stop else "to new motion"
+    label = "to robot.stop()" if turn.stop else "to new motion" if turn.changed else "to resume"
     return " · ".join([*parts, f"{label} {ms(turn.total_s)}"])
 
 

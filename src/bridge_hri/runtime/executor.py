@@ -167,6 +167,16 @@ class Executor:
             return self._progress()
 
     @property
+    def blend(self) -> Blend:
+        """The splice blend in progress (``Blend.none()`` when there is none)."""
+        return self._blend
+
+    @property
+    def last_tick_wall(self) -> float | None:
+        """Wall-clock time (perf_counter) of the latest control tick [s]."""
+        return self._tick_times[-1] if self._tick_times else None
+
+    @property
     def commanded(self) -> FloatArray:
         with self._lock:
             return self._cmd.copy()
