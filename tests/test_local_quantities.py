@@ -244,3 +244,53 @@ def test_object_names_match_robustly(utterance: str, landmark: str) -> None:
 def test_direction_not_in_frame_is_not_guessed() -> None:
     r = ask("bathing", "move to the left")
     assert not r.changes
+
+
+MIRRORED = str(__import__("pathlib").Path(__file__).parent / "data" / "local-bathing-right.yaml")
+COUNTER = str(__import__("pathlib").Path(__file__).parent / "data" / "local-counter.yaml")
+
+
+def test_side_follows_a_mirrored_trajectory() -> None:
+    r = ask(MIRRORED, "gentler on my wrist")
+    assert set(r.modification.landmarks) == {"right wrist"}
+    r = ask(MIRRORED, "be gentler on my other wrist")
+    assert set(r.modification.landmarks) == {"left wrist"}
+
+
+def test_turned_frame_directions_come_from_the_scene() -> None:
+    from bridge_hri.files import load_scene
+
+    sc = load_scene(COUNTER)
+    for word in ("left", "right", "forward"):
+        r = ask(COUNTER, f"move a bit to the {word}" if word != "forward" else "forward a bit")
+        d = moved(COUNTER, r) @ sc.frame.vector(word)
+        assert (d >= 0.001).all(), (word, r.raw)
+
+
+@pytest.mark.parametrize(("utterance", "landmark"), [
+    ("slower near the kettle", "electric kettle"), ("avoid the bowl", "fruit bowl"),
+    ("stay away from the fruit", "fruit bowl"), ("press harder on the board", "cutting board"),
+    ("don't hit the kettle", "electric kettle"),
+])
+def test_partial_multiword_object_names(utterance: str, landmark: str) -> None:
+    assert set(ask(COUNTER, utterance).modification.landmarks) == {landmark}
+
+
+def test_unknown_object_is_not_guessed() -> None:
+    r = ask(COUNTER, "go faster near the teapot")
+    assert not r.changes and r.clarification and "teapot" in r.sentence
+
+
+def test_a_place_list_shares_the_change() -> None:
+    r = ask("table-wiping", "slower near the mug and the plate")
+    assert set(r.modification.landmarks) == {"coffee mug", "plate"}
+
+
+def test_stage_toward_a_named_landmark() -> None:
+    from bridge_hri.files import load_scene
+    sc = load_scene("feeding")
+    labels = sc.labels()
+    r = ask("feeding", "faster on the way back to the bowl")
+    wps = set(r.modification.waypoints)
+    assert wps and all(labels[i - 1] is None for i in wps)
+    assert all(labels[i] == "bowl" or i + 1 in wps for i in wps if i < len(labels))

@@ -268,7 +268,9 @@ class LocalInterpreter:
         if p.ack:
             return Modification(), "", 0.9
         if p.missing:
-            return self._ask(seed, f"your {p.missing[0]}", kind="cannot", conf=0.6)
+            miss = p.missing[0]
+            return self._ask(seed, miss if miss.startswith("the ") else f"your {miss}",
+                             kind="cannot", conf=0.6)
         if p.blocked:
             lm = _display(tuple(p.mentioned_names), p, info) if p.mentioned_names else None
             return self._ask(seed, lm, kind="cannot", conf=0.55)

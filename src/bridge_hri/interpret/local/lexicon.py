@@ -43,7 +43,7 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
     (r"speed (?:it |things |this )?up|hurry(?: up)?|rush(?:ing)?|pick up the pace"
      r"|pick (?:it|the pace|things) up|step it up|accelerate|get a move on"
      r"|dragg?(?:ing|s)?(?: on)?|taking (?:forever|too long|ages|so long)|too long", +1),
-    (r"slow (?:it |things |this |yourself )?down|take (?:your|its|it|more|the) time"
+    (r"slow(?:ed|s|ing)? (?:it |things |this |yourself )?down|take (?:your|its|it|more|the) time"
      r"|decelerate|ease (?:off|up) (?:on )?the (?:speed|pace)", -1),
     (r"fast(?:er)?|quick(?:er|ly)?|rapid(?:ly)?|speedi(?:er|ly)|speedy|brisk(?:er|ly)?"
      r"|swift(?:er|ly)?|hast(?:y|ier)|zippier|sluggish|snappier", +1),
@@ -72,10 +72,12 @@ QUANTITY_NOUNS: Mapping[str, str] = {
     "pressure": "force", "force": "force", "strength": "force", "intensity": "force",
     "weight": "force",
 }
-NOUN_UP = (r"twice|too little|not enough|(?:could|can) (?:not|barely) feel|increase|increasing|raise"
+NOUN_UP = (r"twice|too little|not enough|(?:could|can) (?:not|barely) feel|increase|increasing"
+           r"|raise"
            r"|more|higher|boost|up|add|bump|crank|extra|greater"
            r"|double|triple|turn up|bring up|pump")
-NOUN_DOWN = (r"half|halve|a third of|too much|too (?:strong|high|big|intense)|excessive|decrease|decreasing|reduce"
+NOUN_DOWN = (r"half|halve|a third of|too much|too (?:strong|high|big|intense)|excessive|decrease"
+             r"|decreasing|reduce"
              r"|reducing|lower|less|fewer|down|drop|cut|lessen"
              r"|turn down|bring down|halve|minimi[sz]e|lighten|ease")
 
@@ -83,7 +85,8 @@ NOUN_DOWN = (r"half|halve|a third of|too much|too (?:strong|high|big|intense)|ex
 ATTRACT = (r"closer|nearer|close|near|toward(?:s)?|approach|in closer|come in|move in|get in"
            r"|lean in|stay (?:on|with)|focus (?:on|more on)|concentrate on|more on|over to"
            r"|go to|move to|aim for|head (?:for|to)")
-REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean) around|steer clear|away|further from|farther from|back off|back away|keep (?:your |some )?distance"
+REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean) around|steer clear|away"
+         r"|further from|farther from|back off|back away|keep (?:your |some )?distance"
          r"|give me (?:some |more )?(?:space|room)|avoid|stay off|keep off|keep clear|clear of"
          r"|too close|so close|off (?:of )?my|distance|further away|farther away|not near")
 UP_WORDS = (r"further up|farther up|higher up|higher|up(?:ward|wards)?|above|upper|raise"
@@ -126,13 +129,15 @@ OBJECT_SYNONYMS: Mapping[str, tuple[str, ...]] = {
 
 # Conversation references.
 UNDO = (r"undo|un do|go back(?! a little| a bit| slightly| partway| some| a touch| halfway)"
-        r"|back to (?:the )?(?:old|original|previous|first) (?:way|one|setting|speed|pressure)|forget (?:that|it|this|what i (?:just )?said|about it|i said that)"
+        r"|back to (?:the )?(?:old|original|previous|first) (?:way|one|setting|speed|pressure)"
+        r"|forget (?:that|it|this|what i (?:just )?said|about it|i said that)"
         r"|never ?mind|cancel (?:that|it|the last)|revert|scratch that|take (?:that|it) back"
         r"|reverse (?:that|it|the last)|put it back"
         r"|(?:go|change it|set it) back to (?:how|the way|what) it was"
         r"|(?:back to|like) (?:before|how it was|the way it was|normal)|the way it was|as it was"
         r"|go back to before|i changed my mind|ignore (?:that|what i said)|disregard (?:that|it)"
-        r"|(?:was|it was) better before|(?:liked|preferred|prefer) (?:it )?(?:better )?(?:before|the"
+        r"|(?:was|it was) better before"
+        r"|(?:liked|preferred|prefer) (?:it )?(?:better )?(?:before|the"
         r" way it was|how it was)|(?:change|put|set|turn) it back|back the way it was")
 OTHER_WAY = (r"(?:the )?other way(?: around| round)?|(?:the )?opposite(?: way| direction)?"
              r"|wrong (?:way|direction)|other direction|reverse direction"

@@ -42,7 +42,8 @@ _SHIFT = _rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|fu
              r"|over|wipe|work|stay|keep)(?: \w+)?(?: to)? (?:the |your |my )?|to (?:the|your|my) )"
              r"(left|right)(?! now| away| there| here)|(left|right)wards?"
              r"|(?:move|go|shift|slide|scoot|come|step|lean|more|bit|little|further|farther) "
-             r"(forward|forwards|ahead)"
+             r"(forward|forwards|ahead)|^(?:a (?:bit|little|touch) |just |slightly )?(?:more )?"
+             r"(?:to the )?(left|right|forward|forwards|ahead)"
              r"|(?:move|go|shift|slide|scoot|come|step|a bit|a little|more|further|farther) "
              r"(back|backward|backwards)")
 _BODY = re.compile(_W + r"(?:(left|right|other)\s+)?(" + body_word_pattern() + ")" + _E)
@@ -60,7 +61,8 @@ _STAGES = (
     ("approach", _rx(r"(?:when|while|as|whenever|before|if) (?:you are |you |it is |it )?"
                      r"(?:com(?:e|es|ing)|mov(?:e|es|ing)|go(?:ing)?|head(?:s|ing)?"
                      r"|approach(?:es|ing)?|get(?:s|ting)?|bring(?:s|ing)? (?:it|the spoon)?)"
-                     r"(?: (?:in|closer|close|near|over|up))?(?: (?:to|toward|towards|at|near|up to) "
+                     r"(?: (?:in|closer|close|near|over|up))?"
+                     r"(?: (?:to|toward|towards|at|near|up to) "
                      r"(?:me|my \w+|the \w+|your target))?"
                      r"|on the way (?:in|to me|toward me|towards me|over|there)"
                      r"|(?:on|during) (?:the |your )?(?:approach|way in|way to me|way over)"
@@ -211,12 +213,31 @@ def _magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
     return sign, k, graded
 
 
+_PLACE_PREP = re.compile(r"\b(?:near|around|by|next to|close to|closer to|away from|from|toward"
+                         r"|towards|on|over|at|beside) (?:the|my|your|that|this) ([a-z]+)")
+_NOT_PLACES = frozenset("""
+end start beginning way top bottom middle moment time same rest edge side corner area spot place
+front left right back first last whole other start finish next part table counter shelf motion
+trajectory path task speed pressure force pace job thing one cloth washcloth rag towel sponge
+spoon fork brush tool scratcher tray food robot gripper skin it way surface
+""".split())  # noqa: SIM905
+
+
 def _find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[_Mention]:
     out: list[_Mention] = []
     taken: list[tuple[int, int]] = []
+    for m in _PLACE_PREP.finditer(clause):
+        w = m.group(1)
+        if w in _NOT_PLACES or w in lx.BODY_WORDS or w in info.objects or len(w) < 3:
+            continue
+        parse.missing.append(w if not info.objects else f"the {w}")
+        out.append(_Mention(m.start(1), m.end(1), (), w))
+        taken.append((m.start(1), m.end(1)))
     for m in _BODY.finditer(clause):
         side, word = m.group(1), m.group(2)
         if word == "back":
+            continue
+        if any(a <= m.start(2) < b for a, b in taken):
             continue
         base = lx.BODY_WORDS[word]
         names = tuple(info.body_part(base, side))
@@ -320,7 +341,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     if stage_span is not None:
         inside = [mm for mm in mentions if stage_span[0] <= mm.start < stage_span[1] + 16]
         dest = inside and re.search(
-            r"\b(?:to|toward|towards|from|leave|leaving|reach|reaching|near|at) (?:my |the |your )?$",
+            r"\b(?:to|toward|towards|from|leave|leaving|reach|reaching|near|at)"
+            r" (?:my |the |your )?$",
             clause[stage_span[0]:inside[0].start])
         if inside and dest:
             stage_target = inside[0].names
@@ -563,7 +585,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         return p
     if not p.intents and p.reference is None:
         short = len(text.split()) <= 4 and not _SMALLTALK.search(text)
-        p.unclear = bool((p.mentioned or p.missing) and short or _UNCLEAR.search(text)
+        p.unclear = bool(((p.mentioned or p.missing) and short) or _UNCLEAR.search(text)
                          or _NOUN.search(text) or p.blocked or p.unclear)
     return p
 
