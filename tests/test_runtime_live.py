@@ -195,3 +195,36 @@ def test_console_progress_line_on_a_tty_and_plain_lines_otherwise() -> None:
     for _ in range(3):
         con.progress(ex)
     assert "\r" not in plain.getvalue() and plain.getvalue().count("\n") == 1
+
+
+def test_tick_listeners_see_every_step() -> None:
+    clock, _, ex, _ = setup()
+    seen: list[float] = []
+    ex.add_tick_listener(lambda t: seen.append(t.progress))
+    for _ in range(5):
+        clock.advance(0.02)
+        ex.tick()
+    assert len(seen) == 5 and seen == sorted(seen)
+
+
+def test_a_failing_input_source_stops_the_robot(tmp_path: Path) -> None:
+    import queue
+
+    from bridge_hri.interpret.fake import FakeInterpreter
+    from bridge_hri.runtime import demo
+
+    def broken() -> Any:
+        yield "Go slower."
+        raise OSError("microphone unplugged")
+
+    scene = load_scene("scratching")
+    rig = demo.build_rig(scene, FakeInterpreter({}), robot="fake", clock=FakeClock(),
+                         log_path=tmp_path / "s.jsonl")
+    demo.start(rig)
+    inbox: queue.Queue[str | None] = queue.Queue()
+    source = demo.reader(broken(), inbox)
+    assert demo.run_source(rig, inbox, until_done=False, source=source) == "error"
+    assert rig.executor.stopped
+    assert isinstance(source.error, OSError)
+    summary = demo.finish(rig, tmp_path)
+    assert summary.turns == 1 and (tmp_path / "progress.csv").is_file()

@@ -142,13 +142,21 @@ def _heard_from_file(listen: str, stt: Any) -> list[tuple[str, float]]:
 
 
 def _mic_texts(stt: Any) -> Iterable[str]:
-    """Texts heard on the microphone, as each utterance ends (run in the reader thread)."""
+    """Texts heard on the microphone as each utterance ends. The microphone opens here (errors
+    surface now); the returned generator runs in the reader thread."""
     from bridge_hri.speech.devices import Microphone
 
     mic = Microphone()
     mic.connect()
-    for t in stt.listen(mic):
-        yield t.text
+
+    def texts() -> Iterable[str]:
+        try:
+            for t in stt.listen(mic):
+                yield t.text
+        finally:
+            mic.close()
+
+    return texts()
 
 
 def _paced(texts: list[str], slots: Sequence[float]) -> tuple[Any, ...]:
@@ -228,8 +236,10 @@ def run_demo(args: argparse.Namespace) -> int:
     try:
         if live is not None:
             inbox: queue.Queue[str | None] = queue.Queue()
-            demo.reader(live, inbox)
-            demo.run_source(rig, inbox, until_done=True, at_end="finish")
+            source = demo.reader(live, inbox)
+            if demo.run_source(rig, inbox, until_done=True, at_end="finish",
+                               source=source) == "error":
+                raise BackendError(f"speech input failed: {source.error}")
         else:
             demo.run_script(rig, lines)
     finally:
@@ -250,9 +260,9 @@ def run_live(args: argparse.Namespace) -> int:
                      "'quit' to end")
     inbox: queue.Queue[str | None] = queue.Queue()
     demo.start(rig)
-    demo.reader(sys.stdin, inbox)
+    source = demo.reader(sys.stdin, inbox)
     try:
-        demo.run_source(rig, inbox, until_done=False, at_end="stop")
+        demo.run_source(rig, inbox, until_done=False, at_end="stop", source=source)
     finally:
         if not rig.executor.done:
             rig.executor.stop("run ended")

@@ -125,27 +125,42 @@ def run_script(rig: Rig, lines: Sequence[Line]) -> None:
     _wait(rig, lambda: ex.done)
 
 
-def reader(lines: Iterable[str], out: queue.Queue[str | None]) -> threading.Thread:
-    """A daemon thread putting each non-empty line on ``out``, then None at the end."""
-    def work() -> None:
+class Reader:
+    """A daemon thread putting each non-empty line of ``lines`` on ``out``, then None at the end.
+
+    An exception from the source (a microphone unplugged, a speech engine failing) ends the
+    input like end of file and is kept in :attr:`error` for the driver to report.
+    """
+
+    def __init__(self, lines: Iterable[str], out: queue.Queue[str | None]) -> None:
+        self.error: Exception | None = None
+        self._lines = lines
+        self._out = out
+        self.thread = threading.Thread(target=self._work, name="bridge-input", daemon=True)
+        self.thread.start()
+
+    def _work(self) -> None:
         try:
-            for raw in lines:
+            for raw in self._lines:
                 text = raw.strip()
                 if text:
-                    out.put(text)
+                    self._out.put(text)
+        except Exception as e:
+            self.error = e
         finally:
-            out.put(None)
+            self._out.put(None)
 
-    th = threading.Thread(target=work, name="bridge-input", daemon=True)
-    th.start()
-    return th
+
+def reader(lines: Iterable[str], out: queue.Queue[str | None]) -> Reader:
+    """Start a :class:`Reader` of ``lines`` into ``out``."""
+    return Reader(lines, out)
 
 
 def run_source(rig: Rig, inbox: queue.Queue[str | None], *, until_done: bool,
-               at_end: str = "stop") -> str:
+               at_end: str = "stop", source: Reader | None = None) -> str:
     """Handle utterances from ``inbox`` as they arrive, until it ends (None), "quit", or (with
     ``until_done``) the motion ends. ``at_end``: "stop" the robot or let it "finish". Returns why
-    it ended: "input", "quit", "done"."""
+    it ended: "input", "quit", "done", or "error" (``source`` failed; the robot is stopped)."""
     ex = rig.executor
     told_done = False
     while True:
@@ -163,6 +178,9 @@ def run_source(rig: Rig, inbox: queue.Queue[str | None], *, until_done: bool,
                                      "type /start to run the current trajectory again, "
                                      "quit to end)")
             continue
+        if text is None and source is not None and source.error is not None:
+            ex.stop(f"input failed: {source.error}")
+            return "error"
         if text is None or text.lower() in QUIT_WORDS:
             why = "input" if text is None else "quit"
             if at_end == "finish" and text is None:

@@ -101,6 +101,7 @@ class Executor:
         self.events: queue.Queue[ExecutorEvent] = queue.Queue()
         self.trace: deque[Tick] | None = deque(maxlen=TRACE_MAX) if trace else None
         self._listeners: list[Listener] = []
+        self._tick_listeners: list[Callable[[Tick], None]] = []
         self._lock = threading.RLock()
         self._traj = trajectory
         self._version = 0
@@ -124,6 +125,11 @@ class Executor:
     def add_listener(self, fn: Listener) -> None:
         """Call ``fn(event)`` for every event (from the thread that caused it; keep it short)."""
         self._listeners.append(fn)
+
+    def add_tick_listener(self, fn: Callable[[Tick], None]) -> None:
+        """Call ``fn(tick)`` after every control step, from the control thread (keep it short:
+        it runs inside the control period)."""
+        self._tick_listeners.append(fn)
 
     def _emit(self, pending: list[ExecutorEvent]) -> None:
         for ev in pending:
@@ -324,6 +330,8 @@ class Executor:
             if self.trace is not None:
                 self.trace.append(tick)
         self._emit(pending)
+        for fn in self._tick_listeners:
+            fn(tick)
         return tick
 
     # the loop -----------------------------------------------------------------------------------
