@@ -40,6 +40,10 @@ def check_outputs(out: Path) -> list[dict[str, object]]:
     assert [t["utterance"] for t in turns] == list(REPLIES)
     assert turns[-1]["stop"] is True
     assert (out / "progress.csv").is_file()
+    from bridge_hri.files import load_scene
+
+    final = load_scene(out / "final.yaml")  # the edited trajectory, loadable again
+    assert len(final.trajectory) == len(load_scene("scratching").trajectory)
     return log
 
 

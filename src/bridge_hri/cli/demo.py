@@ -200,6 +200,7 @@ def _report(rig: Any, summary: Any, out_dir: Path | None) -> None:
         con.line(f"control period jitter p99: {summary.jitter_ms_p99:.2f} ms (wall clock)")
     if out_dir is not None:
         con.line(f"log:  {out_dir / 'session.jsonl'}")
+        con.line(f"edited trajectory: {out_dir / 'final.yaml'}")
         if summary.plot is not None:
             con.line(f"plot: {summary.plot.png or summary.plot.csv}" +
                      ("" if summary.plot.png else f"  ({summary.plot.message})"))

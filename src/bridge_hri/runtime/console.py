@@ -22,7 +22,7 @@ def ms(seconds: float) -> str:
 
 
 def stage_line(turn: LiveTurn) -> str:
-    """'stop 0.01 ms · session 0.9 ms (interpret 0.4 ms, edit 0.3 ms) · total 1.0 ms'."""
+    """'stop 0.01 ms | session 0.9 ms (interpret 0.4 ms, edit 0.3 ms) | total 1.0 ms'."""
     inner = [f"{k.split('.', 1)[1]} {ms(v)}" for k, v in turn.stages.items()
              if k.startswith("session.") and k != "session.total"]
     parts = []
@@ -33,7 +33,7 @@ def stage_line(turn: LiveTurn) -> str:
                 text += f" ({', '.join(inner)})"
             parts.append(text)
     label = "to robot.stop()" if turn.stop else "to new motion" if turn.changed else "to resume"
-    return " · ".join([*parts, f"{label} {ms(turn.total_s)}"])
+    return " | ".join([*parts, f"{label} {ms(turn.total_s)}"])
 
 
 class Console:

@@ -234,6 +234,9 @@ def finish(rig: Rig, out_dir: Path | None, title: str = "") -> Summary:
     jitter = float(np.percentile(jit, 99)) * 1000 if jit.size else None
     plot = None
     if out_dir is not None:
+        from bridge_hri.files import save_scene
+
+        save_scene(rig.session.scene, out_dir / "final.yaml")  # the trajectory as edited
         plot = plot_progress(ticks, out_dir / "progress.png", markers=rig.markers, goal=rig.goal,
                              landmarks=rig.scene.landmarks, title=title)
     s = Summary(ex.phase.value, ex.progress, len(rig.loop.turns), int(rig.session.version),
