@@ -188,3 +188,25 @@ def test_odd_input_never_raises() -> None:
     for u in ("", "   ", "!!!", "a" * 2000, "faster " * 200, "1/0", "ünïcödé wörds"):
         r = ask("bathing", u)
         assert not r.changes or r.confidence > 0
+
+
+def test_answers_refer_to_the_asked_about_place() -> None:
+    q = ("My elbow feels strange.",
+         "global:\n  clarification: true\nWhat would you like me to change about your elbow?")
+    r = ask("bathing", "move away from it", (q,), pending=q[1].split("\n")[-1])
+    assert set(r.modification.landmarks) == {"left elbow"}
+    r = ask("bathing", "nothing", (q,), pending=q[1].split("\n")[-1])
+    assert not r.changes and not r.clarification
+
+
+def test_graded_answer_to_a_specific_question() -> None:
+    q = ("Hmm.", "global:\n  clarification: true\nWould you like me to slow down?")
+    r = ask("feeding", "a little", (q,), pending="Would you like me to slow down?")
+    assert 0.6 < r.modification.velocity < 0.9
+
+
+def test_comma_keeps_changes_apart() -> None:
+    r = ask("bathing", "a bit faster, and gentler on my wrist")
+    assert r.modification.velocity > 1 and "left wrist" in r.modification.landmarks
+    r = ask("feeding", "slower and gentler near my mouth")
+    assert r.modification.velocity == 1.0 and r.modification.landmarks["mouth"].velocity < 1

@@ -100,3 +100,33 @@ def test_bad_settings() -> None:
         HybridInterpreter(LocalInterpreter(), ScriptedLLM(), threshold=2.0)
     with pytest.raises(ConfigError):
         HybridInterpreter(LocalInterpreter(), ScriptedLLM(), timeout_s=0)
+
+
+def test_connect_and_close_reach_the_llm() -> None:
+    class Connecting(ScriptedLLM):
+        def __init__(self) -> None:
+            super().__init__()
+            self.events: list[str] = []
+
+        def connect(self) -> None:
+            self.events.append("connect")
+
+        def close(self) -> None:
+            self.events.append("close")
+
+    llm = Connecting()
+    h = HybridInterpreter(LocalInterpreter(), llm)
+    h.connect()
+    h.close()
+    assert llm.events == ["connect", "close"]
+
+
+def test_factory_builds_local_and_hybrid(tmp_path: object) -> None:
+    factory = pytest.importorskip("bridge_hri.interpret.factory",
+                                  reason="the interpreter factory (issue 3) is absent")
+    assert isinstance(factory.make_interpreter("local"), LocalInterpreter)
+    import pathlib
+    replies = pathlib.Path(str(tmp_path)) / "r.yaml"
+    replies.write_text("{}\n", encoding="utf-8")
+    h = factory.make_interpreter(f"hybrid:fake:{replies}")
+    assert isinstance(h, HybridInterpreter) and h.name == f"hybrid:fake:{replies}"

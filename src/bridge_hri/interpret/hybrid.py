@@ -43,11 +43,20 @@ class HybridInterpreter:
             self._pool = cf.ThreadPoolExecutor(max_workers=2, thread_name_prefix="hybrid-llm")
         return self._pool
 
+    def connect(self) -> None:
+        """Connect the LLM interpreter (where it has a connection to open)."""
+        connect = getattr(self.llm, "connect", None)
+        if callable(connect):
+            connect()
+
     def close(self) -> None:
-        """Release the worker thread (a late LLM call is left to finish on its own)."""
+        """Close the LLM and release the worker thread (a late call finishes on its own)."""
         if self._pool is not None:
             self._pool.shutdown(wait=False, cancel_futures=True)
             self._pool = None
+        close = getattr(self.llm, "close", None)
+        if callable(close):
+            close()
 
     def interpret(self, utterance: str, context: Context) -> Reply:
         t0 = time.perf_counter()

@@ -18,7 +18,7 @@ from bridge_hri.interpret.base import Context, Reply
 from bridge_hri.interpret.local import lexicon as lx
 from bridge_hri.interpret.local.history import last_change, reference_change, rescope
 from bridge_hri.interpret.local.normalize import normalize
-from bridge_hri.interpret.local.parser import Intent, Parse, parse
+from bridge_hri.interpret.local.parser import GRADE_ONLY, Intent, Parse, grade, parse
 from bridge_hri.interpret.local.scope import SceneInfo, cached_info, is_body
 from bridge_hri.interpret.local.sentences import (
     STAGE_PHRASES,
@@ -46,7 +46,8 @@ _KNOWN = frozenset(
 ) | frozenset(lx.BODY_WORDS) | frozenset(lx.SHIFT_DIRS) | frozenset(lx.QUANTITY_NOUNS)
 _YES = re.compile(r"^(?:yes|yeah|yep|sure|please|okay|ok|correct|right|exactly|do that|"
                   r"yes please|please do|go ahead)(?: please| do that| that)*$")
-_NO = re.compile(r"^(?:no|nope|nah|no thanks|no thank you|not really)$")
+_NO = re.compile(r"^(?:no|nope|nah|no thanks|no thank you|not really|nothing|nothing really"
+                 r"|never ?mind|forget it|it is fine|it is okay|all good|leave it)(?: thanks)?$")
 _EVEN = re.compile(r"\b(?:even|still|again)\b")
 
 
@@ -252,6 +253,8 @@ class LocalInterpreter:
                 return Modification(), "", 0.6
             said = _said_intents(intents, p, info)
             return mod, assurance(said, seed, self.verbosity, even=even), conf
+        if context.pending_question and _NO.match(text):
+            return Modification(), "", 0.7
         if p.reference is not None:
             last = last_change(context)
             if last is None:
@@ -296,10 +299,14 @@ class LocalInterpreter:
                 ) -> tuple[Parse, tuple[str, ...]]:
         """Read an answer to the robot's question in that question's context."""
         qtext = normalize(context.pending_question or "", _KNOWN, info.object_words).text
-        if _YES.match(text):
+        graded = GRADE_ONLY.match(text)
+        if _YES.match(text) or graded:
             q = parse(re.sub(r"\b(?:would you like|do you want|should i|shall i|me to|"
                              r"you want me to)\b", " ", qtext), info)
             if len(q.intents) == 1:
+                if graded:
+                    k, _ = grade(text)
+                    q.intents = [replace(q.intents[0], k=k, graded=True)]
                 return q, ()
             return p, ()
         prev = context.last.utterance if context.last else ""
@@ -314,6 +321,8 @@ class LocalInterpreter:
 
     @staticmethod
     def _rescoped(it: Intent, names: tuple[str, ...]) -> Intent:
+        if it.quantity == "position" and it.mode == "attract" and it.implicit:
+            return replace(it, names=names)  # "move away from it" = the asked-about place
         if it.quantity == "position" or it.where != "global" or it.explicit_global:
             return it
         return replace(it, where="landmark", names=names)

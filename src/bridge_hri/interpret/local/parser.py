@@ -141,6 +141,7 @@ class Intent:
     mode: str = ""  # position: "attract" | "step" | "shift"
     direction: str | None = None  # shift direction (frame name)
     explicit_global: bool = False
+    implicit: bool = False  # the target was not named ("closer", "away from it")
 
 
 @dataclass
@@ -170,7 +171,7 @@ class _Mention:
     word: str
 
 
-def _grade(text: str, at: int | None = None, cue_len: int = 0) -> tuple[float, bool]:
+def grade(text: str, at: int | None = None, cue_len: int = 0) -> tuple[float, bool]:
     """The graded word nearest to position ``at`` (the cue), else the first listed; default 2."""
     best: tuple[int, float] | None = None
     for rx, k in _GRADES:
@@ -209,7 +210,7 @@ def _magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
         return sign, min(max(num, 1.0), lx.K_MAX), True
     head = " ".join(prefix.split()[-5:])
     near = head + f" {cue} " + " ".join(suffix.split()[:4])
-    k, graded = _grade(near, len(head) + 1, len(cue))
+    k, graded = grade(near, len(head) + 1, len(cue))
     return sign, k, graded
 
 
@@ -391,7 +392,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                     continue
             else:
                 continue
-            pos.append(Intent("position", s, k, graded, "landmark", tuple(names), mode="attract"))
+            pos.append(Intent("position", s, k, graded, "landmark", tuple(names), mode="attract",
+                              implicit=not targets))
     # up / down
     if not pos:
         for rx, sign in ((_UP, 1), (_DOWN, -1)):
@@ -514,9 +516,23 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         p.ack = True
         return p
     raw_question = question or bool(_QUESTION_START.match(text))
-    clauses = [c for c in _SPLIT.split(text) if c]
+    clauses: list[str] = []
+    commas: list[bool] = []  # a comma before clause i (so "a, and b" is not "a and b")
+    pos = 0
+    for m in _SPLIT.finditer(text):
+        piece = text[pos:m.start()].strip()
+        if piece:
+            clauses.append(piece)
+            commas.append(False)
+        if "," in m.group(0) and commas:
+            commas[-1] = True  # the comma follows the last clause
+        pos = m.end()
+    if text[pos:].strip():
+        clauses.append(text[pos:].strip())
+        commas.append(False)
     pending_scope = ""
     groups: list[tuple[str, list[Intent]]] = []
+    comma_after: list[bool] = []
     for i, c in enumerate(clauses):
         got = _clause(pending_scope + c, info, p, raw_question)
         if not got and not pending_scope and i + 1 < len(clauses) and (
@@ -546,12 +562,13 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                     continue
         pending_scope = ""
         groups.append((c, got))
+        comma_after.append(commas[i])
     # "slower and gentler near my mouth": a bare first change shares the next one's place
     for i in range(len(groups) - 1):
         c, got = groups[i]
         nxt = [it for it in groups[i + 1][1] if it.quantity != "position"
                and it.where in ("landmark", "stage")]
-        if len(c.split()) <= 3 and got and nxt and all(
+        if len(c.split()) <= 3 and got and nxt and not comma_after[i] and all(
                 it.where == "global" and not it.explicit_global and it.quantity != "position"
                 for it in got):
             ref = nxt[0]
@@ -563,7 +580,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         for kind, rx in (("undo", _UNDO), ("other_way", _OTHER), ("partial_undo", _PARTIAL)):
             if rx.search(text):
                 p.alt_reference = kind
-                p.ref_k, p.ref_graded = _grade(text)
+                p.ref_k, p.ref_graded = grade(text)
                 break
     if not p.intents:
         if _UNDO.search(text):
@@ -578,7 +595,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             p.reference = "more"
         if p.reference is not None:
             rest = _PARTIAL.sub(" ", text) if p.reference == "partial_undo" else text
-            p.ref_k, p.ref_graded = _grade(rest)
+            p.ref_k, p.ref_graded = grade(rest)
     if not p.intents and p.reference is None and _CONTENT.search(text) and not p.missing \
             and not re.search(r"\b(?:not|never|no|but)\b", text):
         p.ack = True
@@ -588,6 +605,10 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         p.unclear = bool(((p.mentioned or p.missing) and short) or _UNCLEAR.search(text)
                          or _NOUN.search(text) or p.blocked or p.unclear)
     return p
+
+
+GRADE_ONLY = re.compile(r"^(?:yes |yeah |okay |just |maybe |only |please )*(?:" + "|".join(
+    p for p, _ in lx.GRADES) + r")(?: please| more| less)?$")
 
 
 def _has_place(clause: str, info: SceneInfo) -> bool:
@@ -601,8 +622,7 @@ _CUE_WORD = {"velocity": {1: "faster", -1: "slower"}, "force": {1: "harder", -1:
 
 
 def _replace_k(new: Intent, old: Intent) -> Intent:
-    return Intent(new.quantity, new.sign, old.k, old.graded, new.where, new.names, new.stage,
-                  new.waypoints, new.mode, new.direction, new.explicit_global)
+    return replace(new, k=old.k, graded=old.graded)
 
 
 def _merge(intents: list[Intent]) -> list[Intent]:
