@@ -337,3 +337,18 @@ def test_a_failing_robot_is_stopped_and_the_error_kept(line_scene: Scene) -> Non
     ex.spawn().join(10)
     assert ex.stopped and bot.stops
     assert isinstance(ex.error, RuntimeError)
+
+
+def test_realtime_priority_is_best_effort(line_scene: Scene) -> None:
+    from bridge_hri.runtime.clock import RealClock
+
+    bot = FakeRobot(home=line_scene.trajectory.x[0])
+    bot.connect()
+    ex = Executor(bot, line_scene.trajectory, clock=RealClock(), realtime_priority=True)
+    ex.start()
+    ex.spawn()
+    threading.Event().wait(0.1)
+    ex.stop()
+    ex.shutdown()
+    assert isinstance(ex.realtime, bool)  # True where SCHED_FIFO is allowed, else plain threads
+    assert bot.commands

@@ -6,7 +6,9 @@
   executor (pause, session with the local interpreter, edit, splice), the next control tick runs
   it; ``utterance_to_first_tick_ms_p50`` also waits for that tick (up to one 20 ms period). None
   when the local interpreter is not installed.
-* ``control_period_jitter_ms_p99``: |period - 20 ms| at 50 Hz on the simulator, wall clock.
+* ``control_period_jitter_ms_p99``: |period - 20 ms| at 50 Hz on the simulator, wall clock,
+  normal scheduling; ``..._fifo``: the same with the control thread under SCHED_FIFO
+  (``Executor(realtime_priority=True)``, as a real arm's driver would run), None where not allowed.
 * ``stt_s_per_audio_s``: bridge_hri.speech.measure.measure_stt_rtf(), None without the extra.
 """
 
@@ -112,17 +114,21 @@ def _ticked_since(ex: Executor, t0: float) -> bool:
     return _last_tick_wall(ex) > t0
 
 
-def control_jitter_ms(scene: Scene, seconds: float) -> list[float]:
-    """|period - 20 ms| [ms] for each tick of ``seconds`` at 50 Hz on the simulator."""
+def control_jitter_ms(scene: Scene, seconds: float, realtime: bool = False) -> list[float]:
+    """|period - 20 ms| [ms] for each tick of ``seconds`` at 50 Hz on the simulator; with
+    ``realtime`` the control thread asks for SCHED_FIFO (empty list when it is not allowed)."""
     bot = SimRobot(home=scene.trajectory.x[0], landmarks=scene.landmarks)
     bot.connect()
-    ex = Executor(bot, scene.trajectory, rate_hz=50.0, clock=RealClock(), trace=False)
+    ex = Executor(bot, scene.trajectory, rate_hz=50.0, clock=RealClock(), trace=False,
+                  realtime_priority=realtime)
     ex.start()
     ex.spawn()
     time.sleep(seconds)
     ex.stop("bench")
     ex.shutdown()
     bot.close()
+    if realtime and not ex.realtime:
+        return []
     return [float(j) * 1000.0 for j in ex.jitter()]
 
 
@@ -143,11 +149,13 @@ def run(quick: bool = False) -> dict[str, object]:
     stops = stop_latency_ms(scene, 40 if quick else 300)
     motion = utterance_to_motion_ms(scene, 16 if quick else 120)
     jitter = control_jitter_ms(scene, 3.0 if quick else 10.0)
+    jitter_rt = control_jitter_ms(scene, 3.0 if quick else 10.0, realtime=True)
     return {
         "stop_latency_ms_p50": _pct(stops, 50),
         "stop_latency_ms_p99": _pct(stops, 99),
         "utterance_to_motion_ms_p50": None if motion is None else _pct(motion[0], 50),
         "utterance_to_first_tick_ms_p50": None if motion is None else _pct(motion[1], 50),
         "control_period_jitter_ms_p99": _pct(jitter, 99),
+        "control_period_jitter_ms_p99_fifo": _pct(jitter_rt, 99),
         "stt_s_per_audio_s": stt_rtf(quick),
     }

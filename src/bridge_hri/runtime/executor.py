@@ -87,6 +87,7 @@ class Executor:
         v_max: float = 0.1,  # commanded speed cap [m/s] (the paper's)
         ramp_s: float = RAMP_S,  # [s] deceleration / acceleration time
         trace: bool = True,  # keep a Tick per control step (plots, tests)
+        realtime_priority: bool = False,  # try SCHED_FIFO for the control thread (Linux)
     ) -> None:
         if not rate_hz > 0:
             raise ValueError(f"rate_hz must be > 0, got {rate_hz}")
@@ -120,6 +121,8 @@ class Executor:
         self._halt = threading.Event()  # set by stop() before it takes the lock
         self._sent = 0  # commands sent to the robot
         self.error: Exception | None = None  # what ended the control loop, if it failed
+        self.realtime_priority = realtime_priority
+        self.realtime = False  # True once the control thread runs under SCHED_FIFO
 
     # observers ---------------------------------------------------------------------------------
     def add_listener(self, fn: Listener) -> None:
@@ -341,6 +344,8 @@ class Executor:
         An exception from the robot (or anywhere in a tick) stops the robot, is kept in
         :attr:`error` and ends the loop: a failing backend never leaves the arm moving.
         """
+        if self.realtime_priority:
+            self.realtime = _try_fifo()
         deadline = self.clock.now()
         while not self._quit.is_set():
             try:
@@ -392,3 +397,22 @@ class Executor:
         Meaningful on real, scaled and paced clocks; on a fake clock it only measures the test.
         """
         return np.abs(self.periods() - self.period / self.clock.scale)
+
+
+FIFO_PRIORITY = 10  # low among real-time priorities: above every normal process, below the kernel's
+
+
+def _try_fifo() -> bool:
+    """Put the calling thread under SCHED_FIFO; False where not allowed (no CAP_SYS_NICE, not
+    Linux). The loop sleeps most of each period, and the kernel's real-time throttling still
+    bounds it, so this cannot lock up the machine."""
+    import os
+
+    setter = getattr(os, "sched_setscheduler", None)
+    if setter is None:
+        return False
+    try:
+        setter(0, os.SCHED_FIFO, os.sched_param(FIFO_PRIORITY))
+    except (OSError, AttributeError):
+        return False
+    return True
