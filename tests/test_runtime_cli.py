@@ -171,3 +171,39 @@ def test_demo_listens_to_a_wav_through_whisper(tmp_path: Path) -> None:
     assert [str(t["utterance"]).lower().strip(" .!") for t in turns] == ["press a bit harder",
                                                                          "stop"]
     assert turns[-1]["stop"] is True
+
+
+class FakeMicrophone:
+    """Two bursts of noise, as if someone said two things, then the stream ends."""
+
+    rate = 16_000
+
+    def __init__(self, *args: object, **kw: object) -> None:
+        self.closed = False
+
+    def connect(self) -> None:
+        pass
+
+    def blocks(self) -> object:
+        import numpy as np
+
+        rng = np.random.default_rng(0)
+        quiet = np.zeros(int(0.9 * self.rate), dtype=np.float32)
+        loud = (0.3 * rng.standard_normal(int(0.6 * self.rate))).astype(np.float32)
+        stream = np.concatenate([quiet, loud, quiet, loud, quiet])
+        return (stream[i:i + 480] for i in range(0, len(stream), 480))
+
+    def close(self) -> None:
+        self.closed = True
+
+
+def test_demo_listens_on_a_microphone(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    devices = pytest.importorskip("bridge_hri.speech.devices", reason="speech package missing")
+    monkeypatch.setattr(devices, "Microphone", FakeMicrophone)
+    out = tmp_path / "out"
+    assert main(["demo", "--out", str(out), "--interpreter", fake_interpreter(tmp_path),
+                 "--listen", "mic", "--stt", "fake:Press a bit harder.|Stop."]) == 0
+    log = events(out / "session.jsonl")
+    assert [t["utterance"] for t in log if t["kind"] == "turn"] == ["Press a bit harder.", "Stop."]
+    paused = [e for e in log if e["kind"] == "runtime.executor" and e["event"] == "paused"]
+    assert len(paused) >= 2  # at each onset (and again, idempotently, when handled)

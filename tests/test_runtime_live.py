@@ -228,3 +228,26 @@ def test_a_failing_input_source_stops_the_robot(tmp_path: Path) -> None:
     assert isinstance(source.error, OSError)
     summary = demo.finish(rig, tmp_path)
     assert summary.turns == 1 and (tmp_path / "progress.csv").is_file()
+
+
+def test_speech_input_pauses_at_the_onset_and_resumes_on_nothing_heard() -> None:
+    pytest.importorskip("bridge_hri.speech.endpoint", reason="speech package not installed")
+    from bridge_hri.runtime.listen import SpeechInput
+    from bridge_hri.speech.fake import ScriptedSTT
+
+    rate = 16_000
+    rng = np.random.default_rng(0)
+    quiet = np.zeros(int(0.9 * rate), dtype=np.float32)
+    loud = (0.3 * rng.standard_normal(int(0.6 * rate))).astype(np.float32)
+    stream = np.concatenate([quiet, loud, quiet, loud, quiet])
+    blocks = [stream[i:i + 480] for i in range(0, len(stream), 480)]
+    calls: list[str] = []
+    stt = ScriptedSTT(["Go slower.", ""])  # the second utterance is heard as nothing
+    src = SpeechInput(stt, blocks, rate, on_start=lambda: calls.append("start"),
+                      on_nothing=lambda: calls.append("nothing"))
+    out = []
+    for text in src.texts():
+        calls.append(text)
+        out.append(text)
+    assert out == ["Go slower."]
+    assert calls == ["start", "Go slower.", "start", "nothing"]

@@ -141,18 +141,22 @@ def _heard_from_file(listen: str, stt: Any) -> list[tuple[str, float]]:
     return [(t.text, t.latency_s) for t in stt.listen(source)]
 
 
-def _mic_texts(stt: Any) -> Iterable[str]:
-    """Texts heard on the microphone as each utterance ends. The microphone opens here (errors
-    surface now); the returned generator runs in the reader thread."""
+def _mic_texts(stt: Any, executor: Any) -> Iterable[str]:
+    """Texts heard on the microphone as each utterance ends; the robot slows to rest as soon as
+    speech starts. The microphone opens here (errors surface now); the returned generator runs in
+    the reader thread."""
+    from bridge_hri.runtime.listen import SpeechInput
     from bridge_hri.speech.devices import Microphone
 
     mic = Microphone()
     mic.connect()
+    rate = int(getattr(mic, "device_rate", getattr(mic, "_device_rate", mic.rate)))
+    src = SpeechInput(stt, mic.blocks(), rate, on_start=executor.pause,
+                      on_nothing=executor.resume)
 
     def texts() -> Iterable[str]:
         try:
-            for t in stt.listen(mic):
-                yield t.text
+            yield from src.texts()
         finally:
             mic.close()
 
@@ -226,8 +230,8 @@ def run_demo(args: argparse.Namespace) -> int:
                      f"interpreter {getattr(rig.session.interpreter, 'name', '?')}, "
                      f"strategy {args.strategy}, time x{args.time_scale:g}")
     live: Iterable[str] | None = None
-    if stt is not None and args.listen == "mic" and getattr(stt, "name", "") != "fake":
-        live = _mic_texts(stt)
+    if stt is not None and args.listen == "mic":
+        live = _mic_texts(stt, rig.executor)
     elif stt is not None:
         heard = _heard_from_file(args.listen, stt)
         for text, took in heard:
