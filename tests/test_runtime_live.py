@@ -211,22 +211,22 @@ def test_a_failing_input_source_stops_the_robot(tmp_path: Path) -> None:
     import queue
 
     from bridge_hri.interpret.fake import FakeInterpreter
-    from bridge_hri.runtime import demo
+    from bridge_hri.runtime import driver
 
     def broken() -> Any:
         yield "Go slower."
         raise OSError("microphone unplugged")
 
     scene = load_scene("scratching")
-    rig = demo.build_rig(scene, FakeInterpreter({}), robot="fake", clock=FakeClock(),
+    rig = driver.build_rig(scene, FakeInterpreter({}), robot="fake", clock=FakeClock(),
                          log_path=tmp_path / "s.jsonl")
-    demo.start(rig)
+    driver.start(rig)
     inbox: queue.Queue[str | None] = queue.Queue()
-    source = demo.reader(broken(), inbox)
-    assert demo.run_source(rig, inbox, until_done=False, source=source) == "error"
+    source = driver.reader(broken(), inbox)
+    assert driver.run_source(rig, inbox, until_done=False, source=source) == "error"
     assert rig.executor.stopped
     assert isinstance(source.error, OSError)
-    summary = demo.finish(rig, tmp_path)
+    summary = driver.finish(rig, tmp_path)
     assert summary.turns == 1 and (tmp_path / "progress.csv").is_file()
 
 

@@ -179,7 +179,7 @@ def _rig(args: argparse.Namespace, ref: str, out_dir: Path | None, *,
          tty: bool | None = None) -> Any:
     from bridge_hri.files import load_scene
     from bridge_hri.runtime.console import Console
-    from bridge_hri.runtime.demo import build_rig
+    from bridge_hri.runtime.driver import build_rig
 
     if not args.time_scale > 0:
         raise ConfigError(f"--time-scale must be > 0, got {args.time_scale}")
@@ -218,7 +218,7 @@ def _report(rig: Any, summary: Any, out_dir: Path | None) -> None:
 
 # verbs -----------------------------------------------------------------------------------------
 def run_demo(args: argparse.Namespace) -> int:
-    from bridge_hri.runtime import demo
+    from bridge_hri.runtime import driver
     from bridge_hri.runtime.script import read_script, script_for
 
     out_dir = Path(args.out)
@@ -237,26 +237,26 @@ def run_demo(args: argparse.Namespace) -> int:
         for text, took in heard:
             rig.console.line(f"heard: {text!r} (speech-to-text {took * 1000:.0f} ms)")
         lines = _paced([t for t, _ in heard], [ln.at for ln in lines])
-    demo.start(rig)
+    driver.start(rig)
     try:
         if live is not None:
             inbox: queue.Queue[str | None] = queue.Queue()
-            source = demo.reader(live, inbox)
-            if demo.run_source(rig, inbox, until_done=True, at_end="finish",
+            source = driver.reader(live, inbox)
+            if driver.run_source(rig, inbox, until_done=True, at_end="finish",
                                source=source) == "error":
                 raise BackendError(f"speech input failed: {source.error}")
         else:
-            demo.run_script(rig, lines)
+            driver.run_script(rig, lines)
     finally:
         if not rig.executor.done:
             rig.executor.stop("demo interrupted")
-        summary = demo.finish(rig, out_dir, title=f"{rig.scene.name}: {args.strategy}")
+        summary = driver.finish(rig, out_dir, title=f"{rig.scene.name}: {args.strategy}")
     _report(rig, summary, out_dir)
     return 0
 
 
 def run_live(args: argparse.Namespace) -> int:
-    from bridge_hri.runtime import demo
+    from bridge_hri.runtime import driver
 
     out_dir = None if args.out is None else Path(args.out)
     rig = _rig(args, args.trajectory, out_dir, tty=False)  # a \r line would eat typed input
@@ -264,13 +264,13 @@ def run_live(args: argparse.Namespace) -> int:
                      f"({rig.scene.trajectory.duration:.1f} s); type to change the motion, "
                      "'quit' to end")
     inbox: queue.Queue[str | None] = queue.Queue()
-    demo.start(rig)
-    source = demo.reader(sys.stdin, inbox)
+    driver.start(rig)
+    source = driver.reader(sys.stdin, inbox)
     try:
-        demo.run_source(rig, inbox, until_done=False, at_end="stop", source=source)
+        driver.run_source(rig, inbox, until_done=False, at_end="stop", source=source)
     finally:
         if not rig.executor.done:
             rig.executor.stop("run ended")
-        summary = demo.finish(rig, out_dir, title=f"{rig.scene.name}: {args.strategy}")
+        summary = driver.finish(rig, out_dir, title=f"{rig.scene.name}: {args.strategy}")
     _report(rig, summary, out_dir)
     return 0

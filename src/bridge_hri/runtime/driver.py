@@ -1,4 +1,4 @@
-"""The demo and live-run drivers behind ``bridge demo`` and ``bridge run``.
+"""The drivers behind ``bridge demo`` and ``bridge run``.
 
 :func:`build_rig` wires a scene to a robot, an executor, a dialogue session with its log and an
 optional speaker. :func:`run_script` says scripted lines at chosen task progress;
