@@ -210,3 +210,16 @@ def test_comma_keeps_changes_apart() -> None:
     assert r.modification.velocity > 1 and "left wrist" in r.modification.landmarks
     r = ask("feeding", "slower and gentler near my mouth")
     assert r.modification.velocity == 1.0 and r.modification.landmarks["mouth"].velocity < 1
+
+
+@pytest.mark.parametrize("utterance", ["and a bit faster", "one and a half times faster",
+                                       "Can you sing a song?", "press your hand here",
+                                       "so after that go on"])
+def test_repair_does_not_invent_words(utterance: str) -> None:
+    n = normalize(utterance, extra=("sink", "laptop"))
+    assert "undo" not in n.text and "sink" not in n.text and "pressure" not in n.text
+
+
+def test_object_names_are_repaired_where_a_name_is_expected() -> None:
+    assert "mug" in normalize("slower near the mog", extra=("coffee", "mug")).text.split()
+    assert "laptop" in normalize("avoid the lab top", extra=("laptop",)).text.split()

@@ -10,12 +10,14 @@ from __future__ import annotations
 
 import re
 
-_LEAD = r"(?:(?:please|robot|hey|ok|okay|no|oh|wait|ow|ouch|ah|just|whoa|woah|hold on)[\s,!.]*)*"
-_TAIL = r"(?:please|now|right now|immediately|at once|stop|it|this instant|there)"
+_LEAD = (r"(?:(?:please|robot|hey|ok|okay|no|oh|wait|ow|ouch|ah|just|whoa|woah|hold on|i said"
+         r"|can you|could you|would you|will you|i want you to|i need you to)[\s,!.]*)*")
+_TAIL = (r"(?:please|now|right now|immediately|at once|stop|it|this instant"
+         r"|for a (?:second|moment|bit|minute|sec))")
 # "stop <task verb>ing": the task itself, not one of its qualities (those are changes).
 _TASK = (r"(?:moving|wiping|scratching|feeding|washing|bathing|cleaning|dusting|scrubbing|rubbing"
          r"|everything|all motion|the motion|the task|what you are doing|what you're doing"
-         r"|working|going|it|that|this|now|the robot|right now|immediately|right there"
+         r"|working|going|it|that|this|now|the robot|right now|immediately"
          r"|the arm|your arm)")
 _EXPLICIT = re.compile(
     rf"^{_LEAD}"

@@ -44,6 +44,10 @@ _KNOWN = frozenset(
                   *(p for p, _ in lx.GRADES))
     for w in re.findall(r"[a-z]+", pat)
 ) | frozenset(lx.BODY_WORDS) | frozenset(lx.SHIFT_DIRS) | frozenset(lx.QUANTITY_NOUNS)
+_KNOWN_RX = re.compile("|".join(
+    f"(?:{pat})" for pat in (*(p for p, _ in lx.VELOCITY_CUES), *(p for p, _ in lx.FORCE_CUES),
+                             lx.UP_WORDS.replace("(?<=too )", "").replace("(?<=so )", ""),
+                             lx.DOWN_WORDS.replace("(?<=too )", "").replace("(?<=so )", ""))))
 _YES = re.compile(r"^(?:yes|yeah|yep|sure|please|okay|ok|correct|right|exactly|do that|"
                   r"yes please|please do|go ahead)(?: please| do that| that)*$")
 _NO = re.compile(r"^(?:no|nope|nah|no thanks|no thank you|not really|nothing|nothing really"
@@ -138,7 +142,8 @@ def _said_intents(intents: list[Intent], p: Parse, info: SceneInfo) -> list[Said
             where = f"around {_display(it.names, p, info)}"
         elif it.where == "stage" and it.stage:
             where = STAGE_PHRASES[it.stage]
-        out.append(Said(f"{it.quantity}{'+' if it.sign > 0 else '-'}", it.k, where, weight=w))
+        out.append(Said(f"{it.quantity}{'+' if it.sign > 0 else '-'}", it.k, where, weight=w,
+                        exact=it.graded))
     return out
 
 
@@ -219,7 +224,7 @@ class LocalInterpreter:
             return self._stop()
         info = cached_info(context.scene, context.labels)
         extra = tuple(info.object_words)
-        norm = normalize(utterance, _KNOWN, extra)
+        norm = normalize(utterance, _KNOWN, extra, _KNOWN_RX)
         text = norm.text
         if norm.repairs and is_explicit_stop(text):
             return self._stop()

@@ -22,7 +22,9 @@ GRADES: tuple[tuple[str, float], ...] = (
     (r"(?:quite |rather )?a lot|lots|loads|a great deal|a ton|tons|heaps", 2.5),
     (r"way too|far too|much too|way(?= (?:more|less|too|\w+er\b))|far(?= (?:more|less|\w+er\b))"
      r"|by far|so much|a whole lot|extremely|super|hugely|massively"
-     r"|as (?:\w+ )?as (?:you can|possible)|really really|tremendously|drastically", 3.0),
+     r"|as (?:\w+ )?as (?:you can|possible)|really really|tremendously|drastically"
+     r"|dramatically|enormously|immensely", 3.0),
+    (r"quite a bit|a fair bit|a good bit|a fair amount|a good amount|quite a lot", 1.9),
     (r"(?:a )?(?:little |wee |small )?bit|a little|slightly|somewhat|a touch|just a little"
      r"|a smidge|kind of|kinda|sort of|a little more|a little less|mildly|gradually", 1.4),
     (r"much|really|very|quite|significantly|considerably|substantially|a good deal|plenty"

@@ -27,13 +27,23 @@ _CONTRACTIONS = (
     (r"\bok\b|\bokay\b", "okay"),
 )
 _CONTRACTIONS_RE = tuple((re.compile(a), b) for a, b in _CONTRACTIONS)
-_NUMBERS = {
-    "zero": 0, "one": 1, "ten": 10, "fifteen": 15, "twenty": 20, "thirty": 30, "forty": 40,
-    "fifty": 50, "sixty": 60, "seventy": 70, "eighty": 80, "ninety": 90, "hundred": 100,
-    "five": 5, "twenty five": 25, "seventy five": 75, "a hundred": 100, "one hundred": 100,
-}
-_PERCENT_RE = re.compile(
-    r"\b(" + "|".join(sorted(_NUMBERS, key=len, reverse=True)) + r")\s+(percent|per cent)\b")
+_UNITS = {w: i for i, w in enumerate(
+    ["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen"])}
+_TENS = {w: 10 * (i + 2) for i, w in enumerate(
+    ["twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety"])}
+_NUMBER_WORDS = (r"(?:a |one )?hundred|(?:" + "|".join(_TENS) + r")(?: (?:" + "|".join(
+    list(_UNITS)[1:10]) + r"))?|" + "|".join(sorted(_UNITS, key=len, reverse=True)))
+_PERCENT_RE = re.compile(r"\b(" + _NUMBER_WORDS + r")\s+(?:percent|per cent)\b")
+
+
+def _number_value(words: str) -> int:
+    if words.endswith("hundred"):
+        return 100
+    parts = words.split()
+    if parts[0] in _TENS:
+        return _TENS[parts[0]] + (_UNITS[parts[1]] if len(parts) > 1 else 0)
+    return _UNITS[parts[0]]
+
 
 # Words the parser reads (or that are too common to repair), never "corrected".
 FUNCTION_WORDS = frozenset("""
@@ -74,11 +84,13 @@ CONFUSIONS = {
     "quick her": "quicker", "slow her": "slower", "fast her": "faster", "hard her": "harder",
     "soft her": "softer", "light her": "lighter", "firm her": "firmer", "gentle her": "gentler",
     "fast or": "faster", "slow or": "slower", "hard or": "harder", "soft or": "softer",
-    "press sure": "pressure", "press your": "pressure", "el bow": "elbow", "elle bow": "elbow",
+    "press sure": "pressure", "el bow": "elbow", "elle bow": "elbow",
     "fore arm": "forearm", "four arm": "forearm", "for arm": "forearm", "jen tell": "gentle",
     "gent ler": "gentler", "jen tler": "gentler", "gentle or": "gentler", "shoulda": "shoulder",
     "shoal der": "shoulder", "mount": "mouth", "stap": "stop", "stob": "stop",
 }
+_DETERMINERS = frozenset({"the", "my", "your", "this", "that", "those", "these", "near", "from",
+                          "by", "around", "to", "of", "toward", "towards", "avoid"})
 # Second halves of a word the recogniser split in two ("fast or", "jen tell").
 _FRAGMENTS = frozenset({"or", "er", "her", "a", "tell", "bow", "arm", "sure", "ler", "der",
                         "ter", "ther", "tle", "low", "ist", "ow"})
@@ -123,7 +135,7 @@ def basic(text: str) -> str:
     t = " ".join(t.split())
     t = re.sub(r"^(?:, )+|(?: ,)+$", "", re.sub(r"(?:, )+,", ",", t)).strip(" ,")
     t = t.replace(" ,", ",")
-    return _PERCENT_RE.sub(lambda m: f"{_NUMBERS[m.group(1)]} percent", t)
+    return _PERCENT_RE.sub(lambda m: f"{_number_value(m.group(1))} percent", t)
 
 
 @lru_cache(maxsize=64)
@@ -137,7 +149,7 @@ def _targets(extra: tuple[str, ...]) -> tuple[tuple[str, ...], dict[str, list[st
 
 
 def _best(token: str, words: tuple[str, ...], keys: dict[str, list[str]],
-          scene: frozenset[str] = frozenset()) -> str | None:
+          scene: frozenset[str] = frozenset(), named: bool = False) -> str | None:
     """The domain word ``token`` most likely is, or None.
 
     Same phonetic key and a similar spelling, or a spelling within 20 % edits (words of five
@@ -147,6 +159,8 @@ def _best(token: str, words: tuple[str, ...], keys: dict[str, list[str]],
     key = phonetic(token)
     best: tuple[float, str] | None = None
     for cand in keys.get(key, ()):
+        if cand in scene and not named:
+            continue  # object names are repaired only where a name is expected ("the mog")
         sim = Levenshtein.normalized_similarity(token, cand)
         need = 0.5 if len(key) >= 3 or cand in scene else 0.6
         if sim >= need and (best is None or sim > best[0]):
@@ -161,10 +175,12 @@ def _best(token: str, words: tuple[str, ...], keys: dict[str, list[str]],
     return None
 
 
-def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = ()) -> Normalized:
+def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
+              known_rx: re.Pattern[str] | None = None) -> Normalized:
     """Clean ``text`` and repair recognition damage.
 
-    ``known``: extra words never to repair; ``extra``: extra repair targets (landmark words).
+    ``known``: extra words never to repair; ``known_rx``: a pattern of further such words (the
+    parser's inflected cue words); ``extra``: extra repair targets (landmark words).
     """
     t = basic(text)
     toks = t.replace(",", " , ").split()
@@ -187,9 +203,10 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = ())
             pair = f"{tok} {toks[i + 1]}"
             fixed = CONFUSIONS.get(pair)
             if fixed is None and (toks[i + 1] in _FRAGMENTS or tok not in protected) \
-                    and not tok.isdigit() and toks[i + 1] not in targets:
+                    and tok not in FUNCTION_WORDS and not tok.isdigit() \
+                    and toks[i + 1] not in targets:
                 joined = tok + toks[i + 1]
-                cand = _best(joined, words, keys)
+                cand = _best(joined, words, keys, scene, i > 0 and toks[i - 1] in _DETERMINERS)
                 if cand is not None and (tok not in protected or toks[i + 1] in _FRAGMENTS) \
                         and cand != tok:
                     fixed = cand
@@ -202,7 +219,12 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = ())
             out.append(tok)
             i += 1
             continue
-        fixed = CONFUSIONS.get(tok) or _best(tok, words, keys, scene)
+        if known_rx is not None and known_rx.fullmatch(tok):
+            out.append(tok)
+            i += 1
+            continue
+        named = i > 0 and toks[i - 1] in _DETERMINERS
+        fixed = CONFUSIONS.get(tok) or _best(tok, words, keys, scene, named)
         if fixed is not None and fixed != tok:
             out.append(fixed)
             repairs.append((tok, fixed))

@@ -85,7 +85,7 @@ _GLOBAL = _rx(r"overall|everywhere|in general|generally|the whole (?:time|way|th
 _GRADES = tuple((_rx(p), k) for p, k in lx.GRADES)
 _NEG = _rx(r"not|never|stop|quit|nor|without|do not|can not|avoid|no more")
 _ENOUGH = _rx(r"enough")
-_SPLIT = re.compile(r"\s*(?:,|;|\band\b|\bbut\b|\balso\b|\bplus\b|\bthen\b|\bas well as\b"
+_SPLIT = re.compile(r"\s*(?:,|;|\band\b(?! a half)|\bbut\b|\balso\b|\bplus\b|\bthen\b|\bas well as\b"
                     r"|\bwhile also\b|\band also\b)\s*")
 _UNDO = _rx(lx.UNDO)
 _OTHER = _rx(lx.OTHER_WAY)
@@ -203,8 +203,14 @@ def _magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
         return sign, lx.K_MAX if p >= 1 - lx.K_MIN else 1.0 / (1.0 - p), True
     if re.search(r"\bby (?:a )?half\b", clause):
         return sign, (2.0 if sign < 0 else 1.5), True
-    if re.search(r"\bby a third\b", clause):
+    if re.search(r"\bby a third\b|\ba third (?:slower|less|faster|more|lower|higher|harder"
+                 r"|softer|gentler|lighter|quicker|firmer)", clause):
         return sign, (1.5 if sign < 0 else 4.0 / 3.0), True
+    if re.search(r"\bby a quarter\b|\ba quarter (?:slower|less|faster|more|harder|softer"
+                 r"|gentler|lighter|quicker|firmer)", clause):
+        return sign, (4.0 / 3.0 if sign < 0 else 1.25), True
+    if re.search(r"\bhalf again\b", clause):
+        return sign, 1.5, True
     num = lx.number_factor(clause)
     if num is not None:
         return sign, min(max(num, 1.0), lx.K_MAX), True
@@ -540,6 +546,11 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                 rx.search(c) for _, rx in _STAGES)) and not _UNCLEAR.search(c):
             pending_scope = c + " "  # "near my wrist, go slower"
             continue
+        if not got and groups and groups[-1][1] and GRADE_ONLY.match(c):
+            k, _ = grade(c)
+            last = groups[-1][1][-1]
+            groups[-1][1][-1] = replace(last, k=k, graded=True)  # "faster, a little"
+            continue
         if not got and pending_scope == "" and groups and groups[-1][1] and (
                 _has_place(c, info) or any(rx.search(c) for _, rx in _STAGES)):
             last = groups[-1][1][-1]
@@ -632,6 +643,9 @@ def _merge(intents: list[Intent]) -> list[Intent]:
     for it in intents:
         key = (it.quantity, it.where, it.names, it.waypoints, it.mode, it.direction)
         if key in keys:
+            if it.graded:  # "slower, much slower": the graded repeat says how much
+                out = [it if (o.quantity, o.where, o.names, o.waypoints, o.mode,
+                              o.direction) == key and not o.graded else o for o in out]
             continue
         keys.add(key)
         out.append(it)

@@ -33,6 +33,7 @@ class Said:
     target: str = ""  # for position: "your elbow", "the coffee mug"
     direction: str = ""  # for shift: left/right/forward/back/up/down
     weight: float = 0.0  # significance (|log k|), the largest is said first
+    exact: bool = False  # the person named the amount ("half the speed"): say it back
 
 
 def pick(options: Sequence[str], seed: str) -> str:
@@ -51,7 +52,13 @@ def _amount(k: float, even: bool) -> str:
     return ""
 
 
+_EXACT = {"velocity+": "go twice as fast", "velocity-": "go half as fast",
+          "force+": "press twice as hard", "force-": "use half the pressure"}
+
+
 def _phrase(s: Said, even: bool, seed: str) -> str:
+    if s.exact and abs(s.k - 2.0) < 1e-9 and s.quantity in _EXACT and not even:
+        return _EXACT[s.quantity] + (f" {s.where}" if s.where else "")
     m = _amount(s.k, even)
     lot = "a lot " if m == "much " else m
     where = f" {s.where}" if s.where else ""
