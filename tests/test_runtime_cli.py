@@ -88,13 +88,15 @@ def test_demo_without_matplotlib_writes_csv(tmp_path: Path, monkeypatch: pytest.
     assert "matplotlib is not installed" in capsys.readouterr().out
 
 
-def test_demo_speaks_into_wavs(tmp_path: Path) -> None:
+def test_demo_speaks_every_sentence(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     pytest.importorskip("bridge_hri.speech.speaker", reason="speech package not installed")
     out = tmp_path / "out"
     assert main(["demo", "--out", str(out), "--interpreter", fake_interpreter(tmp_path),
                  "--speak", "--voice", "fake"]) == 0
+    line = next(ln for ln in capsys.readouterr().out.splitlines() if ln.startswith("speech:"))
+    played = int(line.split()[1])
     wavs = sorted(out.glob("say-*.wav"))
-    assert len(wavs) == len(REPLIES)  # one per robot sentence, none played: no loudspeaker
+    assert played + len(wavs) == len(REPLIES)  # each sentence played, or written without a speaker
 
 
 def test_demo_listen_without_speech_says_how_to_install(

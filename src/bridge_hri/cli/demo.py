@@ -209,9 +209,13 @@ def _report(rig: Any, summary: Any, out_dir: Path | None) -> None:
             con.line(f"plot: {summary.plot.png or summary.plot.csv}" +
                      ("" if summary.plot.png else f"  ({summary.plot.message})"))
     if rig.speaker is not None:
-        written = [s.path for s in getattr(rig.speaker, "said", []) if s.path is not None]
-        if written:
-            con.line(f"speech: {len(written)} sentences written as WAV in {written[0].parent}")
+        said = list(getattr(rig.speaker, "said", []))
+        played = sum(1 for s in said if s.played)
+        written = [s.path for s in said if s.path is not None]
+        failed = [s.error for s in said if s.error and s.error != "interrupted"]
+        where = f" in {written[0].parent}" if written else ""
+        con.line(f"speech: {played} sentences played, {len(written)} written as WAV{where}"
+                 + (f"; failed: {failed[0]}" if failed else ""))
     if error is not None:
         raise BackendError(f"the control loop failed and the robot was stopped: {error}")
 
