@@ -216,7 +216,9 @@ def test_comma_keeps_changes_apart() -> None:
                                        "Can you sing a song?", "press your hand here",
                                        "so after that go on"])
 def test_repair_does_not_invent_words(utterance: str) -> None:
-    n = normalize(utterance, extra=("sink", "laptop"))
+    from bridge_hri.interpret.local.interpreter import _KNOWN, _KNOWN_RX
+
+    n = normalize(utterance, _KNOWN, ("sink", "laptop"), _KNOWN_RX)
     assert "undo" not in n.text and "sink" not in n.text and "pressure" not in n.text
 
 

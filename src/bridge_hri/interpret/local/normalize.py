@@ -28,7 +28,9 @@ _CONTRACTIONS = (
 )
 _CONTRACTIONS_RE = tuple((re.compile(a), b) for a, b in _CONTRACTIONS)
 _UNITS = {w: i for i, w in enumerate(
-    ["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen"])}
+    ["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
+     "eleven", "twelve", "thirteen", "fourteen", "fifteen", "sixteen", "seventeen", "eighteen",
+     "nineteen"])}
 _TENS = {w: 10 * (i + 2) for i, w in enumerate(
     ["twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety"])}
 _NUMBER_WORDS = (r"(?:a |one )?hundred|(?:" + "|".join(_TENS) + r")(?: (?:" + "|".join(

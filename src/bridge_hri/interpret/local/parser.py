@@ -85,7 +85,8 @@ _GLOBAL = _rx(r"overall|everywhere|in general|generally|the whole (?:time|way|th
 _GRADES = tuple((_rx(p), k) for p, k in lx.GRADES)
 _NEG = _rx(r"not|never|stop|quit|nor|without|do not|can not|avoid|no more")
 _ENOUGH = _rx(r"enough")
-_SPLIT = re.compile(r"\s*(?:,|;|\band\b(?! a half)|\bbut\b|\balso\b|\bplus\b|\bthen\b|\bas well as\b"
+_SPLIT = re.compile(r"\s*(?:,|;|\band\b(?! a half)|\bbut\b|\balso\b|\bplus\b|\bthen\b"
+                    r"|\bas well as\b"
                     r"|\bwhile also\b|\band also\b)\s*")
 _UNDO = _rx(lx.UNDO)
 _OTHER = _rx(lx.OTHER_WAY)
