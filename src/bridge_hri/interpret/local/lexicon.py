@@ -97,7 +97,7 @@ DOWN_WORDS = (r"further down|farther down|lower down|lower|down(?:ward|wards)?|b
               r"|(?<=too )low|(?<=so )low")
 SHIFT_DIRS: Mapping[str, str] = {
     "left": "left", "right": "right", "forward": "forward", "forwards": "forward",
-    "ahead": "forward", "backward": "back", "backwards": "back", "back": "back",
+    "ahead": "forward", "front": "forward", "backward": "back", "backwards": "back", "back": "back",
     "up": "up", "upward": "up", "upwards": "up", "higher": "up", "down": "down",
     "downward": "down", "downwards": "down", "lower": "down",
 }

@@ -44,6 +44,7 @@ _SHIFT = _rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|fu
              r"|(?:move|go|shift|slide|scoot|come|step|lean|more|bit|little|further|farther) "
              r"(forward|forwards|ahead)|^(?:a (?:bit|little|touch) |just |slightly )?(?:more )?"
              r"(?:to the )?(left|right|forward|forwards|ahead)"
+             r"|(?:toward|towards|to) (?:the |your |my )?(left|right|back|front)(?! of)"
              r"|(?:move|go|shift|slide|scoot|come|step|a bit|a little|more|further|farther) "
              r"(back|backward|backwards)")
 _BODY = re.compile(_W + r"(?:(left|right|other)\s+)?(" + body_word_pattern() + ")" + _E)
@@ -395,7 +396,11 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             elif _ME.search(clause[m.end():]) or not mentions:
                 names = info.person
                 if not names:  # an object scene: "closer to me" names no landmark
-                    parse.blocked.append("position")
+                    if _ME.search(clause[m.end():]):
+                        parse.blocked.append("position")
+                    else:  # "more on the left side": leave the words to the frame
+                        used.remove(m.span())
+                        parse.unclear = True
                     continue
             else:
                 continue
