@@ -63,6 +63,24 @@ double triple number one two three four five ten twenty thirty fifty hundred rob
 know see look looks say said tell told day today happy sad sore tired love weather lunch
 something anything nothing everything somewhere else can not will shall may might must
 """.split())  # noqa: SIM905
+# Common English words that sound like domain words but are not damage.
+COMMON_WORDS = frozenset("""
+onto into upon across along behind beside inside outside during without within around against
+toward towards beneath underneath throughout everyone someone anyone people person thing things
+today tomorrow yesterday morning evening night week weekend year music movie book books song
+sing sang sung water food lunch dinner breakfast coffee tea cold hot warm nice pretty lovely
+beautiful wonderful great awesome fine okay alright sure maybe perhaps probably actually really
+just still already again always never sometimes often usually feeling feelings fell fill fall
+hand hands bit bite bites risky rested resting rest's last least lost list lust light lights
+night nights fight right bright might sight tight slight master mister faster's pastor poster
+faster slower gentle gently harder softer words world work works worked working walk walked talk
+talked talking watch watched watching wash washed washing wish wished wished cat dog dogs cats
+daughter son sister brother wife husband mother father nurse doctor friend friends family home
+house room door window table chair bed car drive drives driving driven run runs running ran
+eat eating ate sleep sleeping slept tired hungry thirsty sore happy sad glad mad angry scared
+afraid worried excited bored funny silly strange weird odd good bad better best worse worst
+wait waiting hold holding hang hanging help helping thank thanks please sorry excuse pardon
+""".split())
 # Domain words a damaged word may be repaired to.
 DOMAIN_WORDS = (
     "faster", "slower", "quicker", "gentler", "gentle", "gently", "softer", "softly", "harder",
@@ -82,7 +100,7 @@ CONFUSIONS = {
     "farmer": "firmer", "former": "firmer", "fasta": "faster", "fastor": "faster",
     "slowa": "slower", "hardr": "harder", "forarm": "forearm", "fourarm": "forearm",
     "foreman": "forearm", "lighta": "lighter", "clothes": "closer", "closure": "closer",
-    "sped": "speed", "spead": "speed", "unto": "undo", "and do": "undo", "un do": "undo",
+    "sped": "speed", "spead": "speed", "un do": "undo",
     "quick her": "quicker", "slow her": "slower", "fast her": "faster", "hard her": "harder",
     "soft her": "softer", "light her": "lighter", "firm her": "firmer", "gentle her": "gentler",
     "fast or": "faster", "slow or": "slower", "hard or": "harder", "soft or": "softer",
@@ -190,7 +208,7 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
         return Normalized("", (), 0)
     words, keys, targets = _targets(extra)
     scene = frozenset(extra)
-    protected = FUNCTION_WORDS | targets | frozenset(known)
+    protected = FUNCTION_WORDS | COMMON_WORDS | targets | frozenset(known)
     out: list[str] = []
     repairs: list[tuple[str, str]] = []
     unknown = 0

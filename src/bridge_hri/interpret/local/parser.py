@@ -58,17 +58,22 @@ _STAGES = (
                     r"(?: from (?:me|my \w+|the \w+))?"
                     r"|on the way (?:back|out|away)|(?:on|during) (?:the |your )?(?:way back|return"
                     r"|retreat|withdrawal)|going back|moving away from me|away from me after"
-                    r"|on your way (?:back|out)|after (?:touching|feeding|wiping|scratching)")),
+                    r"|on your way (?:back|out)|after (?:touching|feeding|wiping|scratching)"
+                    r"|after (?:each|every|the) (?:wipe|stroke|bite|pass|scratch|spoonful|touch)"
+                    r"|on (?:the|your) way up|(?:coming|going|moving|lifting) (?:back )?up")),
     ("approach", _rx(r"(?:when|while|as|whenever|before|if) (?:you are |you |it is |it )?"
                      r"(?:com(?:e|es|ing)|mov(?:e|es|ing)|go(?:ing)?|head(?:s|ing)?"
                      r"|approach(?:es|ing)?|get(?:s|ting)?|bring(?:s|ing)? (?:it|the spoon)?)"
-                     r"(?: (?:in|closer|close|near|over|up))?"
+                     r"(?: (?:in|closer|close|near|over|up|down|down onto|onto|on))?"
                      r"(?: (?:to|toward|towards|at|near|up to) "
                      r"(?:me|my \w+|the \w+|your target))?"
                      r"|on the way (?:in|to me|toward me|towards me|over|there)"
                      r"|(?:on|during) (?:the |your )?(?:approach|way in|way to me|way over)"
                      r"|coming (?:toward|towards|to|at) me|before (?:you )?(?:touch|reach)\w*"
                      r"|com(?:e|ing) in|mov(?:e|ing) in|on the way (?:back )?to (?:my|the|your) \w+"
+                     r"|on (?:the|your) way down|(?:coming|going|moving) down (?:onto|to)")),
+    ("between", _rx(r"(?:in )?between (?:strokes|wipes|bites|passes|rows|scratches|spoonfuls"
+                    r"|each \w+|them|touches)|when (?:you are )?not touching (?:me|my \w+)"
                      r"(?: me| my \w+)?|on your way (?:in|to me|over)")),
     ("contact", _rx(r"(?:when|while|as|whenever) (?:you are |you |it is )?"
                     r"(?:touch(?:es|ing)? me|in contact|on my \w+|(?:wip|scrub|wash|scratch|rubb|"
@@ -350,7 +355,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     if stage_span is not None:
         inside = [mm for mm in mentions if stage_span[0] <= mm.start < stage_span[1] + 16]
         dest = inside and re.search(
-            r"\b(?:to|toward|towards|from|leave|leaving|reach|reaching|near|at)"
+            r"\b(?:to|toward|towards|from|leave|leaving|reach|reaching|near|at|off|onto|on|into"
+            r"|approach|approaching|off of)"
             r" (?:my |the |your )?$",
             clause[stage_span[0]:inside[0].start])
         if inside and dest:

@@ -156,6 +156,7 @@ def _stages(labels: Sequence[str | None], x: np.ndarray, f: np.ndarray,
         tuple(range(max(1, n - 2), n + 1))
     return {"approach": tuple(sorted(i + 1 for i in approach)),
             "retreat": tuple(sorted(i + 1 for i in retreat)), "contact": cont,
+            "between": tuple(sorted(i + 1 for i in approach | retreat)),
             "start": start, "end": end}
 
 

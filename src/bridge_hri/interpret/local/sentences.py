@@ -19,7 +19,7 @@ VERBOSITIES = ("full", "short", "silent")
 
 STAGE_PHRASES = {
     "approach": "on the way to you", "retreat": "on the way back", "contact": "while I'm working",
-    "start": "at the start", "end": "toward the end",
+    "start": "at the start", "end": "toward the end", "between": "in between",
 }
 
 
