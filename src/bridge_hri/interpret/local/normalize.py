@@ -76,11 +76,11 @@ night nights fight right bright might sight tight slight master mister faster's 
 faster slower gentle gently harder softer words world work works worked working walk walked talk
 talked talking watch watched watching wash washed washing wish wished wished cat dog dogs cats
 daughter son sister brother wife husband mother father nurse doctor friend friends family home
-house room door window table chair bed car drive drives driving driven run runs running ran
-eat eating ate sleep sleeping slept tired hungry thirsty sore happy sad glad mad angry scared
-afraid worried excited bored funny silly strange weird odd good bad better best worse worst
-wait waiting hold holding hang hanging help helping thank thanks please sorry excuse pardon
-""".split())
+house room door window table chair bed car drive drives driving driven run runs running ran eat
+eating ate sleep sleeping slept tired hungry thirsty sore happy sad glad mad angry scared afraid
+worried excited bored funny silly strange weird odd good bad better best worse worst wait
+waiting hold holding hang hanging help helping thank thanks please sorry excuse pardon
+""".split())  # noqa: SIM905
 # Domain words a damaged word may be repaired to.
 DOMAIN_WORDS = (
     "faster", "slower", "quicker", "gentler", "gentle", "gently", "softer", "softly", "harder",

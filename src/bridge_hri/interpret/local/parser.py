@@ -12,125 +12,8 @@ import re
 from dataclasses import dataclass, field, replace
 
 from bridge_hri.interpret.local import lexicon as lx
-from bridge_hri.interpret.local.scope import SceneInfo, body_word_pattern
-
-_W = r"(?<![a-z0-9])"
-_E = r"(?![a-z0-9])"
-
-
-def _rx(pattern: str) -> re.Pattern[str]:
-    return re.compile(_W + "(?:" + pattern + ")" + _E)
-
-
-_VEL = tuple((_rx(p), s) for p, s in lx.VELOCITY_CUES)
-_FOR = tuple((_rx(p), s) for p, s in lx.FORCE_CUES)
-_NOUN = _rx("|".join(lx.QUANTITY_NOUNS))
-_NOUN_UP = _rx(lx.NOUN_UP)
-_NOUN_DOWN = _rx(lx.NOUN_DOWN)
-_ATTRACT_STRONG = _rx(r"closer|nearer|toward(?:s)?|approach|in closer|more on|focus(?: more)? on"
-                      r"|concentrate on|over to|aim for|head (?:for|to)|lean in|come in|move in")
-_ATTRACT_WEAK = _rx(r"near|close to|on|at|to|around")
-_FAR = _rx(r"(?:too|so|very|a bit too|a little too|way too) far (?:away|off|from)(?: from)?"
-           r"|not close enough|could be closer|not near enough")
-_CONTACT_VERB = _rx(r"touch(?:es|ing)?|hit(?:s|ting)?|knock(?:s|ing)?(?: over| into)?"
-                    r"|bump(?:s|ing)?(?: into)?|brush(?:es|ing)?(?: against)?|graz(?:e|es|ing)"
-                    r"|poke|poking|run into|crash into|smack(?:ing)?|nudg(?:e|ing)")
-_REPEL = _rx(lx.REPEL)
-_UP = _rx(lx.UP_WORDS)
-_DOWN = _rx(lx.DOWN_WORDS)
-_SHIFT = _rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|further|farther"
-             r"|over|wipe|work|stay|keep)(?: \w+)?(?: to)? (?:the |your |my )?|to (?:the|your|my) )"
-             r"(left|right)(?! now| away| there| here)|(left|right)wards?"
-             r"|(?:move|go|shift|slide|scoot|come|step|lean|more|bit|little|further|farther) "
-             r"(forward|forwards|ahead)|^(?:a (?:bit|little|touch) |just |slightly )?(?:more )?"
-             r"(?:to the )?(left|right|forward|forwards|ahead)"
-             r"|(?:toward|towards|to) (?:the |your |my )?(left|right|back|front)(?! of)"
-             r"|(?:move|go|shift|slide|scoot|come|step|a bit|a little|more|further|farther) "
-             r"(back|backward|backwards)")
-_BODY = re.compile(_W + r"(?:(left|right|other)\s+)?(" + body_word_pattern() + ")" + _E)
-_STAGES = (
-    ("retreat", _rx(r"on the way back from (?:my|the|your) \w+"
-                    r"|(?:when|while|as|whenever|once|if|after) (?:you are |you |it is |it )?"
-                    r"(?:mov(?:e|es|ing) away|go(?:ing)? away|pull(?:s|ing)? (?:away|back|out)"
-                    r"|leav(?:e|es|ing)|retreat(?:s|ing)?|back(?:s|ing)? (?:away|off|out)"
-                    r"|com(?:e|es|ing) back|go(?:ing)? back|head(?:s|ing)? back|return(?:s|ing)?"
-                    r"|withdraw(?:s|ing)?|(?:are )?done|finish(?:ed)?|lift(?:s|ing)? (?:off|up))"
-                    r"(?: from (?:me|my \w+|the \w+))?"
-                    r"|on the way (?:back|out|away)|(?:on|during) (?:the |your )?(?:way back|return"
-                    r"|retreat|withdrawal)|going back|moving away from me|away from me after"
-                    r"|on your way (?:back|out)|after (?:touching|feeding|wiping|scratching)"
-                    r"|after (?:each|every|the) (?:wipe|stroke|bite|pass|scratch|spoonful|touch)"
-                    r"|on (?:the|your) way up|(?:coming|going|moving|lifting) (?:back )?up")),
-    ("approach", _rx(r"(?:when|while|as|whenever|before|if) (?:you are |you |it is |it )?"
-                     r"(?:com(?:e|es|ing)|mov(?:e|es|ing)|go(?:ing)?|head(?:s|ing)?"
-                     r"|approach(?:es|ing)?|get(?:s|ting)?|bring(?:s|ing)? (?:it|the spoon)?)"
-                     r"(?: (?:in|closer|close|near|over|up|down|down onto|onto|on))?"
-                     r"(?: (?:to|toward|towards|at|near|up to) "
-                     r"(?:me|my \w+|the \w+|your target))?"
-                     r"|on the way (?:in|to me|toward me|towards me|over|there)"
-                     r"|(?:on|during) (?:the |your )?(?:approach|way in|way to me|way over)"
-                     r"|coming (?:toward|towards|to|at) me|before (?:you )?(?:touch|reach)\w*"
-                     r"|com(?:e|ing) in|mov(?:e|ing) in|on the way (?:back )?to (?:my|the|your) \w+"
-                     r"|on (?:the|your) way down|(?:coming|going|moving) down (?:onto|to)")),
-    ("between", _rx(r"(?:in )?between (?:strokes|wipes|bites|passes|rows|scratches|spoonfuls"
-                    r"|each \w+|them|touches)|when (?:you are )?not touching (?:me|my \w+)"
-                     r"(?: me| my \w+)?|on your way (?:in|to me|over)")),
-    ("contact", _rx(r"(?:when|while|as|whenever) (?:you are |you |it is )?"
-                    r"(?:touch(?:es|ing)? me|in contact|on my \w+|(?:wip|scrub|wash|scratch|rubb|"
-                    r"clean|feed|press|work)\w*(?: me| my \w+)?)|during (?:the )?(?:contact|wiping"
-                    r"|scrubbing|washing|scratching|cleaning|feeding)")),
-    ("start", _rx(r"(?:at|in|near|towards?|for) (?:the )?(?:very )?(?:start|beginning)"
-                  r"(?: of (?:it|the \w+|each \w+))?|at first|to begin with|first part|early on")),
-    ("end", _rx(r"(?:at|in|near|towards?|for) (?:the )?(?:very )?end(?: of (?:it|the \w+))?"
-                r"|last part|at the finish|when (?:you are )?finishing|final part")),
-)
-_TOWARD = _rx(r"(?:way|going|heading|coming|moving|go|back) (?:back )?(?:to|toward|towards)")
-_GLOBAL = _rx(r"overall|everywhere|in general|generally|the whole (?:time|way|thing|trajectory)"
-              r"|all (?:the time|over|the way|along)|throughout|elsewhere|otherwise|the rest"
-              r"|everywhere else|in total|on the whole|across the board")
-_GRADES = tuple((_rx(p), k) for p, k in lx.GRADES)
-_NEG = _rx(r"not|never|stop|quit|nor|without|do not|can not|avoid|no more")
-_ENOUGH = _rx(r"enough")
-_SPLIT = re.compile(r"\s*(?:,|;|\band\b(?! a half)|\bbut\b|\balso\b|\bplus\b|\bthen\b"
-                    r"|\bas well as\b"
-                    r"|\bwhile also\b|\band also\b)\s*")
-_UNDO = _rx(lx.UNDO)
-_OTHER = _rx(lx.OTHER_WAY)
-_PARTIAL = _rx(lx.PARTIAL_UNDO)
-_MORE = _rx(lx.MORE)
-_LESS = _rx(lx.LESS)
-_UNCLEAR = _rx(lx.UNCLEAR)
-_SMALLTALK = _rx(r"love|like|nice|pretty|beautiful|lovely|favou?rite|bought|gift|old|new"
-                 r"|thanks|thank you|hello|hi")
-_THIRD_PARTY = re.compile(
-    r"^(?:i|he|she|they|we|my (?!arm|wrist|elbow|hand|skin|forearm|shoulder|mouth|face)\w+"
-    r"|our \w+|his \w+|her \w+|people|everyone|somebody|someone)\b(?!.*\b(?:you|it|this|that"
-    r"|want|would like|like it|need|needs|prefer|wish|could use|please|robot)\b)")
-_CONTENT = _rx(r"(?:speed|pace|pressure|force|it|this|that|everything) (?:is|feels|seems) "
-               r"(?:fine|good|perfect|great|right|nice|okay|just right|comfortable|lovely|ideal)"
-               r"|i like (?:the|this|that|it|how)|(?:fast|slow|gentle|soft|firm|hard) enough"
-               r"|(?:thanks|thank you)(?: so much| very much| a lot)?")
-_ACK = re.compile(r"^(?:oh |yes |yeah |okay |ah |wow |great |good )*(?:that is |this is |it is |"
-                  r"now )?(?:much |way |a lot |so )?(?:good|great|better|perfect|fine|nice|"
-                  r"lovely|okay|excellent|wonderful|right|just right|awesome|comfortable|much "
-                  r"better)(?: now| thanks| thank you| like that| keep it like that)*$")
-_SELF = re.compile(r"(?:\bi (?:feel|am|was|felt|get)|\bi am feeling|\bwe are|\bhe is|\bshe is"
-                   r"|\bthey are|\bmy (?!\w+ (?:is|feels) (?:too|so))\w+ (?:is|was))"
-                   r"(?: (?:so|very|really|kind of|a bit|pretty))?\s*$")
-_ADDRESS = _rx(r"you|it|this|that|go|move|be|please|could|can|would|the robot|make|keep|get")
-_QUESTION_START = re.compile(r"^(?!how about|what about|why not|what if)(?:how|what|why|where|who"
-                             r"|when (?:is|are|will|do|does|did|can)|are you|is it|is that"
-                             r"|do you|did you|have you)\b")
-_SATISFIED = _rx(r"(?:is|are|feels|seems) (?:fine|good|okay|great|perfect|right|just right)"
-                 r"|(?<!not )(?:fast|slow|hard|soft|gentle|firm|strong) enough")
-_STOP_HERE = _rx(r"stop (?:right )?(?:here|there)|stay (?:right )?(?:here|there)|right there"
-                 r"|that (?:spot|place) is (?:good|right)"
-                 r"|(?:keep|stay) (?:at |on )?this (?:spot|place)")
-_ME = _rx(r"me|my body|my skin|you|the person|person|myself|him|her|them")
-_MOVE_VERB = _rx(r"go(?:es|ing)?|mov(?:e|es|ing)|stay(?:ing)?|com(?:e|ing)|get(?:ting)?"
-                 r"|keep(?:ing)?|scratch(?:ing)?|wip(?:e|ing)|work(?:ing)?|stick"
-                 r"|remain|rub(?:bing)?|wash(?:ing)?|scrub(?:bing)?|clean(?:ing)?|aim|put"
-                 r"|bring|hold|press(?:ing)?|massag(?:e|ing)|spend|touch(?:ing)?|stop|avoid")
+from bridge_hri.interpret.local import patterns as pt
+from bridge_hri.interpret.local.scope import SceneInfo
 
 
 @dataclass(frozen=True)
@@ -181,7 +64,7 @@ class _Mention:
 def grade(text: str, at: int | None = None, cue_len: int = 0) -> tuple[float, bool]:
     """The graded word nearest to position ``at`` (the cue), else the first listed; default 2."""
     best: tuple[int, float] | None = None
-    for rx, k in _GRADES:
+    for rx, k in pt.GRADES:
         for m in rx.finditer(text):
             if at is None:
                 return k, True
@@ -247,7 +130,7 @@ def _find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[_Mention]
         parse.missing.append(w if not info.objects else f"the {w}")
         out.append(_Mention(m.start(1), m.end(1), (), w))
         taken.append((m.start(1), m.end(1)))
-    for m in _BODY.finditer(clause):
+    for m in pt.BODY.finditer(clause):
         side, word = m.group(1), m.group(2)
         if word == "back":
             continue
@@ -294,9 +177,9 @@ def _polarity(prefix: str, suffix: str, sign: int) -> int | None:
     words = prefix.split()[-4:]
     pre = " ".join(words)
     if re.match(r"^\s*enough\b", suffix):
-        return sign if _NEG.search(pre) else None
+        return sign if pt.NEG.search(pre) else None
     flip = False
-    if _NEG.search(pre) or lx.complaint_before(prefix):
+    if pt.NEG.search(pre) or lx.complaint_before(prefix):
         flip = not flip
     if re.search(r"\bless\s+$", prefix) or re.search(r"\bless (?:a bit |so )?$", pre):
         flip = not flip
@@ -306,21 +189,20 @@ def _polarity(prefix: str, suffix: str, sign: int) -> int | None:
 def _cues(clause: str, used: list[tuple[int, int]]) -> list[tuple[str, int, int, int, bool]]:
     """(quantity, sign, start, end, is_noun) for velocity/force cues, longest patterns first."""
     found: list[tuple[str, int, int, int, bool]] = []
-    for quantity, table in (("velocity", _VEL), ("force", _FOR)):
+    for quantity, table in (("velocity", pt.VEL), ("force", pt.FOR)):
         for rx, sign in table:
             for m in rx.finditer(clause):
                 if _free(m.span(), used):
                     used.append(m.span())
                     found.append((quantity, sign, m.start(), m.end(), False))
-    for m in _NOUN.finditer(clause):
+    for m in pt.NOUN.finditer(clause):
         if not _free(m.span(), used):
             continue
         quantity = lx.QUANTITY_NOUNS[m.group(0)]
         window_a = clause[max(0, m.start() - 40):m.start()]
         window_b = clause[m.end():m.end() + 30]
-        ups = [u for u in _NOUN_UP.finditer(window_a)] + [u for u in _NOUN_UP.finditer(window_b)]
-        downs = [d for d in _NOUN_DOWN.finditer(window_a)] + [
-            d for d in _NOUN_DOWN.finditer(window_b)]
+        ups = [*pt.NOUN_UP.finditer(window_a), *pt.NOUN_UP.finditer(window_b)]
+        downs = [*pt.NOUN_DOWN.finditer(window_a), *pt.NOUN_DOWN.finditer(window_b)]
         if not ups and not downs:
             continue
         # the closest direction word wins
@@ -339,7 +221,7 @@ def _cues(clause: str, used: list[tuple[int, int]]) -> list[tuple[str, int, int,
 
 
 def _stage(clause: str, used: list[tuple[int, int]]) -> tuple[str | None, tuple[int, int] | None]:
-    for name, rx in _STAGES:
+    for name, rx in pt.STAGES:
         m = rx.search(clause)
         if m and _free(m.span(), used):
             used.append(m.span())
@@ -366,8 +248,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             used.append(stage_span)
     for mm in mentions:
         used.append((mm.start, mm.end))
-    explicit_global = bool(_GLOBAL.search(clause))
-    if _STOP_HERE.search(clause):
+    explicit_global = bool(pt.GLOBAL.search(clause))
+    if pt.STOP_HERE.search(clause):
         parse.stop_here = True
         return []
     out: list[Intent] = []
@@ -378,8 +260,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     position_targets: set[int] = set()
     # position: attract / repel with a named target
     pos: list[Intent] = []
-    neg_clause = bool(_NEG.search(clause))
-    for rx, sign in ((_FAR, 2), (_REPEL, -1), (_ATTRACT_STRONG, 1)):
+    neg_clause = bool(pt.NEG.search(clause))
+    for rx, sign in ((pt.FAR, 2), (pt.REPEL, -1), (pt.ATTRACT_STRONG, 1)):
         for m in rx.finditer(clause):
             if not _free(m.span(), used):
                 continue
@@ -399,10 +281,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 names = mentions[i].names
                 if not names:
                     continue
-            elif _ME.search(clause[m.end():]) or not mentions:
+            elif pt.ME.search(clause[m.end():]) or not mentions:
                 names = info.person
                 if not names:  # an object scene: "closer to me" names no landmark
-                    if _ME.search(clause[m.end():]):
+                    if pt.ME.search(clause[m.end():]):
                         parse.blocked.append("position")
                     else:  # "more on the left side": leave the words to the frame
                         used.remove(m.span())
@@ -414,7 +296,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                               implicit=not targets))
     # up / down
     if not pos:
-        for rx, sign in ((_UP, 1), (_DOWN, -1)):
+        for rx, sign in ((pt.UP, 1), (pt.DOWN, -1)):
             um = rx.search(clause)
             if um is None or not _free(um.span(), used):
                 continue
@@ -453,10 +335,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             break
     # weak attract ("stay near my elbow", "stop going near my wrist") when no v/f cue
     if not cues and not pos and mentions:
-        weak = [*_CONTACT_VERB.finditer(clause), *_ATTRACT_WEAK.finditer(clause)]
+        weak = [*pt.CONTACT_VERB.finditer(clause), *pt.ATTRACT_WEAK.finditer(clause)]
         for m in weak:
-            verb = m.re is _CONTACT_VERB
-            if not _free(m.span(), used) or not (verb or _MOVE_VERB.search(clause[:m.start()])):
+            verb = m.re is pt.CONTACT_VERB
+            if not _free(m.span(), used) or not (verb or pt.MOVE_VERB.search(clause[:m.start()])):
                 continue
             after = [i for i, mm in enumerate(mentions) if mm.start >= m.end()]
             if not after or not mentions[after[0]].names:
@@ -472,7 +354,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             break
     # left / right / forward / back in the frame
     if not pos:
-        sm = _SHIFT.search(clause)
+        sm = pt.SHIFT.search(clause)
         if sm and _free(sm.span(), used) and not re.search(r"\bon (?:my|the|your) $",
                                                           clause[:sm.start()]):
             m = sm
@@ -498,12 +380,12 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         prefix, suffix = clause[:a], clause[b:]
         if raw_question and not re.search(r"\b(?:too|so)\b", prefix):
             continue
-        if _SELF.search(prefix) and not _ADDRESS.search(prefix + " " + suffix):
+        if pt.SELF.search(prefix) and not pt.ADDRESS.search(prefix + " " + suffix):
             continue
-        if _THIRD_PARTY.match(clause):
+        if pt.THIRD_PARTY.match(clause):
             continue  # "my son drives too fast", "I used to run fast"
         pol = sign if noun else _polarity(prefix, suffix, sign)
-        if pol is None or (_SATISFIED.search(clause[a:b + 25]) and not re.search(
+        if pol is None or (pt.SATISFIED.search(clause[a:b + 25]) and not re.search(
                 r"\b(?:too|not|more|less|er)\b", prefix)):
             continue
         s, k, graded = _magnitude(clause, prefix, suffix, pol, clause[a:b])
@@ -512,7 +394,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             parse.blocked.append(quantity)
             continue
         if stage is not None and not scope_names:
-            wps = info.stages_for(stage, stage_target, toward=_TOWARD.search(clause) is not None)
+            wps = info.stages_for(stage, stage_target, toward=pt.TOWARD.search(clause) is not None)
             if wps:
                 out.append(Intent(quantity, s, k, graded, "stage", stage=stage, waypoints=wps))
                 continue
@@ -530,14 +412,14 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     p = Parse()
     if not text:
         return p
-    if _ACK.match(text):
+    if pt.ACK.match(text):
         p.ack = True
         return p
-    raw_question = question or bool(_QUESTION_START.match(text))
+    raw_question = question or bool(pt.QUESTION_START.match(text))
     clauses: list[str] = []
     commas: list[bool] = []  # a comma before clause i (so "a, and b" is not "a and b")
     pos = 0
-    for m in _SPLIT.finditer(text):
+    for m in pt.SPLIT.finditer(text):
         piece = text[pos:m.start()].strip()
         if piece:
             clauses.append(piece)
@@ -554,8 +436,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     for i, c in enumerate(clauses):
         got = _clause(pending_scope + c, info, p, raw_question)
         if not got and not pending_scope and i + 1 < len(clauses) and (
-                _has_place(c, info) or _GLOBAL.search(c) or any(
-                rx.search(c) for _, rx in _STAGES)) and not _UNCLEAR.search(c):
+                _has_place(c, info) or pt.GLOBAL.search(c) or any(
+                rx.search(c) for _, rx in pt.STAGES)) and not pt.UNCLEAR.search(c):
             pending_scope = c + " "  # "near my wrist, go slower"
             continue
         if not got and groups and groups[-1][1] and GRADE_ONLY.match(c):
@@ -564,7 +446,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             groups[-1][1][-1] = replace(last, k=k, graded=True)  # "faster, a little"
             continue
         if not got and pending_scope == "" and groups and groups[-1][1] and (
-                _has_place(c, info) or any(rx.search(c) for _, rx in _STAGES)):
+                _has_place(c, info) or any(rx.search(c) for _, rx in pt.STAGES)):
             last = groups[-1][1][-1]
             extra = _clause(f"near {c}", info, Parse(), raw_question) if last.where == \
                 "landmark" else []
@@ -600,33 +482,33 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     intents = [it for _, got in groups for it in got]
     p.intents = _merge(intents)
     if p.intents:
-        for kind, rx in (("undo", _UNDO), ("other_way", _OTHER), ("partial_undo", _PARTIAL)):
+        for kind, rx in (("undo", pt.UNDO), ("other_way", pt.OTHER), ("partial_undo", pt.PARTIAL)):
             if rx.search(text):
                 p.alt_reference = kind
                 p.ref_k, p.ref_graded = grade(text)
                 break
     if not p.intents:
-        if _UNDO.search(text):
+        if pt.UNDO.search(text):
             p.reference = "undo"
-        elif _OTHER.search(text):
+        elif pt.OTHER.search(text):
             p.reference = "other_way"
-        elif _PARTIAL.search(text):
+        elif pt.PARTIAL.search(text):
             p.reference = "partial_undo"
-        elif _LESS.search(text):
+        elif pt.LESS.search(text):
             p.reference = "less"
-        elif _MORE.search(text) and not _QUESTION_START.match(text):
+        elif pt.MORE.search(text) and not pt.QUESTION_START.match(text):
             p.reference = "more"
         if p.reference is not None:
-            rest = _PARTIAL.sub(" ", text) if p.reference == "partial_undo" else text
+            rest = pt.PARTIAL.sub(" ", text) if p.reference == "partial_undo" else text
             p.ref_k, p.ref_graded = grade(rest)
-    if not p.intents and p.reference is None and _CONTENT.search(text) and not p.missing \
+    if not p.intents and p.reference is None and pt.CONTENT.search(text) and not p.missing \
             and not re.search(r"\b(?:not|never|no|but)\b", text):
         p.ack = True
         return p
     if not p.intents and p.reference is None:
-        short = len(text.split()) <= 4 and not _SMALLTALK.search(text)
-        p.unclear = bool(((p.mentioned or p.missing) and short) or _UNCLEAR.search(text)
-                         or _NOUN.search(text) or p.blocked or p.unclear)
+        short = len(text.split()) <= 4 and not pt.SMALLTALK.search(text)
+        p.unclear = bool(((p.mentioned or p.missing) and short) or pt.UNCLEAR.search(text)
+                         or pt.NOUN.search(text) or p.blocked or p.unclear)
     return p
 
 
@@ -636,7 +518,7 @@ GRADE_ONLY = re.compile(r"^(?:yes |yeah |okay |just |maybe |only |please )*(?:" 
 
 def _has_place(clause: str, info: SceneInfo) -> bool:
     """True when ``clause`` names a body part or one of the scene's objects."""
-    if _BODY.search(clause):
+    if pt.BODY.search(clause):
         return True
     return any(w in info.objects for w in clause.split())
 

@@ -1,0 +1,131 @@
+"""Compiled patterns of the local parser: cues, scopes, stages, references, small talk.
+
+Built once at import from the word lists in :mod:`.lexicon`; every pattern matches whole words
+of normalized text (lower case, single spaces, commas kept).
+"""
+
+from __future__ import annotations
+
+import re
+
+from bridge_hri.interpret.local import lexicon as lx
+from bridge_hri.interpret.local.scope import body_word_pattern
+
+_START = r"(?<![a-z0-9])"  # a word starts here
+_END = r"(?![a-z0-9])"  # and ends here
+
+
+def rx(pattern: str) -> re.Pattern[str]:
+    """``pattern`` as whole words."""
+    return re.compile(_START + "(?:" + pattern + ")" + _END)
+
+
+VEL = tuple((rx(p), s) for p, s in lx.VELOCITY_CUES)
+FOR = tuple((rx(p), s) for p, s in lx.FORCE_CUES)
+NOUN = rx("|".join(lx.QUANTITY_NOUNS))
+NOUN_UP = rx(lx.NOUN_UP)
+NOUN_DOWN = rx(lx.NOUN_DOWN)
+ATTRACT_STRONG = rx(r"closer|nearer|toward(?:s)?|approach|in closer|more on|focus(?: more)? on"
+                    r"|concentrate on|over to|aim for|head (?:for|to)|lean in|come in|move in")
+ATTRACT_WEAK = rx(r"near|close to|on|at|to|around")
+FAR = rx(r"(?:too|so|very|a bit too|a little too|way too) far (?:away|off|from)(?: from)?"
+         r"|not close enough|could be closer|not near enough")
+CONTACT_VERB = rx(r"touch(?:es|ing)?|hit(?:s|ting)?|knock(?:s|ing)?(?: over| into)?"
+                  r"|bump(?:s|ing)?(?: into)?|brush(?:es|ing)?(?: against)?|graz(?:e|es|ing)"
+                  r"|poke|poking|run into|crash into|smack(?:ing)?|nudg(?:e|ing)")
+REPEL = rx(lx.REPEL)
+UP = rx(lx.UP_WORDS)
+DOWN = rx(lx.DOWN_WORDS)
+SHIFT = rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|further|farther"
+           r"|over|wipe|work|stay|keep)(?: \w+)?(?: to)? (?:the |your |my )?|to (?:the|your|my) )"
+           r"(left|right)(?! now| away| there| here)|(left|right)wards?"
+           r"|(?:move|go|shift|slide|scoot|come|step|lean|more|bit|little|further|farther) "
+           r"(forward|forwards|ahead)|^(?:a (?:bit|little|touch) |just |slightly )?(?:more )?"
+           r"(?:to the )?(left|right|forward|forwards|ahead)"
+           r"|(?:toward|towards|to) (?:the |your |my )?(left|right|back|front)(?! of)"
+           r"|(?:move|go|shift|slide|scoot|come|step|a bit|a little|more|further|farther) "
+           r"(back|backward|backwards)")
+BODY = re.compile(_START + r"(?:(left|right|other)\s+)?(" + body_word_pattern() + ")" + _END)
+STAGES = (
+    ("retreat", rx(r"on the way back from (?:my|the|your) \w+"
+                   r"|(?:when|while|as|whenever|once|if|after) (?:you are |you |it is |it )?"
+                   r"(?:mov(?:e|es|ing) away|go(?:ing)? away|pull(?:s|ing)? (?:away|back|out)"
+                   r"|leav(?:e|es|ing)|retreat(?:s|ing)?|back(?:s|ing)? (?:away|off|out)"
+                   r"|com(?:e|es|ing) back|go(?:ing)? back|head(?:s|ing)? back|return(?:s|ing)?"
+                   r"|withdraw(?:s|ing)?|(?:are )?done|finish(?:ed)?|lift(?:s|ing)? (?:off|up))"
+                   r"(?: from (?:me|my \w+|the \w+))?"
+                   r"|on the way (?:back|out|away)|(?:on|during) (?:the |your )?(?:way back|return"
+                   r"|retreat|withdrawal)|going back|moving away from me|away from me after"
+                   r"|on your way (?:back|out)|after (?:touching|feeding|wiping|scratching)"
+                   r"|after (?:each|every|the) (?:wipe|stroke|bite|pass|scratch|spoonful|touch)"
+                   r"|on (?:the|your) way up|(?:coming|going|moving|lifting) (?:back )?up")),
+    ("approach", rx(r"(?:when|while|as|whenever|before|if) (?:you are |you |it is |it )?"
+                    r"(?:com(?:e|es|ing)|mov(?:e|es|ing)|go(?:ing)?|head(?:s|ing)?"
+                    r"|approach(?:es|ing)?|get(?:s|ting)?|bring(?:s|ing)? (?:it|the spoon)?)"
+                    r"(?: (?:in|closer|close|near|over|up|down|down onto|onto|on))?"
+                    r"(?: (?:to|toward|towards|at|near|up to) "
+                    r"(?:me|my \w+|the \w+|your target))?"
+                    r"|on the way (?:in|to me|toward me|towards me|over|there)"
+                    r"|(?:on|during) (?:the |your )?(?:approach|way in|way to me|way over)"
+                    r"|coming (?:toward|towards|to|at) me|before (?:you )?(?:touch|reach)\w*"
+                    r"|com(?:e|ing) in|mov(?:e|ing) in|on the way (?:back )?to (?:my|the|your) \w+"
+                    r"|on (?:the|your) way down|(?:coming|going|moving) down (?:onto|to)")),
+    ("between", rx(r"(?:in )?between (?:strokes|wipes|bites|passes|rows|scratches|spoonfuls"
+                   r"|each \w+|them|touches)|when (?:you are )?not touching (?:me|my \w+)"
+                   r"(?: me| my \w+)?|on your way (?:in|to me|over)")),
+    ("contact", rx(r"(?:when|while|as|whenever) (?:you are |you |it is )?"
+                   r"(?:touch(?:es|ing)? me|in contact|on my \w+|(?:wip|scrub|wash|scratch|rubb|"
+                   r"clean|feed|press|work)\w*(?: me| my \w+)?)|during (?:the )?(?:contact|wiping"
+                   r"|scrubbing|washing|scratching|cleaning|feeding)")),
+    ("start", rx(r"(?:at|in|near|towards?|for) (?:the )?(?:very )?(?:start|beginning)"
+                 r"(?: of (?:it|the \w+|each \w+))?|at first|to begin with|first part|early on")),
+    ("end", rx(r"(?:at|in|near|towards?|for) (?:the )?(?:very )?end(?: of (?:it|the \w+))?"
+               r"|last part|at the finish|when (?:you are )?finishing|final part")),
+)
+TOWARD = rx(r"(?:way|going|heading|coming|moving|go|back) (?:back )?(?:to|toward|towards)")
+GLOBAL = rx(r"overall|everywhere|in general|generally|the whole (?:time|way|thing|trajectory)"
+            r"|all (?:the time|over|the way|along)|throughout|elsewhere|otherwise|the rest"
+            r"|everywhere else|in total|on the whole|across the board")
+GRADES = tuple((rx(p), k) for p, k in lx.GRADES)
+NEG = rx(r"not|never|stop|quit|nor|without|do not|can not|avoid|no more")
+ENOUGH = rx(r"enough")
+SPLIT = re.compile(r"\s*(?:,|;|\band\b(?! a half)|\bbut\b|\balso\b|\bplus\b|\bthen\b"
+                   r"|\bas well as\b"
+                   r"|\bwhile also\b|\band also\b)\s*")
+UNDO = rx(lx.UNDO)
+OTHER = rx(lx.OTHER_WAY)
+PARTIAL = rx(lx.PARTIAL_UNDO)
+MORE = rx(lx.MORE)
+LESS = rx(lx.LESS)
+UNCLEAR = rx(lx.UNCLEAR)
+SMALLTALK = rx(r"love|like|nice|pretty|beautiful|lovely|favou?rite|bought|gift|old|new"
+               r"|thanks|thank you|hello|hi")
+THIRD_PARTY = re.compile(
+    r"^(?:i|he|she|they|we|my (?!arm|wrist|elbow|hand|skin|forearm|shoulder|mouth|face)\w+"
+    r"|our \w+|his \w+|her \w+|people|everyone|somebody|someone)\b(?!.*\b(?:you|it|this|that"
+    r"|want|would like|like it|need|needs|prefer|wish|could use|please|robot)\b)")
+CONTENT = rx(r"(?:speed|pace|pressure|force|it|this|that|everything) (?:is|feels|seems) "
+             r"(?:fine|good|perfect|great|right|nice|okay|just right|comfortable|lovely|ideal)"
+             r"|i like (?:the|this|that|it|how)|(?:fast|slow|gentle|soft|firm|hard) enough"
+             r"|(?:thanks|thank you)(?: so much| very much| a lot)?")
+ACK = re.compile(r"^(?:oh |yes |yeah |okay |ah |wow |great |good )*(?:that is |this is |it is |"
+                 r"now )?(?:much |way |a lot |so )?(?:good|great|better|perfect|fine|nice|"
+                 r"lovely|okay|excellent|wonderful|right|just right|awesome|comfortable|much "
+                 r"better)(?: now| thanks| thank you| like that| keep it like that)*$")
+SELF = re.compile(r"(?:\bi (?:feel|am|was|felt|get)|\bi am feeling|\bwe are|\bhe is|\bshe is"
+                  r"|\bthey are|\bmy (?!\w+ (?:is|feels) (?:too|so))\w+ (?:is|was))"
+                  r"(?: (?:so|very|really|kind of|a bit|pretty))?\s*$")
+ADDRESS = rx(r"you|it|this|that|go|move|be|please|could|can|would|the robot|make|keep|get")
+QUESTION_START = re.compile(r"^(?!how about|what about|why not|what if)(?:how|what|why|where|who"
+                            r"|when (?:is|are|will|do|does|did|can)|are you|is it|is that"
+                            r"|do you|did you|have you)\b")
+SATISFIED = rx(r"(?:is|are|feels|seems) (?:fine|good|okay|great|perfect|right|just right)"
+               r"|(?<!not )(?:fast|slow|hard|soft|gentle|firm|strong) enough")
+STOP_HERE = rx(r"stop (?:right )?(?:here|there)|stay (?:right )?(?:here|there)|right there"
+               r"|that (?:spot|place) is (?:good|right)"
+               r"|(?:keep|stay) (?:at |on )?this (?:spot|place)")
+ME = rx(r"me|my body|my skin|you|the person|person|myself|him|her|them")
+MOVE_VERB = rx(r"go(?:es|ing)?|mov(?:e|es|ing)|stay(?:ing)?|com(?:e|ing)|get(?:ting)?"
+               r"|keep(?:ing)?|scratch(?:ing)?|wip(?:e|ing)|work(?:ing)?|stick"
+               r"|remain|rub(?:bing)?|wash(?:ing)?|scrub(?:bing)?|clean(?:ing)?|aim|put"
+               r"|bring|hold|press(?:ing)?|massag(?:e|ing)|spend|touch(?:ing)?|stop|avoid")
