@@ -225,3 +225,11 @@ def test_repair_does_not_invent_words(utterance: str) -> None:
 def test_object_names_are_repaired_where_a_name_is_expected() -> None:
     assert "mug" in normalize("slower near the mog", extra=("coffee", "mug")).text.split()
     assert "laptop" in normalize("avoid the lab top", extra=("laptop",)).text.split()
+
+
+@pytest.mark.parametrize("utterance", ["my son drives too fast", "I used to run fast",
+                                       "The speed is fine", "the pressure is perfect",
+                                       "I like the speed", "Thanks so much"])
+def test_remarks_that_are_not_requests_change_nothing(utterance: str) -> None:
+    r = ask("bathing", utterance)
+    assert not r.changes

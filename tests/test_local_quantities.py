@@ -294,3 +294,43 @@ def test_stage_toward_a_named_landmark() -> None:
     wps = set(r.modification.waypoints)
     assert wps and all(labels[i - 1] is None for i in wps)
     assert all(labels[i] == "bowl" or i + 1 in wps for i in wps if i < len(labels))
+
+
+@pytest.mark.parametrize(("utterance", "stage"), [
+    ("go slower when you lift off my arm", "retreat"), ("faster on your way down", "approach"),
+    ("speed up in between strokes", "between"), ("slower before you touch me", "approach"),
+    ("faster after each wipe", "retreat"), ("slower while wiping", "contact"),
+])
+def test_more_stage_phrasings(utterance: str, stage: str) -> None:
+    from bridge_hri.files import load_scene
+    from bridge_hri.interpret.local.scope import scene_info
+
+    sc = load_scene("bathing")
+    r = ask("bathing", utterance)
+    assert set(r.modification.waypoints) == set(scene_info(sc, sc.labels()).stages[stage]), r.raw
+
+
+@pytest.mark.parametrize(("utterance", "landmark", "toward"), [
+    ("more to the elbow", "left elbow", True), ("just below my elbow", "left elbow", True),
+    ("the itch is closer to my elbow", "left elbow", True), ("the itch is higher up", "left elbow",
+                                                             True),
+    ("you're too far from my elbow", "left elbow", True),
+])
+def test_descriptions_of_the_goal(utterance: str, landmark: str, toward: bool) -> None:
+    c = ask("scratching", utterance).modification.landmarks[landmark].attract
+    assert (c > 1) if toward else (c < 1)
+
+
+def test_spoon_phrasings() -> None:
+    assert ask("feeding", "the spoon doesn't reach my mouth").modification.landmarks[
+        "mouth"].attract > 1
+    assert ask("feeding", "stop short of my mouth").modification.landmarks["mouth"].attract < 1
+
+
+@pytest.mark.parametrize(("utterance", "quantity", "up"), [
+    ("the washcloth is rough", "force", False), ("you're slow", "velocity", True),
+    ("this is taking forever", "velocity", True), ("You're dragging", "velocity", True),
+])
+def test_descriptive_complaints(utterance: str, quantity: str, up: bool) -> None:
+    k = getattr(ask("bathing", utterance).modification, quantity)
+    assert (k > 1) if up else (k < 1)

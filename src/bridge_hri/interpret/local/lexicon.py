@@ -44,7 +44,8 @@ NEGATIONS = ("not", "never", "stop", "quit", "without", "nor")
 VELOCITY_CUES: tuple[tuple[str, int], ...] = (
     (r"speed (?:it |things |this )?up|hurry(?: up)?|rush(?:ing)?|pick up the pace"
      r"|pick (?:it|the pace|things) up|step it up|accelerate|get a move on"
-     r"|dragg?(?:ing|s)?(?: on)?|taking (?:forever|too long|ages|so long)|too long", +1),
+     r"|dragg?(?:ing|s)?(?: on)?|taking (?:forever|too long|ages|so long)|too long"
+     r"|like a (?:snail|turtle|tortoise)|snail pace", +1),
     (r"slow(?:ed|s|ing)? (?:it |things |this |yourself )?down|take (?:your|its|it|more|the) time"
      r"|decelerate|ease (?:off|up) (?:on )?the (?:speed|pace)", -1),
     (r"fast(?:er)?|quick(?:er|ly)?|rapid(?:ly)?|speedi(?:er|ly)|speedy|brisk(?:er|ly)?"
@@ -68,6 +69,9 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"|delicate(?:ly)?|feather(?:y)?|softl?i?er|smoother", -1),
     (r"(?:can ?not|barely|hardly) feel (?:it|that|anything|you)", +1),
 )
+# Cues that already are complaints: their sign is final (no "too" / "is" flip).
+FINAL_CUES = (r"dragg?(?:ing|s)?(?: on)?|taking (?:forever|too long|ages|so long)|too long"
+              r"|like a (?:snail|turtle|tortoise)|snail pace|(?:can ?not|barely|hardly) feel \w+")
 # Nouns that name a quantity; the direction then comes from a nearby verb/adjective.
 QUANTITY_NOUNS: Mapping[str, str] = {
     "speed": "velocity", "pace": "velocity", "velocity": "velocity", "tempo": "velocity",
@@ -88,6 +92,7 @@ ATTRACT = (r"closer|nearer|close|near|toward(?:s)?|approach|in closer|come in|mo
            r"|lean in|stay (?:on|with)|focus (?:on|more on)|concentrate on|more on|over to"
            r"|go to|move to|aim for|head (?:for|to)")
 REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean) around|steer clear|away"
+         r"|pull(?:ing)? (?:\w+ ){0,2}back|short of|stop before"
          r"|further from|farther from|back off|back away|keep (?:your |some )?distance"
          r"|give me (?:some |more )?(?:space|room)|avoid|stay off|keep off|keep clear|clear of"
          r"|too close|so close|off (?:of )?my|distance|further away|farther away|not near")
@@ -175,9 +180,16 @@ _COMPLAINT = re.compile(
     r"|terribly|super|incredibly))?)\s+$")
 
 
-def complaint_before(prefix: str) -> bool:
-    """True when the text just before a cue makes it a complaint ("too fast" = slow down)."""
-    return bool(_COMPLAINT.search(prefix))
+_STRICT_COMPLAINT = re.compile(r"\b(?:too|overly|way too|far too|so|excessively)\s+$")
+
+
+def complaint_before(prefix: str, *, strict: bool = False) -> bool:
+    """True when the text just before a cue makes it a complaint ("too fast" = slow down).
+
+    Not ``strict``, a description counts too ("it is rough", "you are slow"); ``strict`` is for
+    places, where "the itch is higher up" describes the goal rather than complains.
+    """
+    return bool((_STRICT_COMPLAINT if strict else _COMPLAINT).search(prefix))
 
 
 def number_factor(text: str) -> float | None:

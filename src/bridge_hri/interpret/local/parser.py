@@ -272,9 +272,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             s = 1 if sign == 2 else sign
             pre = clause[:m.start()]
             if sign == 1 and (re.search(r"\b(?:not|no|never|stop|do not)\b(?: \w+){0,3}\s*$", pre)
-                             or lx.complaint_before(pre)):
+                             or lx.complaint_before(pre, strict=True)):
                 s = -s
-            _, k, graded = _magnitude(clause, pre, clause[m.end():], s)
+            _, k, graded = _magnitude(clause, pre, clause[m.end():], s, m.group(0))
             if targets:
                 i = targets[0]
                 position_targets.add(i)
@@ -306,16 +306,18 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 continue
             used.append(m.span())
             pre = clause[:m.start()]
-            if lx.complaint_before(pre):
+            if lx.complaint_before(pre, strict=True):
                 sign = -sign
-            _, k, graded = _magnitude(clause, pre, clause[m.end():], 1)
+            _, k, graded = _magnitude(clause, pre, clause[m.end():], 1, m.group(0))
             limb_words = [mm for mm in mentions if mm.names and any(
                 w in mm.word for w in ("arm", "leg", "wrist", "elbow", "hand", "shoulder",
                                        "forearm", "knee", "ankle", "foot", "thigh"))]
             anchor = info.anchor(sign)
             targeted = [mm for mm in mentions if mm.names and mm.start > m.start()
                         and not any(w in mm.word for w in ("arm", "leg"))
-                        and re.search(r"\b(?:to|toward|towards|onto)\b", clause[m.end():mm.start])]
+                        and (re.search(r"\b(?:to|toward|towards|onto)\b", clause[m.end():mm.start])
+                             or (m.group(0) in ("above", "below", "beneath", "under")
+                                 and re.fullmatch(r" (?:my|the|your) ", clause[m.end():mm.start])))]
             if targeted:
                 pos.append(Intent("position", 1, k, graded, "landmark", targeted[0].names,
                                   mode="attract"))
@@ -384,7 +386,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             continue
         if pt.THIRD_PARTY.match(clause):
             continue  # "my son drives too fast", "I used to run fast"
-        pol = sign if noun else _polarity(prefix, suffix, sign)
+        final = noun or pt.FINAL.fullmatch(clause[a:b]) is not None
+        pol = sign if final else _polarity(prefix, suffix, sign)
         if pol is None or (pt.SATISFIED.search(clause[a:b + 25]) and not re.search(
                 r"\b(?:too|not|more|less|er)\b", prefix)):
             continue

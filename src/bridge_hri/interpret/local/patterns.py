@@ -22,13 +22,16 @@ def rx(pattern: str) -> re.Pattern[str]:
 
 VEL = tuple((rx(p), s) for p, s in lx.VELOCITY_CUES)
 FOR = tuple((rx(p), s) for p, s in lx.FORCE_CUES)
+FINAL = re.compile(lx.FINAL_CUES)
 NOUN = rx("|".join(lx.QUANTITY_NOUNS))
 NOUN_UP = rx(lx.NOUN_UP)
 NOUN_DOWN = rx(lx.NOUN_DOWN)
-ATTRACT_STRONG = rx(r"closer|nearer|toward(?:s)?|approach|in closer|more on|focus(?: more)? on"
+ATTRACT_STRONG = rx(r"closer|nearer|toward(?:s)?|approach|in closer|more on|more to(?:ward|wards)?"
+                    r"|focus(?: more)? on"
                     r"|concentrate on|over to|aim for|head (?:for|to)|lean in|come in|move in")
 ATTRACT_WEAK = rx(r"near|close to|on|at|to|around")
 FAR = rx(r"(?:too|so|very|a bit too|a little too|way too) far (?:away|off|from)(?: from)?"
+         r"|(?:does|do|can|could|will) not (?:reach|get to|touch)"
          r"|not close enough|could be closer|not near enough")
 CONTACT_VERB = rx(r"touch(?:es|ing)?|hit(?:s|ting)?|knock(?:s|ing)?(?: over| into)?"
                   r"|bump(?:s|ing)?(?: into)?|brush(?:es|ing)?(?: against)?|graz(?:e|es|ing)"
