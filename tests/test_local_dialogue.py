@@ -233,3 +233,10 @@ def test_object_names_are_repaired_where_a_name_is_expected() -> None:
 def test_remarks_that_are_not_requests_change_nothing(utterance: str) -> None:
     r = ask("bathing", utterance)
     assert not r.changes
+
+
+def test_keep_going_after_a_stop_resumes_without_a_change() -> None:
+    stop = ("Stop!", "global:\n  stop: true\nStopping now.")
+    r = ask("feeding", "keep going", (FASTER, stop))
+    assert not r.changes and not r.stop and not r.clarification
+    assert ask("feeding", "keep going", (FASTER,)).modification.velocity > 1

@@ -52,6 +52,8 @@ _YES = re.compile(r"^(?:yes|yeah|yep|sure|please|okay|ok|correct|right|exactly|d
                   r"yes please|please do|go ahead)(?: please| do that| that)*$")
 _NO = re.compile(r"^(?:no|nope|nah|no thanks|no thank you|not really|nothing|nothing really"
                  r"|never ?mind|forget it|it is fine|it is okay|all good|leave it)(?: thanks)?$")
+_RESUME = re.compile(r"^(?:okay |ok |alright |please |you can )*(?:keep going|continue|go on|"
+                     r"carry on|resume|start again|go ahead|proceed|you can go)(?: now| please)*$")
 _EVEN = re.compile(r"\b(?:even|still|again)\b")
 
 
@@ -260,6 +262,9 @@ class LocalInterpreter:
             return mod, assurance(said, seed, self.verbosity, even=even), conf
         if context.pending_question and _NO.match(text):
             return Modification(), "", 0.7
+        if _RESUME.search(text) and context.last is not None and context.last.reply.stop:
+            s = {"full": "Okay, I'll carry on.", "short": "Carrying on.", "silent": ""}
+            return Modification(), s[self.verbosity], 0.85  # resume after a stop: no change
         if p.reference is not None:
             last = last_change(context)
             if last is None:
