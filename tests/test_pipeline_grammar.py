@@ -52,6 +52,10 @@ def to_regex(gbnf: str) -> re.Pattern[str]:
             elif c in ")|?*+":
                 out.append(c)
                 i += 1
+            elif c == "{":  # bounded repetition {m,n}: the same in both syntaxes
+                j = body.index("}", i)
+                out.append(body[i:j + 1])
+                i = j + 1
             else:
                 i += 1
         return "".join(out)
@@ -91,6 +95,7 @@ def test_admits_the_wire_format() -> None:
         text = f"```yaml\n{to_wire(mod)}\n```\nI'm changing it."
         assert rx.fullmatch(text), text
     assert rx.fullmatch("```yaml\n```")  # "output nothing"
+    assert not rx.fullmatch("```yaml\n```\n" + "x" * 300)  # a bounded sentence
 
 
 @pytest.mark.parametrize("bad", [

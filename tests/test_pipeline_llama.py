@@ -136,6 +136,14 @@ def test_interpreter_over_llama_sends_grammar_and_greedy(stub_llama: type[StubLl
     interp.close()
 
 
+def test_a_prompt_too_long_for_the_context_is_a_server_error(tiny_gguf: Path) -> None:
+    from bridge_hri.llm.base import LLMServerError
+
+    with LlamaClient(tiny_gguf, n_ctx=512) as client, pytest.raises(LLMServerError,
+                                                                    match="do not fit"):
+        client.complete([ChatMessage("user", "x " * 2000)])  # type: ignore[attr-defined]
+
+
 def test_without_state_dir_nothing_is_written(stub_llama: type[StubLlama], gguf: Path) -> None:
     client = LlamaClient(gguf, state_dir=None)
     assert client.warm("sys") == "computed"
@@ -155,11 +163,97 @@ def test_missing_library_is_a_backend_error(monkeypatch: pytest.MonkeyPatch, ggu
         LlamaClient(gguf).connect()
 
 
-def test_real_library_loads() -> None:
-    llama_cpp = pytest.importorskip("llama_cpp", reason="llama-cpp-python ([llm-local]) absent")
-    assert hasattr(llama_cpp, "Llama") and hasattr(llama_cpp, "LlamaGrammar")
-    text = wire_grammar(["left wrist"], 3, ["up", "down"])
-    assert llama_cpp.LlamaGrammar.from_string(text, verbose=False) is not None
+def write_tiny_gguf(path: Path, seed: int = 0) -> Path:
+    """A random 1-layer llama-architecture model with a byte vocabulary (~100 kB).
+
+    Its text is nonsense, but it runs through the real llama.cpp: grammar sampling, KV state
+    save and load, prefix reuse.
+    """
+    gguf = pytest.importorskip("gguf", reason="the gguf package (to write a test model) absent")
+    import numpy as np
+
+    rng = np.random.default_rng(seed)
+    e, heads, ff = 32, 2, 64
+    tokens = ["<unk>", "<s>", "</s>"] + [f"<0x{b:02X}>" for b in range(256)]
+    w = gguf.GGUFWriter(str(path), "llama")
+    w.add_context_length(32768)  # a byte vocabulary makes the prompt ~10k tokens
+    w.add_embedding_length(e)
+    w.add_block_count(1)
+    w.add_feed_forward_length(ff)
+    w.add_head_count(heads)
+    w.add_head_count_kv(heads)
+    w.add_layer_norm_rms_eps(1e-5)
+    w.add_rope_dimension_count(e // heads)
+    w.add_tokenizer_model("llama")
+    w.add_token_list(tokens)
+    w.add_token_scores([0.0] * len(tokens))
+    w.add_token_types([2, 3, 3] + [6] * 256)  # unknown, control x2, bytes
+    w.add_bos_token_id(1)
+    w.add_eos_token_id(2)
+    w.add_unk_token_id(0)
+
+    def rand(name: str, *shape: int) -> None:
+        w.add_tensor(name, (rng.standard_normal(shape) * 0.02).astype(np.float32))
+
+    def ones(name: str) -> None:
+        w.add_tensor(name, np.ones(e, dtype=np.float32))
+
+    rand("token_embd.weight", len(tokens), e)
+    ones("output_norm.weight")
+    rand("output.weight", len(tokens), e)
+    ones("blk.0.attn_norm.weight")
+    for t in ("q", "k", "v", "output"):
+        rand(f"blk.0.attn_{t}.weight", e, e)
+    ones("blk.0.ffn_norm.weight")
+    rand("blk.0.ffn_gate.weight", ff, e)
+    rand("blk.0.ffn_up.weight", ff, e)
+    rand("blk.0.ffn_down.weight", e, ff)
+    w.write_header_to_file()
+    w.write_kv_data_to_file()
+    w.write_tensors_to_file()
+    w.close()
+    return path
+
+
+@pytest.fixture
+def tiny_gguf(tmp_path: Path) -> Path:
+    pytest.importorskip("llama_cpp", reason="llama-cpp-python ([llm-local]) is not installed")
+    return write_tiny_gguf(tmp_path / "tiny.gguf")
+
+
+def test_real_llama_output_always_parses_under_the_grammar(tiny_gguf: Path) -> None:
+    from bridge_hri.interpret.prompt import messages
+    from bridge_hri.modification import parse_reply
+
+    scene = load_scene("bathing")
+    g = wire_grammar(scene.landmarks.names, len(scene.trajectory), scene.frame.names())
+    with LlamaClient(tiny_gguf, n_ctx=16384, state_dir=None) as client:
+        for utterance in ("Go slower.", "Softer on my elbow.", "I'm happy today."):
+            msgs = messages(utterance, Context(scene))
+            done = client.complete(msgs, grammar=g, max_tokens=160)  # type: ignore[attr-defined]
+            parse_reply(done.text, landmarks=scene.landmarks, n_waypoints=len(scene.trajectory))
+            assert done.text.startswith("```yaml\n")
+
+
+def test_real_llama_state_restore_gives_the_same_reply(tiny_gguf: Path, tmp_path: Path) -> None:
+    from bridge_hri.interpret.prompt import messages
+
+    msgs = messages("Go slower.", Context(load_scene("feeding")))
+    g = wire_grammar(["mouth"], 3, ["up", "down"])
+    state_dir = tmp_path / "state"
+    cold = LlamaClient(tiny_gguf, n_ctx=16384, state_dir=state_dir)
+    a = cold.complete(msgs, grammar=g, max_tokens=48).text
+    assert cold.last_warm == "computed" and len(list(state_dir.glob("*.state"))) == 1
+    b = cold.complete(msgs, grammar=g, max_tokens=48).text  # in-process prefix reuse
+    cold.close()
+    restarted = LlamaClient(tiny_gguf, n_ctx=16384, state_dir=state_dir)
+    c = restarted.complete(msgs, grammar=g, max_tokens=48).text
+    assert restarted.last_warm == "loaded"
+    restarted.close()
+    fresh = LlamaClient(tiny_gguf, n_ctx=16384, state_dir=None)
+    d = fresh.complete(msgs, grammar=g, max_tokens=48).text
+    fresh.close()
+    assert a == b == c == d
 
 
 @pytest.mark.live

@@ -21,13 +21,14 @@ from __future__ import annotations
 import json
 from collections.abc import Iterable, Sequence
 
-# Multipliers: digits with an optional decimal part, or the fraction 1/x the prompt asks for.
+# The sentence: printable ASCII without backticks, at most ~240 characters.
+# Multipliers: one digit with an optional decimal part (the bound is 3), or the fraction 1/x.
 _COMMON = r'''
 mult ::= "1/" num | num
-num ::= [0-9] [0-9]? ("." [0-9] [0-9]?)?
+num ::= [1-9] ("." [0-9] [0-9]?)? | "0." [1-9] [0-9]?
 dist ::= "0." [0-9] [0-9]? [0-9]?
 flag ::= "true" | "false"
-sentence ::= [^\n`] [^\n`]*
+sentence ::= [!-_a-~] [ -_a-~]{0,240}
 '''
 
 
@@ -51,8 +52,12 @@ def wire_grammar(landmarks: Sequence[str], n_waypoints: int,
     if n_waypoints < 1:
         raise ValueError(f"a trajectory has at least one waypoint, got {n_waypoints}")
     entries = ["wp-entry", "global-entry"]
+    # At most one entry per scope (n waypoints, the landmarks, global): nested optionals, so a
+    # model that starts repeating itself must close the block instead of running to max_tokens.
+    depth = n_waypoints + len(landmarks) + 1
     rules = [
-        'root ::= "```yaml\\n" entry* "```" ("\\n" sentence)?',
+        'root ::= "```yaml\\n" ' + "(entry " * depth + ")?" * depth
+        + ' "```" ("\\n" sentence)?',
         "",
         'wp-entry ::= "waypoint " wp-num ":\\n" wp-field wp-field?',
         "wp-num ::= " + _alternatives(str(i) for i in range(n_waypoints, 0, -1)),

@@ -175,9 +175,18 @@ class LlamaClient(ClientContext):
     def complete(self, messages: list[ChatMessage], *, grammar: str | None = None,
                  max_tokens: int = 256) -> Completion:
         self.connect()
-        if messages and messages[0].role == "system":
-            self.warm(messages[0].content)
         prompt = self._format(messages, add_generation_prompt=True)
+        n_prompt = len(self._llm.tokenize(prompt.encode("utf-8"), add_bos=True, special=True))
+        if n_prompt + max_tokens > self.n_ctx:
+            raise LLMServerError(f"{self.model}: the prompt ({n_prompt} tokens) and reply "
+                                 f"({max_tokens}) do not fit n_ctx={self.n_ctx}",
+                                 model=self.model)
+        if messages and messages[0].role == "system":
+            try:
+                self.warm(messages[0].content)
+            except (ValueError, RuntimeError) as e:
+                raise LLMServerError(f"{self.model}: prefill failed: {e}", model=self.model
+                                     ) from None
         kwargs: dict[str, Any] = {}
         if grammar is not None:
             from llama_cpp import LlamaGrammar
