@@ -70,7 +70,10 @@ def stub_llama(monkeypatch: pytest.MonkeyPatch) -> type[StubLlama]:
             return ("grammar", text)
 
     mod.LlamaGrammar = LlamaGrammar  # type: ignore[attr-defined]
+    grammar_mod = types.ModuleType("llama_cpp.llama_grammar")
+    grammar_mod.LlamaGrammar = LlamaGrammar  # type: ignore[attr-defined]
     monkeypatch.setitem(sys.modules, "llama_cpp", mod)
+    monkeypatch.setitem(sys.modules, "llama_cpp.llama_grammar", grammar_mod)
     StubLlama.instances = []
     return StubLlama
 

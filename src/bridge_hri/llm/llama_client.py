@@ -170,7 +170,8 @@ class LlamaClient(ClientContext):
 
         fmt = Jinja2ChatFormatter(template=template, eos_token="", bos_token="",
                                   add_generation_prompt=add_generation_prompt)
-        return str(fmt(messages=[m.as_dict() for m in messages]).prompt)
+        chat: Any = [m.as_dict() for m in messages]
+        return str(fmt(messages=chat).prompt)
 
     def complete(self, messages: list[ChatMessage], *, grammar: str | None = None,
                  max_tokens: int = 256) -> Completion:
@@ -189,7 +190,7 @@ class LlamaClient(ClientContext):
                                      ) from None
         kwargs: dict[str, Any] = {}
         if grammar is not None:
-            from llama_cpp import LlamaGrammar
+            from llama_cpp.llama_grammar import LlamaGrammar
 
             kwargs["grammar"] = LlamaGrammar.from_string(grammar, verbose=self.verbose)
         t0 = time.perf_counter()
@@ -212,7 +213,7 @@ def _compact(state: Any) -> Any:
     are never read; ``load_state`` broadcasts the one kept row.
     """
     scores = getattr(state, "scores", None)
-    shape = getattr(scores, "shape", ())
+    shape: tuple[int, ...] = tuple(getattr(scores, "shape", ()))
     if scores is not None and len(shape) == 2 and shape[0] > 1:
         with contextlib.suppress(AttributeError):  # a read-only state: keep it whole
             state.scores = scores[-1:].copy()
