@@ -39,14 +39,22 @@ def _llm_ms(utterances: list[str], quick: bool) -> float | None:
     try:
         from bridge_hri.interpret.factory import make_interpreter
         llm = make_interpreter(f"llama:{path}")
+        connect = getattr(llm, "connect", None)
+        if callable(connect):
+            connect()  # loads the model and the cached prompt prefix; not timed
     except Exception:
         return None
     ctx = Context(load_scene("bathing"))
     times: list[float] = []
-    for u in utterances[: 3 if quick else 8]:
-        t0 = time.perf_counter()
-        llm.interpret(u, ctx)
-        times.append((time.perf_counter() - t0) * 1000.0)
+    try:
+        for u in utterances[: 3 if quick else 8]:
+            t0 = time.perf_counter()
+            llm.interpret(u, ctx)
+            times.append((time.perf_counter() - t0) * 1000.0)
+    finally:
+        close = getattr(llm, "close", None)
+        if callable(close):
+            close()
     return round(statistics.median(times), 1) if times else None
 
 
