@@ -240,3 +240,13 @@ def test_keep_going_after_a_stop_resumes_without_a_change() -> None:
     r = ask("feeding", "keep going", (FASTER, stop))
     assert not r.changes and not r.stop and not r.clarification
     assert ask("feeding", "keep going", (FASTER,)).modification.velocity > 1
+
+
+def test_repair_without_rapidfuzz_gives_the_same_text(monkeypatch: pytest.MonkeyPatch) -> None:
+    import bridge_hri.interpret.local.normalize as nz
+
+    damaged = ["go fast or", "be more jen tell", "near my risk", "slower near the mog",
+               "less presser", "softer on the fore arm", "I watched a movie last night"]
+    with_rf = [nz.normalize(u, extra=("coffee", "mug")).text for u in damaged]
+    monkeypatch.setattr(nz, "_Lev", None)
+    assert [nz.normalize(u, extra=("coffee", "mug")).text for u in damaged] == with_rf

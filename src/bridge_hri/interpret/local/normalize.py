@@ -3,20 +3,41 @@
 Speech-to-text damages exactly the words that matter ("fast or" for "faster", "jen tell" for
 "gentle", "risk" for "wrist"). Each unknown word, and each pair of words that may be one split
 word, is compared with the domain vocabulary (the lexicon's words plus this scene's landmark
-names) by edit distance (rapidfuzz, C++, about a microsecond a pair) and by a small phonetic key
+names) by edit distance (rapidfuzz, C++, well under a microsecond a pair; a pure-Python fallback
+when it is absent) and by a small phonetic key
 (a simplified metaphone written here, so no extra dependency). Words the parser knows are never
 replaced, so a clean utterance comes through unchanged.
 """
 
 from __future__ import annotations
 
+import importlib
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import Any
 
-from rapidfuzz import process
-from rapidfuzz.distance import Levenshtein
+_Lev: Any  # rapidfuzz's C++ edit distance; a pure-Python fallback keeps the core dependency-free
+try:
+    _Lev = importlib.import_module("rapidfuzz.distance").Levenshtein
+except ModuleNotFoundError:  # pragma: no cover - exercised only without rapidfuzz
+    _Lev = None
+
+
+def similarity(a: str, b: str) -> float:
+    """1 - Levenshtein distance / longer length (rapidfuzz's normalized similarity)."""
+    if _Lev is not None:
+        return float(_Lev.normalized_similarity(a, b))
+    if not a and not b:
+        return 1.0
+    prev = list(range(len(b) + 1))
+    for i, ca in enumerate(a, 1):
+        cur = [i]
+        for j, cb in enumerate(b, 1):
+            cur.append(min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (ca != cb)))
+        prev = cur
+    return 1.0 - prev[-1] / max(len(a), len(b))
 
 _CONTRACTIONS = (
     (r"\bcan't\b|\bcannot\b", "can not"), (r"\bwon't\b", "will not"), (r"\bain't\b", "is not"),
@@ -181,17 +202,23 @@ def _best(token: str, words: tuple[str, ...], keys: dict[str, list[str]],
     for cand in keys.get(key, ()):
         if cand in scene and not named:
             continue  # object names are repaired only where a name is expected ("the mog")
-        sim = Levenshtein.normalized_similarity(token, cand)
+        sim = similarity(token, cand)
         need = 0.5 if len(key) >= 3 or cand in scene else 0.6
         if sim >= need and (best is None or sim > best[0]):
             best = (sim, cand)
     if best is not None:
         return best[1]
-    hit = process.extractOne(token, words, scorer=Levenshtein.normalized_similarity,
-                             score_cutoff=0.85)
-    if hit is not None and len(token) >= 5 and str(hit[0])[0] == token[0] \
-            and token not in (f"{hit[0]}s", f"{hit[0]}es"):
-        return str(hit[0])
+    if len(token) < 5:
+        return None
+    best_word, best_sim = "", 0.85  # the first word with the highest similarity >= 0.85
+    for w in words:
+        if abs(len(w) - len(token)) <= 2:
+            sim = similarity(token, w)
+            if sim > best_sim or (sim == best_sim and not best_word):
+                best_word, best_sim = w, sim
+    if best_word and best_word[0] == token[0] and token not in (f"{best_word}s",
+                                                                 f"{best_word}es"):
+        return best_word
     return None
 
 
