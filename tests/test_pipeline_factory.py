@@ -143,8 +143,10 @@ def test_cli_flags_and_env_at_the_edge(monkeypatch: pytest.MonkeyPatch) -> None:
     client: Any = interp.client
     assert client.base_url == "http://127.0.0.1:11434/v1" and client.api_key == "sk-mine"
     assert client.timeout == 7 and client.max_retries == 0 and client.model == "qwen2.5:1.5b"
-    args = parse(["-i", "openai:m", "--base-url", "http://h:1/v1"])
-    assert interpreter_from_args(args).client.base_url == "http://h:1/v1"  # type: ignore[attr-defined]
+    args = parse(["-i", "openai:m", "--base-url", "http://h:1/v1", "--grammar-field", "grammar"])
+    built: Any = interpreter_from_args(args)
+    assert built.client.base_url == "http://h:1/v1" and built.client.grammar_param == "grammar"
+    assert built.grammar  # the interpreter then builds a grammar per trajectory
 
 
 def test_azure_classic_options_pass_through() -> None:

@@ -124,6 +124,9 @@ def add_interpreter_args(parser: argparse.ArgumentParser) -> None:
                    help=f"seconds per LLM request (default: {DEFAULT_TIMEOUT_S:g})")
     g.add_argument("--retries", type=int, default=DEFAULT_RETRIES, metavar="N",
                    help=f"LLM request retries on timeouts and 5xx (default: {DEFAULT_RETRIES})")
+    g.add_argument("--grammar-field", default=None, metavar="FIELD",
+                   help="send the wire-format GBNF grammar in this request field: 'grammar' "
+                        "for llama.cpp's server, 'guided_grammar' for vLLM (default: none)")
 
 
 def interpreter_from_args(args: argparse.Namespace) -> Interpreter:
@@ -136,4 +139,5 @@ def interpreter_from_args(args: argparse.Namespace) -> Interpreter:
         api_key=os.environ.get(key_var) or None,
         timeout=getattr(args, "timeout", DEFAULT_TIMEOUT_S),
         retries=getattr(args, "retries", DEFAULT_RETRIES),
+        grammar_param=getattr(args, "grammar_field", None),
     )
