@@ -30,6 +30,8 @@ def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
         sub, "chat", "type utterances to the robot; see its reply, what changed and the latency",
         ["bridge chat bathing --interpreter openai:gpt-4.1",
          "bridge chat feeding --interpreter openai:qwen2.5:1.5b --base-url http://localhost:11434/v1",
+         "bridge chat bathing -i openai:local --base-url http://localhost:8080/v1 "
+         "--grammar-field grammar",
          "printf 'Go slower.\\n/undo\\n' | bridge chat scratching --log chat.jsonl",
          "bridge chat table-wiping --interpreter llama:qwen2.5-1.5b-instruct-q4_k_m.gguf"])
     p.add_argument("trajectory", metavar="TRAJ", nargs="?", default="bathing",
