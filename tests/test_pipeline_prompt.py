@@ -42,6 +42,7 @@ RULE_KEYWORDS = {
     "shift": ["shift:", "0.02", "0.01", "0.04", "directions listed"],
     "valid landmark names only": ["only valid landmark names"],
     "landmarks over waypoints": ["Prefer one landmark entry over many waypoint"],
+    "side from the trajectory": ["which side", "the side the trajectory visits"],
 }
 
 

@@ -78,8 +78,10 @@ Every adjustment is one of three scopes:
     "scope_rules": """\
 Rules for applying changes:
 - Landmark references: only modify the landmark entry. The landmarks in the given list are the
-  only valid landmark names; never invent others. Prefer one landmark entry over many waypoint
-  entries when a request names a landmark (it is shorter and smoother).
+  only valid landmark names; never invent others. When the person does not say which side
+  ("my elbow"), use the landmark on the side the trajectory visits, from the sketch. Prefer one
+  landmark entry over many waypoint entries when a request names a landmark (it is shorter and
+  smoother).
 - Local vs. global: default to global unless the request clearly refers to a specific part of
   the trajectory.
 - Multiple changes: one request may change several values, but do not apply both a local and a
