@@ -228,9 +228,8 @@ def test_factory_builds_openai_interpreter_against_local_server(server: FakeServ
 
 
 def test_official_endpoint_without_key_is_a_config_error() -> None:
-    client = OpenAIClient("gpt-4.1")
     with pytest.raises(ConfigError, match="OPENAI_API_KEY"):
-        client.connect()
+        OpenAIClient("gpt-4.1")  # checked when built, before any request
 
 
 def test_constructor_does_no_io() -> None:

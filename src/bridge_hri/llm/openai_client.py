@@ -64,6 +64,9 @@ class OpenAIClient(ClientContext):
             raise ConfigError(f"openai: retries must be >= 0, got {max_retries}")
         if azure_endpoint and not api_version:
             raise ConfigError("openai: azure_endpoint needs api_version (e.g. 2024-10-21)")
+        if base_url is None and azure_endpoint is None and not api_key:
+            raise ConfigError("openai: no API key for api.openai.com; set OPENAI_API_KEY (or "
+                              "--api-key-env NAME), or give --base-url of a local server")
         self.model = model
         self.base_url = base_url
         self.api_key = api_key
@@ -87,10 +90,6 @@ class OpenAIClient(ClientContext):
         except ImportError:
             raise BackendError("the openai SDK is not installed: pip install 'bridge-hri[llm]'"
                                ) from None
-        official = self.base_url is None and self.azure_endpoint is None
-        if official and not self.api_key:
-            raise ConfigError("openai: no API key; set OPENAI_API_KEY (or --api-key-env NAME), "
-                              "or give --base-url of a local server")
         key = self.api_key or NO_KEY
         if self.azure_endpoint:
             self._client = openai.AzureOpenAI(
