@@ -62,16 +62,19 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"|push(?:ing)? (?:harder|more(?! \w+ly| gentl| soft| light)|in)"
      r"|dig in|bear down|put (?:some )?(?:more )?(?:weight|muscle|effort) (?:into|in)", +1),
     (r"ease (?:up|off)|go easy|easy on|back off (?:the )?(?:pressure|force)|lighten up"
-     r"|let up", -1),
+     r"|let up|take (?:it|things) easy", -1),
     (r"hard(?:er)?|firm(?:er|ly)?|strong(?:er|ly)?|deep(?:er|ly)?|heav(?:ier|y|ily)"
      r"|rough(?:er|ly)?|intense|vigorous(?:ly)?|tight(?:er|ly)?|forceful(?:ly)?|brutal", +1),
     (r"gentl(?:e|er|y)|soft(?:er|ly)?|light(?:er|ly)?|weak(?:er)?|tender(?:ly)?|eas(?:ier|ily)"
      r"|delicate(?:ly)?|feather(?:y)?|softl?i?er|smoother", -1),
-    (r"(?:can ?not|barely|hardly) feel (?:it|that|anything|you)", +1),
+    (r"(?:can ?not|barely|hardly|scarcely|do not|can only just) feel (?:it|that|anything|you"
+     r"|a thing|much|(?:the|your|this|that) \w+)", +1),
 )
 # Cues that already are complaints: their sign is final (no "too" / "is" flip).
 FINAL_CUES = (r"dragg?(?:ing|s)?(?: on)?|taking (?:forever|too long|ages|so long)|too long"
-              r"|like a (?:snail|turtle|tortoise)|snail pace|(?:can ?not|barely|hardly) feel \w+")
+              r"|like a (?:snail|turtle|tortoise)|snail pace"
+              r"|(?:can ?not|barely|hardly|scarcely|do not|can only just) feel"
+              r" (?:(?:the|your|this|that) )?\w+")
 # Nouns that name a quantity; the direction then comes from a nearby verb/adjective.
 QUANTITY_NOUNS: Mapping[str, str] = {
     "speed": "velocity", "pace": "velocity", "velocity": "velocity", "tempo": "velocity",
@@ -95,7 +98,9 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean) around|steer 
          r"|pull(?:ing)? (?:\w+ ){0,2}back|short of|stop before"
          r"|further from|farther from|back off|back away|keep (?:your |some )?distance"
          r"|give me (?:some |more )?(?:space|room)|avoid|stay off|keep off|keep clear|clear of"
-         r"|too close|so close|off (?:of )?my|distance|further away|farther away|not near")
+         r"|too close|so close|off (?:of )?my|distance|further away|farther away|not near"
+         r"|(?:too|so) near|not (?:so|too|that) (?:close|near)"
+         r"|give (?:me|it|my \w+|the \w+|your \w+)(?: \w+){0,3} (?:space|room|clearance|berth)")
 UP_WORDS = (r"further up|farther up|higher up|higher|up(?:ward|wards)?|above|upper|raise"
             r"|(?<=too )high|(?<=so )high")
 DOWN_WORDS = (r"further down|farther down|lower down|lower|down(?:ward|wards)?|below|beneath"
@@ -145,7 +150,13 @@ UNDO = (r"undo|un do|go back(?! a little| a bit| slightly| partway| some| a touc
         r"|go back to before|i changed my mind|ignore (?:that|what i said)|disregard (?:that|it)"
         r"|(?:was|it was) better before"
         r"|(?:liked|preferred|prefer) (?:it )?(?:better )?(?:before|the"
-        r" way it was|how it was)|(?:change|put|set|turn) it back|back the way it was")
+        r" way it was|how it was)|(?:change|put|set|turn) it back|back the way it was"
+        r"|(?:put|set|turn|bring|change|take|get) (?:it|that|this|things|everything|the \w+)"
+        r"(?: \w+)? back(?: to)?(?: how| the way| what| where)? (?:it|they|that) (?:was|were|used)"
+        r"|back to (?:how|the way|what) (?:it|they) (?:was|were|used to be)"
+        r"|(?:the )?(?:old|original|previous|earlier|usual) (?:speed|pace|pressure|force|way"
+        r"|setting|position) (?:again|back)|as (?:it|they) (?:was|were) before"
+        r"|restore (?:it|that|the \w+)")
 OTHER_WAY = (r"(?:the )?other way(?: around| round)?|(?:the )?opposite(?: way| direction)?"
              r"|wrong (?:way|direction)|other direction|reverse direction"
              r"|i (?:meant|said) the opposite")
@@ -156,8 +167,11 @@ PARTIAL_UNDO = (r"too much|(?:a bit|a little|slightly|just a bit) too (?:much|fa
                 r"|back it (?:off|down)|rein it in")
 MORE = (r"more|again|keep going|even more|further|some more|a bit more|a little more|same again"
         r"|do (?:that|it) again|once more|do more|keep it up|continue|still not enough"
-        r"|not enough|more of that|still|that direction|go on|turn it up")
-LESS = r"less|a bit less|a little less|turn it down|not as much|fewer"
+        r"|not enough|more of that|still|that direction|go on|turn it up"
+        r"|(?:increase|boost|raise|amplify|intensify|strengthen|up) (?:it|that|this|them)")
+LESS = (r"less|a bit less|a little less|turn it down|not as much|fewer"
+        r"|(?:reduce|decrease|lessen|lower|cut|soften|weaken|scale back|tone down) (?:it|that|this"
+        r"|them)(?! down| up)|(?:reduce|decrease|lessen|cut back|scale back|scale down)(?= |$)")
 
 # An utterance with these and no cue is an unclear request about the motion (ask, never act).
 UNCLEAR = (r"feel(?:s|ing)? (?:weird|strange|odd|off|wrong|bad|funny|not right|uncomfortable)"
@@ -171,7 +185,10 @@ UNCLEAR = (r"feel(?:s|ing)? (?:weird|strange|odd|off|wrong|bad|funny|not right|u
            r"|careful(?:ly)?|better|improve|annoying|bother(?:s|ing)?|tickl(?:e|es|ing)"
            r"|stings?|pinch(?:es|ing)?|scratchy|itchy|too much|i (?:am|feel) not sure"
            r"|(?:a )?(?:bit|little) much|somewhere else|elsewhere|another (?:spot|place|area)"
-           r"|(?:a )?different (?:spot|place|area|way)|not (?:there|that spot|here)")
+           r"|(?:a )?different (?:spot|place|area|way)|not (?:there|that spot|here)"
+           r"|something (?:is )?(?:off|wrong|not right)|not (?:how|what) i (?:wanted|meant|asked"
+           r"|expected|had in mind|like|want)|not (?:happy|pleased|satisfied)|unhappy|dissatisfied"
+           r"|(?:not|never) (?:quite |really |exactly )?(?:what|how) (?:i|it should)")
 
 _COMPLAINT = re.compile(
     r"\b(?:too|overly|way too|far too|so|excessively"

@@ -42,7 +42,8 @@ def similarity(a: str, b: str) -> float:
 _CONTRACTIONS = (
     (r"\bcan't\b|\bcannot\b", "can not"), (r"\bwon't\b", "will not"), (r"\bain't\b", "is not"),
     (r"\bshan't\b", "shall not"), (r"n't\b", " not"), (r"'re\b", " are"), (r"'m\b", " am"),
-    (r"\b(it|that|this|there|what|he|she|who|where|how|here)'s\b", r"\1 is"), (r"'ll\b", " will"),
+    (r"\b(it|that|this|there|what|he|she|who|where|how|here|something|everything|nothing"
+     r"|someone|everyone|anything|one)'s\b", r"\1 is"), (r"'ll\b", " will"),
     (r"'d\b", " would"), (r"'ve\b", " have"), (r"'s\b", ""), (r"\bgonna\b", "going to"),
     (r"\bwanna\b", "want to"), (r"\bgotta\b", "have to"), (r"\bya\b", "you"),
     (r"\bok\b|\bokay\b", "okay"),

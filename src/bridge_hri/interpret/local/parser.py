@@ -107,6 +107,8 @@ def _magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
     head = " ".join(prefix.split()[-5:])
     near = head + f" {cue} " + " ".join(suffix.split()[:4])
     k, graded = grade(near, len(head) + 1, len(cue))
+    if not graded:  # "ease up on the pressure a little": the grade may sit anywhere
+        k, graded = grade(clause, len(prefix), len(cue))
     return sign, k, graded
 
 
@@ -132,8 +134,8 @@ def _find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[_Mention]
         taken.append((m.start(1), m.end(1)))
     for m in pt.BODY.finditer(clause):
         side, word = m.group(1), m.group(2)
-        if word == "back":
-            continue
+        if word in ("back", "skin"):
+            continue  # "back" is a direction; the skin is the whole person, not a place
         if any(a <= m.start(2) < b for a, b in taken):
             continue
         base = lx.BODY_WORDS[word]
@@ -174,7 +176,7 @@ def _free(span: tuple[int, int], used: list[tuple[int, int]]) -> bool:
 
 def _polarity(prefix: str, suffix: str, sign: int) -> int | None:
     """The sign after negation / complaint / "less"; None when the cue is a satisfied remark."""
-    words = prefix.split()[-4:]
+    words = prefix.split()[-5:]
     pre = " ".join(words)
     if re.match(r"^\s*enough\b", suffix):
         return sign if pt.NEG.search(pre) else None
@@ -189,12 +191,20 @@ def _polarity(prefix: str, suffix: str, sign: int) -> int | None:
 def _cues(clause: str, used: list[tuple[int, int]]) -> list[tuple[str, int, int, int, bool]]:
     """(quantity, sign, start, end, is_noun) for velocity/force cues, longest patterns first."""
     found: list[tuple[str, int, int, int, bool]] = []
+    speed_talk = [m for m in pt.SPEED_TALK.finditer(clause) if _free(m.span(), used)]
     for quantity, table in (("velocity", pt.VEL), ("force", pt.FOR)):
         for rx, sign in table:
             for m in rx.finditer(clause):
                 if _free(m.span(), used):
                     used.append(m.span())
-                    found.append((quantity, sign, m.start(), m.end(), False))
+                    q = quantity
+                    if q == "force" and speed_talk and pt.AMBIGUOUS.fullmatch(m.group(0)) \
+                            and not pt.FORCE_TALK.search(clause):
+                        q = "velocity"  # "take it easier on the pace": the speed, not force
+                        used.extend(t.span() for t in speed_talk if _free(t.span(), used))
+                        if any(f[0] == "velocity" for f in found):
+                            continue
+                    found.append((q, sign, m.start(), m.end(), False))
     for m in pt.NOUN.finditer(clause):
         if not _free(m.span(), used):
             continue
@@ -221,8 +231,11 @@ def _cues(clause: str, used: list[tuple[int, int]]) -> list[tuple[str, int, int,
 
 
 def _stage(clause: str, used: list[tuple[int, int]]) -> tuple[str | None, tuple[int, int] | None]:
+    arrival = pt.ARRIVAL.search(clause)
     for name, rx in pt.STAGES:
         m = rx.search(clause)
+        if m and arrival is not None and m.start() == arrival.start():
+            continue  # "when you get to my mouth" is at the mouth, not on the way there
         if m and _free(m.span(), used):
             used.append(m.span())
             return name, m.span()
@@ -248,6 +261,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             used.append(stage_span)
     for mm in mentions:
         used.append((mm.start, mm.end))
+    mention_spans = {(mm.start, mm.end) for mm in mentions}
     explicit_global = bool(pt.GLOBAL.search(clause))
     if pt.STOP_HERE.search(clause):
         parse.stop_here = True
@@ -263,8 +277,11 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     neg_clause = bool(pt.NEG.search(clause))
     for rx, sign in ((pt.FAR, 2), (pt.REPEL, -1), (pt.ATTRACT_STRONG, 1)):
         for m in rx.finditer(clause):
-            if not _free(m.span(), used):
-                continue
+            if not _free(m.span(), [u for u in used if u not in mention_spans]):
+                continue  # a place may sit inside the cue ("give my elbow more room")
+            if stage is not None and not mentions and cues and re.fullmatch(
+                    r"(?:\w+ )?(?:away|back|out|closer|nearer|in|in closer)", m.group(0)):
+                continue  # "when you're done, move away faster": the stage, said twice
             used.append(m.span())
             targets = [i for i, mm in enumerate(mentions) if mm.start >= m.start()
                        and i not in position_targets] or [
@@ -302,7 +319,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 continue
             m = um
             if re.search(r"\b(?:turn|speed|hurry|pick|ease|slow|let|lighten|calm|give)(?: \w+)? $",
-                         clause[:m.start()]):
+                         clause[:m.start()]) or (m.group(0) == "down" and re.search(
+                    r"\b(?:press|push|bear|weigh|pressing|pushing|presses|pushes)(?: it)? $",
+                    clause[:m.start()])):
                 continue
             used.append(m.span())
             pre = clause[:m.start()]
@@ -384,9 +403,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             continue
         if pt.SELF.search(prefix) and not pt.ADDRESS.search(prefix + " " + suffix):
             continue
-        if pt.THIRD_PARTY.match(clause):
-            continue  # "my son drives too fast", "I used to run fast"
         final = noun or pt.FINAL.fullmatch(clause[a:b]) is not None
+        if pt.THIRD_PARTY.match(clause) and not (final and not noun):
+            continue  # "my son drives too fast", "I used to run fast" ("I can't feel it" is ours)
         pol = sign if final else _polarity(prefix, suffix, sign)
         if pol is None or (pt.SATISFIED.search(clause[a:b + 25]) and not re.search(
                 r"\b(?:too|not|more|less|er)\b", prefix)):
@@ -436,12 +455,16 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     pending_scope = ""
     groups: list[tuple[str, list[Intent]]] = []
     comma_after: list[bool] = []
+    leads: list[bool] = []  # the group's scope was said first ("near my elbow, go slower")
     for i, c in enumerate(clauses):
+        if i + 1 < len(clauses) and pt.STAGE_LEAD.match(c) and not _has_cue(c) \
+                and any(rx.search(c) for _, rx in pt.STAGES):
+            pending_scope += c + " "  # "while you're coming toward me, go slower"
+            continue
         got = _clause(pending_scope + c, info, p, raw_question)
-        if not got and not pending_scope and i + 1 < len(clauses) and (
-                _has_place(c, info) or pt.GLOBAL.search(c) or any(
-                rx.search(c) for _, rx in pt.STAGES)) and not pt.UNCLEAR.search(c):
-            pending_scope = c + " "  # "near my wrist, go slower"
+        if not got and i + 1 < len(clauses) and _own_scope(c, info) \
+                and not pt.UNCLEAR.search(c):
+            pending_scope += c + " "  # "near my wrist, go slower"; "at the end, when you leave"
             continue
         if not got and groups and groups[-1][1] and GRADE_ONLY.match(c):
             k, _ = grade(c)
@@ -468,9 +491,25 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                 if again:
                     groups[-1][1][-1] = _replace_k(again[0], last)
                     continue
+        leads.append(bool(pending_scope) or bool(pt.LEAD_PLACE.match(c)))
         pending_scope = ""
         groups.append((c, got))
         comma_after.append(commas[i])
+    # "near my elbow go slower and press more gently" / "... and faster there": a later bare
+    # change shares the place said first (or pointed back to with "there")
+    for i in range(1, len(groups)):
+        c, got = groups[i]
+        prev = [it for it in groups[i - 1][1] if it.quantity != "position"
+                and it.where in ("landmark", "stage")]
+        if not got or not prev or _own_scope(c, info) or not (
+                leads[i - 1] or pt.THERE.search(c)) or not all(
+                it.where == "global" and not it.explicit_global and it.quantity != "position"
+                for it in got):
+            continue
+        ref = prev[0]
+        groups[i] = (c, [replace(it, where=ref.where, names=ref.names, stage=ref.stage,
+                                 waypoints=ref.waypoints) for it in got])
+        leads[i] = True
     # "slower and gentler near my mouth": a bare first change shares the next one's place
     for i in range(len(groups) - 1):
         c, got = groups[i]
@@ -497,9 +536,9 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             p.reference = "other_way"
         elif pt.PARTIAL.search(text):
             p.reference = "partial_undo"
-        elif pt.LESS.search(text):
+        elif _reference_word(pt.LESS, text):
             p.reference = "less"
-        elif pt.MORE.search(text) and not pt.QUESTION_START.match(text):
+        elif _reference_word(pt.MORE, text) and not pt.QUESTION_START.match(text):
             p.reference = "more"
         if p.reference is not None:
             rest = pt.PARTIAL.sub(" ", text) if p.reference == "partial_undo" else text
@@ -517,6 +556,36 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
 
 GRADE_ONLY = re.compile(r"^(?:yes |yeah |okay |just |maybe |only |please )*(?:" + "|".join(
     p for p, _ in lx.GRADES) + r")(?: please| more| less)?$")
+
+
+def _has_cue(clause: str) -> bool:
+    """True when ``clause`` holds a speed or force word (or a quantity noun)."""
+    return any(rx.search(clause) for rx, _ in (*pt.VEL, *pt.FOR)) or bool(pt.NOUN.search(clause))
+
+
+# words that may follow "more" / "less" when it refers to the last change
+_AFTER_MORE = frozenset("""
+please than of again now then still and but so on at near around there here for with to like in
+by this that it time times yet too if when as overall everywhere is would could you i or okay the
+my your a thanks thank just even much way one
+""".split())  # noqa: SIM905
+
+
+def _reference_word(rx: re.Pattern[str], text: str) -> bool:
+    """A reference ("more", "reduce it"), not "more" of some thing ("buy more bananas")."""
+    for m in rx.finditer(text):
+        nxt = text[m.end():].split(maxsplit=1)
+        word = nxt[0].strip(",") if nxt else ""
+        if not word or "," in text[m.end():m.end() + 2] or word in _AFTER_MORE \
+                or word in lx.QUANTITY_NOUNS or not m.group(0).endswith(("more", "less")):
+            return True
+    return False
+
+
+def _own_scope(clause: str, info: SceneInfo) -> bool:
+    """True when ``clause`` says where: a place, a stage, or "overall"."""
+    return _has_place(clause, info) or bool(pt.GLOBAL.search(clause)) or any(
+        rx.search(clause) for _, rx in pt.STAGES)
 
 
 def _has_place(clause: str, info: SceneInfo) -> bool:

@@ -21,6 +21,11 @@ def rx(pattern: str) -> re.Pattern[str]:
 
 
 VEL = tuple((rx(p), s) for p, s in lx.VELOCITY_CUES)
+# force cues that are about speed when the clause talks about speed ("take it easier on the pace")
+AMBIGUOUS = rx(r"eas(?:ier|ily|y)|ease (?:up|off)|go easy|easy on|take (?:it|things) easy"
+               r"|lighten up|let up|calm\w*(?: down)?|relax\w*|gentl(?:e|er|y)")
+SPEED_TALK = rx(r"speed|pace|tempo|rush(?:ing)?|hurr(?:y|ying)|fast|quick(?:ly)?|slow(?:ly|er)?")
+FORCE_TALK = rx(r"pressure|force|press(?:ing)?|push(?:ing)?|hard|harder|rough(?:ly)?|firm\w*")
 FOR = tuple((rx(p), s) for p, s in lx.FORCE_CUES)
 FINAL = re.compile(lx.FINAL_CUES)
 NOUN = rx("|".join(lx.QUANTITY_NOUNS))
@@ -46,8 +51,10 @@ SHIFT = rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|furt
            r"(forward|forwards|ahead)|^(?:a (?:bit|little|touch) |just |slightly )?(?:more )?"
            r"(?:to the )?(left|right|forward|forwards|ahead)"
            r"|(?:toward|towards|to) (?:the |your |my )?(left|right|back|front)(?! of)"
-           r"|(?:move|go|shift|slide|scoot|come|step|a bit|a little|more|further|farther) "
-           r"(back|backward|backwards)")
+           r"|(?:move|go|shift|slide|scoot|come|step|a bit|a little|more|further|farther|pull)"
+           r"(?: it| things| everything| yourself| the \w+)? (back|backward|backwards)(?! to)"
+           r"|(?:move|shift|slide|scoot|push) (?:it|things|everything|the \w+) "
+           r"(forward|forwards|ahead)")
 BODY = re.compile(_START + r"(?:(left|right|other)\s+)?(" + body_word_pattern() + ")" + _END)
 STAGES = (
     ("retreat", rx(r"on the way back from (?:my|the|your) \w+"
@@ -55,7 +62,9 @@ STAGES = (
                    r"(?:mov(?:e|es|ing) away|go(?:ing)? away|pull(?:s|ing)? (?:away|back|out)"
                    r"|leav(?:e|es|ing)|retreat(?:s|ing)?|back(?:s|ing)? (?:away|off|out)"
                    r"|com(?:e|es|ing) back|go(?:ing)? back|head(?:s|ing)? back|return(?:s|ing)?"
-                   r"|withdraw(?:s|ing)?|(?:are )?done|finish(?:ed)?|lift(?:s|ing)? (?:off|up))"
+                   r"|withdraw(?:s|ing)?|(?:are )?done|finish(?:ed)?|lift(?:s|ing)? (?:off|up)"
+                   r"|(?:tak|bring|brought|pull|draw|lift|mov|carr|swing)\w* (?:it|that|the \w+"
+                   r"|your \w+)(?: back)? (?:away|back|out|off))"
                    r"(?: from (?:me|my \w+|the \w+))?"
                    r"|on the way (?:back|out|away)|(?:on|during) (?:the |your )?(?:way back|return"
                    r"|retreat|withdrawal)|going back|moving away from me|away from me after"
@@ -64,7 +73,8 @@ STAGES = (
                    r"|on (?:the|your) way up|(?:coming|going|moving|lifting) (?:back )?up")),
     ("approach", rx(r"(?:when|while|as|whenever|before|if) (?:you are |you |it is |it )?"
                     r"(?:com(?:e|es|ing)|mov(?:e|es|ing)|go(?:ing)?|head(?:s|ing)?"
-                    r"|approach(?:es|ing)?|get(?:s|ting)?|bring(?:s|ing)? (?:it|the spoon)?)"
+                    r"|approach(?:es|ing)?|get(?:s|ting)?"
+                    r"|(?:bring|carr|mov|tak|lift|swing)\w* (?:it|that|the \w+|your \w+))"
                     r"(?: (?:in|closer|close|near|over|up|down|down onto|onto|on))?"
                     r"(?: (?:to|toward|towards|at|near|up to) "
                     r"(?:me|my \w+|the \w+|your target))?"
@@ -72,7 +82,9 @@ STAGES = (
                     r"|(?:on|during) (?:the |your )?(?:approach|way in|way to me|way over)"
                     r"|coming (?:toward|towards|to|at) me|before (?:you )?(?:touch|reach)\w*"
                     r"|com(?:e|ing) in|mov(?:e|ing) in|on the way (?:back )?to (?:my|the|your) \w+"
-                    r"|on (?:the|your) way down|(?:coming|going|moving) down (?:onto|to)")),
+                    r"|on (?:the|your) way down|(?:coming|going|moving) down (?:onto|to)"
+                    r"|^(?:please |now |just |and )?approach(?:es|ing)?(?= |$)"
+                    r"|(?:the|your|on the|on your|for the) approach")),
     ("between", rx(r"(?:in )?between (?:strokes|wipes|bites|passes|rows|scratches|spoonfuls"
                    r"|each \w+|them|touches)|when (?:you are )?not touching (?:me|my \w+)"
                    r"(?: me| my \w+)?|on your way (?:in|to me|over)")),
@@ -85,12 +97,24 @@ STAGES = (
     ("end", rx(r"(?:at|in|near|towards?|for) (?:the )?(?:very )?end(?: of (?:it|the \w+))?"
                r"|last part|at the finish|when (?:you are )?finishing|final part")),
 )
+# a clause that opens with its place ("near my elbow go slower ...")
+LEAD_PLACE = re.compile(r"^(?:and |but |also |please |just )?(?:near|around|at|on|by|over|in|for"
+                        r"|with|close to|next to|when you are at) (?:my|the|your|that|this) ")
+THERE = rx(r"there|there too|in there|at that (?:spot|place|part)|as well|too|also|same place")
+ARRIVAL = rx(r"(?:when|once|as soon as|whenever|after|if) (?:you |it |the \w+ )?(?:get|gets|got"
+             r"|reach|reaches|arrive|arrives|are|is|come|comes) (?:to |at |near |up to )?(?:my|the|your)"
+             r" \w+")
+# a clause that only says when ("while you're coming toward me, go slower")
+STAGE_LEAD = re.compile(r"^(?:and |but |so |then )?(?:when|while|as|whenever|once|before|after"
+                        r"|on the way|on your way|during|in between|between|at the (?:start"
+                        r"|end|beginning|finish)|at first|to begin with)\b")
 TOWARD = rx(r"(?:way|going|heading|coming|moving|go|back) (?:back )?(?:to|toward|towards)")
 GLOBAL = rx(r"overall|everywhere|in general|generally|the whole (?:time|way|thing|trajectory)"
             r"|all (?:the time|over|the way|along)|throughout|elsewhere|otherwise|the rest"
             r"|everywhere else|in total|on the whole|across the board")
 GRADES = tuple((rx(p), k) for p, k in lx.GRADES)
-NEG = rx(r"not|never|stop|quit|nor|without|do not|can not|avoid|no more")
+NEG = rx(r"not|never|stop|quit|nor|without|do not|can not|avoid|no more|no need(?: to)?"
+         r"|no reason to|need not|no point")
 ENOUGH = rx(r"enough")
 SPLIT = re.compile(r"\s*(?:,|;|\band\b(?! a half)|\bbut\b|\balso\b|\bplus\b|\bthen\b"
                    r"|\bas well as\b"

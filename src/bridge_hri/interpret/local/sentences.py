@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import zlib
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 VERBOSITIES = ("full", "short", "silent")
 
@@ -114,7 +114,14 @@ def assurance(said: Sequence[Said], seed: str, verbosity: str = "full", *, even:
         return f"{'Even ' + word.lower() if even else word}{tail}."
     main = _phrase(items[0], even, seed)
     if len(items) > 1 and items[1].quantity != items[0].quantity:
-        main += " and " + _phrase(items[1], even, seed + "+")
+        first, second = items[0], items[1]
+        if first.where and first.where == second.where and first.quantity[:-1] in (
+                "velocity", "force") and second.quantity[:-1] in ("velocity", "force"):
+            # one place for both: "go slower and be gentler around your elbow"
+            main = (f"{_phrase(replace(first, where=''), even, seed)} and "
+                    f"{_phrase(replace(second, where=''), even, seed + '+')} {first.where}")
+        else:
+            main += " and " + _phrase(second, even, seed + "+")
     if undo:
         return pick((f"Okay, undoing that: I'll {main}.", f"Sure, I'll {main} to undo that.",
                      f"Undoing that, I'll {main}."), seed)
