@@ -83,7 +83,16 @@ def run(args: argparse.Namespace) -> int:
             state["last"] = now
             print(f"bridge eval: {done}/{total} cases", file=sys.stderr, flush=True)
 
-    report = run_cases(cases, interpreter, progress=progress)
+    # Load and warm a model (or surface a bad key) once, before the first case is timed.
+    connect = getattr(interpreter, "connect", None)
+    if callable(connect):
+        connect()
+    try:
+        report = run_cases(cases, interpreter, progress=progress)
+    finally:
+        close = getattr(interpreter, "close", None)
+        if callable(close):
+            close()
     for r in report.results:
         if not r.passed:
             print(r.line())

@@ -22,14 +22,19 @@ import json
 from collections.abc import Iterable, Sequence
 
 # The sentence: printable ASCII without backticks, at most ~240 characters.
-# Multipliers: one digit with an optional decimal part (the bound is 3), or the fraction 1/x.
+# Multipliers: only changed values (the prompt: "nothing with a value of 1.0"), so never 1, 1.0
+# or 1/1.0; increases up to 3.x, decreases as the unit fraction 1/x (the prompt's form).
 _COMMON = r'''
 mult ::= "1/" num | num
-num ::= [1-9] ("." [0-9] [0-9]?)? | "0." [1-9] [0-9]?
+num ::= "1." nonzero | [2-3] ("." [0-9] [0-9]?)?
+nonzero ::= [1-9] [0-9]? | "0" [1-9]
 dist ::= "0." [0-9] [0-9]? [0-9]?
 flag ::= "true" | "false"
 sentence ::= [!-_a-~] [ -_a-~]{0,240}
 '''
+
+
+MAX_ENTRIES = 8  # scope entries one reply may hold (a stage change names a few waypoints)
 
 
 def literal(text: str) -> str:
@@ -52,9 +57,9 @@ def wire_grammar(landmarks: Sequence[str], n_waypoints: int,
     if n_waypoints < 1:
         raise ValueError(f"a trajectory has at least one waypoint, got {n_waypoints}")
     entries = ["wp-entry", "global-entry"]
-    # At most one entry per scope (n waypoints, the landmarks, global): nested optionals, so a
-    # model that starts repeating itself must close the block instead of running to max_tokens.
-    depth = n_waypoints + len(landmarks) + 1
+    # Nested optionals bound the number of entries, so a model that starts listing every
+    # waypoint must close the block instead of running to max_tokens.
+    depth = min(n_waypoints + len(landmarks) + 1, MAX_ENTRIES)
     rules = [
         'root ::= "```yaml\\n" ' + "(entry " * depth + ")?" * depth
         + ' "```" ("\\n" sentence)?',

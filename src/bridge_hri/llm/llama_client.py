@@ -22,6 +22,7 @@ import hashlib
 import os
 import pickle
 import time
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -56,6 +57,11 @@ class LlamaClient(ClientContext):
 
     ``n_ctx`` context tokens; ``n_threads`` CPU threads (None = llama.cpp's choice); ``state_dir``
     where prefix states are saved (None disables saving); ``n_gpu_layers`` layers offloaded.
+
+    ``extra_buffers`` lets llama.cpp put weights in its "extra" CPU buffer types (AMX tiles,
+    repacked layouts). Off by default: on the virtualised Xeon this project is tested on
+    (AMX_INT8 reported), a native build segfaults in ``llama_decode`` on any batch of more than
+    one token with them on, and runs correctly with them off.
     """
 
     def __init__(
@@ -68,6 +74,7 @@ class LlamaClient(ClientContext):
         state_dir: str | os.PathLike[str] | None = None,
         seed: int = 0,
         verbose: bool = False,
+        extra_buffers: bool = False,
     ) -> None:
         if n_ctx < 256:
             raise ConfigError(f"llama: n_ctx must be >= 256 tokens, got {n_ctx}")
@@ -79,6 +86,7 @@ class LlamaClient(ClientContext):
         self.state_dir = Path(state_dir) if state_dir is not None else None
         self.seed = seed
         self.verbose = verbose
+        self.extra_buffers = extra_buffers
         self._llm: Any = None
         self._warm_prefix: str | None = None
         self.last_warm: str = ""  # "loaded" | "computed" | "" : how the last warm() went
@@ -97,9 +105,10 @@ class LlamaClient(ClientContext):
         if not self.model_path.is_file():
             raise ConfigError(f"llama: no such GGUF file: {self.model_path}")
         try:
-            self._llm = llama_cpp.Llama(
-                model_path=str(self.model_path), n_ctx=self.n_ctx, n_threads=self.n_threads,
-                n_gpu_layers=self.n_gpu_layers, seed=self.seed, verbose=self.verbose)
+            with _model_params(self.extra_buffers):
+                self._llm = llama_cpp.Llama(
+                    model_path=str(self.model_path), n_ctx=self.n_ctx, n_threads=self.n_threads,
+                    n_gpu_layers=self.n_gpu_layers, seed=self.seed, verbose=self.verbose)
         except (ValueError, RuntimeError) as e:
             raise BackendError(f"llama: cannot load {self.model_path}: {e}") from None
 
@@ -204,6 +213,36 @@ class LlamaClient(ClientContext):
         usage = out.get("usage") or {}
         return Completion(str(choice.get("text", "")), latency, self.model,
                           usage.get("prompt_tokens"), usage.get("completion_tokens"))
+
+
+@contextlib.contextmanager
+def _model_params(extra_buffers: bool) -> Iterator[None]:
+    """Build the model with ``use_extra_bufts`` set: ``Llama()`` takes no argument for it.
+
+    ``Llama.__init__`` reads ``llama_cpp.llama_cpp.llama_model_default_params()``; this wraps that
+    function for the duration of the constructor only.
+    """
+    low: Any
+    try:
+        import llama_cpp.llama_cpp as low
+    except ImportError:  # a stand-in llama_cpp (tests) or a build without the low-level API
+        low = None
+    if low is None or extra_buffers or not any(f[0] == "use_extra_bufts"
+                                for f in getattr(low.llama_model_params, "_fields_", ())):
+        yield
+        return
+    original = low.llama_model_default_params
+
+    def params() -> Any:
+        p = original()
+        p.use_extra_bufts = False
+        return p
+
+    low.llama_model_default_params = params
+    try:
+        yield
+    finally:
+        low.llama_model_default_params = original
 
 
 def _compact(state: Any) -> Any:
