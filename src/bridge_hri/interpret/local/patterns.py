@@ -100,10 +100,11 @@ STAGES = (
 # a clause that opens with its place ("near my elbow go slower ...")
 LEAD_PLACE = re.compile(r"^(?:and |but |also |please |just )?(?:near|around|at|on|by|over|in|for"
                         r"|with|close to|next to|when you are at) (?:my|the|your|that|this) ")
-THERE = rx(r"there|there too|in there|at that (?:spot|place|part)|as well|too|also|same place")
+THERE = rx(r"there|there too|in there|at that (?:spot|place|part)|as well|same (?:place|spot)"
+           r"|(?<=[a-z] )too$")
 ARRIVAL = rx(r"(?:when|once|as soon as|whenever|after|if) (?:you |it |the \w+ )?(?:get|gets|got"
-             r"|reach|reaches|arrive|arrives|are|is|come|comes) (?:to |at |near |up to )?(?:my|the|your)"
-             r" \w+")
+             r"|reach|reaches|arrive|arrives|are|is|come|comes) (?:to |at |near |up to )?"
+             r"(?:my|the|your) \w+")
 # a clause that only says when ("while you're coming toward me, go slower")
 STAGE_LEAD = re.compile(r"^(?:and |but |so |then )?(?:when|while|as|whenever|once|before|after"
                         r"|on the way|on your way|during|in between|between|at the (?:start"
