@@ -11,6 +11,7 @@ from __future__ import annotations
 import re
 
 _LEAD = (r"(?:(?:please|robot|hey|ok|okay|no|oh|wait|ow|ouch|ah|just|whoa|woah|hold on|i said"
+         r"|now|so|and|then|now just"
          r"|can you|could you|would you|will you|i want you to|i need you to)[\s,!.]*)*")
 _TAIL = (r"(?:please|now|right now|immediately|at once|stop|it|this instant"
          r"|for a (?:second|moment|bit|minute|sec))")
@@ -29,7 +30,17 @@ _EXPLICIT = re.compile(
 )
 
 
+_SEGMENTS = re.compile(r"[,.!;:?]+")
+
+
 def is_explicit_stop(text: str) -> bool:
-    """True for an utterance that explicitly asks the robot to stop moving."""
+    """True for an utterance that explicitly asks the robot to stop moving.
+
+    The whole utterance, or one sentence / comma-separated part of it ("Stop right there, now
+    stop!", "Ouch. Stop."): a stop said on its own anywhere is a stop.
+    """
     t = " ".join(text.strip().split())
-    return bool(_EXPLICIT.match(t))
+    if _EXPLICIT.match(t):
+        return True
+    parts = [p.strip() for p in _SEGMENTS.split(t)]
+    return len(parts) > 1 and any(p and _EXPLICIT.match(p) for p in parts)

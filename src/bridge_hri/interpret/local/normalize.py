@@ -18,6 +18,8 @@ from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
 
+from bridge_hri.interpret.local.lexicon import BODY_WORDS
+
 _Lev: Any  # rapidfuzz's C++ edit distance; a pure-Python fallback keeps the core dependency-free
 try:
     _Lev = importlib.import_module("rapidfuzz.distance").Levenshtein
@@ -100,7 +102,7 @@ talked talking watch watched watching wash washed washing wish wished wished cat
 daughter son sister brother wife husband mother father nurse doctor friend friends family home
 house room door window table chair bed car drive drives driving driven run runs running ran eat
 eating ate sleep sleeping slept tired hungry thirsty sore happy sad glad mad angry scared afraid
-worried excited bored funny silly strange weird odd good bad better best worse worst wait
+worried excited bored funny silly strange weird odd good bad better best worse worst wait rest big
 waiting hold holding hang hanging help helping thank thanks please sorry excuse pardon
 """.split())  # noqa: SIM905
 # Domain words a damaged word may be repaired to.
@@ -138,6 +140,11 @@ _FRAGMENTS = frozenset({"or", "er", "her", "a", "tell", "bow", "arm", "sure", "l
                         "ter", "ther", "tle", "low", "ist", "ow"})
 
 
+_BODY = frozenset(BODY_WORDS)
+_BODY_KEYS: dict[str, str] = {}  # phonetic key -> body word (filled once phonetic() exists)
+_SHORT_GRADES = ("bit", "tad", "lot")
+
+
 @dataclass(frozen=True)
 class Normalized:
     """The cleaned utterance and how much repair it needed."""
@@ -152,6 +159,7 @@ def phonetic(word: str) -> str:
     w = re.sub(r"[^a-z]", "", word.lower())
     if not w:
         return ""
+    w = re.sub(r"(?<=[aeiou])ss?(?=u[rae])", "x", w)  # "pressure" ~ "presher", "pleasure"
     for a, b in (("^wr", "r"), ("^kn", "n"), ("^gn", "n"), ("^ps", "s"), ("ph", "f"),
                  ("gh", ""), ("ck", "k"), ("tch", "x"), ("ch", "x"), ("sh", "x"), ("sch", "sk"),
                  ("th", "f"), ("dg", "j"), ("c(?=[eiy])", "s"), ("c", "k"), ("g(?=[eiy])", "j"),
@@ -162,6 +170,11 @@ def phonetic(word: str) -> str:
     rest = re.sub(r"[aeiouyhw]", "", w[1:])
     key = first + rest
     return re.sub(r"(.)\1+", r"\1", key)
+
+
+for _w in sorted(BODY_WORDS, key=len):  # the shortest body word for each sound
+    if " " not in _w and BODY_WORDS[_w] != "skin":
+        _BODY_KEYS.setdefault(phonetic(_w), _w)
 
 
 def basic(text: str) -> str:
@@ -204,11 +217,18 @@ def _best(token: str, words: tuple[str, ...], keys: dict[str, list[str]],
         if cand in scene and not named:
             continue  # object names are repaired only where a name is expected ("the mog")
         sim = similarity(token, cand)
-        need = 0.5 if len(key) >= 3 or cand in scene else 0.6
+        need = 0.3 if cand in scene else 0.5 if len(key) >= 3 else 0.6
         if sim >= need and (best is None or sim > best[0]):
             best = (sim, cand)
     if best is not None:
         return best[1]
+    if named and len(token) >= 4:  # "the stow" -> "stove": one or two edits of a scene name
+        for cand in scene:
+            sim = similarity(token, cand)
+            if cand[0] == token[0] and sim >= 0.6 and (best is None or sim > best[0]):
+                best = (sim, cand)
+        if best is not None:
+            return best[1]
     if len(token) < 5:
         return None
     best_word, best_sim = "", 0.85  # the first word with the highest similarity >= 0.85
@@ -254,7 +274,8 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
                     and tok not in FUNCTION_WORDS and not tok.isdigit() \
                     and toks[i + 1] not in targets:
                 joined = tok + toks[i + 1]
-                cand = _best(joined, words, keys, scene, i > 0 and toks[i - 1] in _DETERMINERS)
+                cand = _best(joined, words, keys, scene, i > 0 and (
+                    toks[i - 1] in _DETERMINERS or toks[i - 1] in scene))
                 if cand is not None and (tok not in protected or toks[i + 1] in _FRAGMENTS) \
                         and cand != tok:
                     fixed = cand
@@ -262,6 +283,27 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
                 out.append(fixed)
                 repairs.append((pair, fixed))
                 i += 2
+                continue
+        prev = out[-1] if out else ""
+        possessive = prev in ("my", "your") or (prev in ("left", "right") and len(out) > 1
+                                                and out[-2] in ("my", "your"))
+        if possessive and tok not in _BODY and tok not in FUNCTION_WORDS and len(tok) >= 3:
+            body = _BODY_KEYS.get(phonetic(tok))  # "my rest" -> "my wrist", "my mouf" -> mouth
+            if body is not None and similarity(tok, body) >= 0.4:
+                out.append(body)
+                repairs.append((tok, body))
+                i += 1
+                continue
+        nxt = toks[i + 1] if i + 1 < len(toks) else ","
+        if len(tok) == 3 and prev in ("a", "little", "tiny", "wee") and tok not in _SHORT_GRADES \
+                and (nxt == "," or nxt in FUNCTION_WORDS or nxt.endswith("er")
+                     or nxt in ("slower", "faster", "softer", "harder")):
+            short = next((g for g in _SHORT_GRADES if g[0] == tok[0]
+                          and similarity(tok, g) >= 0.6), None)
+            if short is not None:  # "slow down a bid" -> "a bit"
+                out.append(short)
+                repairs.append((tok, short))
+                i += 1
                 continue
         if tok in protected or tok.isdigit() or len(tok) < 3:
             out.append(tok)
@@ -271,7 +313,7 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
             out.append(tok)
             i += 1
             continue
-        named = i > 0 and toks[i - 1] in _DETERMINERS
+        named = i > 0 and (toks[i - 1] in _DETERMINERS or toks[i - 1] in scene)
         fixed = CONFUSIONS.get(tok) or _best(tok, words, keys, scene, named)
         if fixed is not None and fixed != tok:
             out.append(fixed)
