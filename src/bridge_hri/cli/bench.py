@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import argparse
-import importlib
 import json
 import sys
 from typing import Any
 
 from bridge_hri.bench import MODULES
-from bridge_hri.cli.common import add_verb
+from bridge_hri.cli.common import add_verb, import_optional
 
 
 def register(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
@@ -28,12 +27,9 @@ def run(args: argparse.Namespace) -> int:
         area = name.rsplit(".", 1)[1]
         if args.only and area not in args.only:
             continue
-        try:
-            module = importlib.import_module(name)
-        except ModuleNotFoundError as e:
-            if e.name == name:
-                continue
-            raise
+        module = import_optional(name)
+        if module is None:
+            continue
         print(f"bench: {area} ...", file=sys.stderr, flush=True)
         out.update(module.run(quick=args.quick))
     if args.json:

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import argparse
+import importlib
+from types import ModuleType
 
 EXAMPLES = "Examples:\n"
 
@@ -15,3 +17,16 @@ def add_verb(sub: argparse._SubParsersAction[argparse.ArgumentParser], name: str
         epilog=EXAMPLES + "\n".join(f"  {e}" for e in examples),
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
+
+
+def import_optional(name: str) -> ModuleType | None:
+    """Import module ``name``; None when that module itself does not exist (a part not installed).
+
+    A missing dependency *inside* the module still raises: that is a bug to see, not to skip.
+    """
+    try:
+        return importlib.import_module(name)
+    except ModuleNotFoundError as e:
+        if e.name == name:
+            return None
+        raise

@@ -8,11 +8,11 @@ the factories and hand off; errors derived from BridgeError become one line and 
 from __future__ import annotations
 
 import argparse
-import importlib
 import sys
 from collections.abc import Sequence
 
 from bridge_hri import __version__
+from bridge_hri.cli.common import import_optional
 from bridge_hri.errors import BridgeError
 
 VERB_MODULES = (
@@ -39,13 +39,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"bridge-hri {__version__}")
     sub = parser.add_subparsers(dest="verb", metavar="VERB")
     for name in VERB_MODULES:
-        try:
-            module = importlib.import_module(name)
-        except ModuleNotFoundError as e:
-            if e.name == name:
-                continue
-            raise
-        module.register(sub)
+        module = import_optional(name)
+        if module is not None:
+            module.register(sub)
     return parser
 
 

@@ -14,6 +14,19 @@ from typing import Protocol, runtime_checkable
 SPIN_S = 0.002  # [s] real time before a deadline spent polling instead of sleeping
 
 
+def sleep_until_wall(deadline: float, spin_s: float) -> None:
+    """Sleep until ``perf_counter()`` reaches ``deadline`` [s]: sleep to ``spin_s`` before it,
+    then yield in a loop, for sub-millisecond wakeups."""
+    while True:
+        left = deadline - time.perf_counter()
+        if left <= 0:
+            return
+        if left > spin_s:
+            time.sleep(left - spin_s)
+        else:
+            time.sleep(0)
+
+
 @runtime_checkable
 class Clock(Protocol):
     """Time source and sleeper. ``scale`` is simulated seconds per real second."""
@@ -37,14 +50,7 @@ class RealClock:
         return time.perf_counter()
 
     def sleep_until(self, deadline: float) -> None:
-        while True:
-            left = deadline - time.perf_counter()
-            if left <= 0:
-                return
-            if left > self.spin_s:
-                time.sleep(left - self.spin_s)
-            else:
-                time.sleep(0)
+        sleep_until_wall(deadline, self.spin_s)
 
 
 class ScaledClock:
@@ -65,15 +71,7 @@ class ScaledClock:
         return sim_s / self.scale
 
     def sleep_until(self, deadline: float) -> None:
-        real_deadline = self._t0 + deadline / self.scale
-        while True:
-            left = real_deadline - time.perf_counter()
-            if left <= 0:
-                return
-            if left > self.spin_s:
-                time.sleep(left - self.spin_s)
-            else:
-                time.sleep(0)
+        sleep_until_wall(self._t0 + deadline / self.scale, self.spin_s)
 
 
 class PacedClock:
@@ -101,15 +99,7 @@ class PacedClock:
             return self._t
 
     def sleep_until(self, deadline: float) -> None:
-        real_deadline = self._t0 + deadline / self.scale
-        while True:
-            left = real_deadline - time.perf_counter()
-            if left <= 0:
-                break
-            if left > self.spin_s:
-                time.sleep(left - self.spin_s)
-            else:
-                time.sleep(0)
+        sleep_until_wall(self._t0 + deadline / self.scale, self.spin_s)
         with self._lock:
             self._t = max(self._t, deadline)
 
