@@ -68,3 +68,18 @@ def rescope(quantity: str, factor: float, last: Modification) -> Modification | 
                             waypoints={i: WaypointChange(velocity=factor) for i in wps})
     return Modification(landmarks={n: LandmarkChange(force=factor) for n in lms},
                         waypoints={i: WaypointChange(force=factor) for i in wps})
+
+
+def extend(last: Modification, names: tuple[str, ...]) -> Modification | None:
+    """"And at my elbow too": the last change's multipliers, at the landmarks ``names``."""
+    factors: dict[str, float] = {}
+    for q in ("velocity", "force", "attract"):
+        vals = [getattr(last, q)] if q != "attract" and getattr(last, q) != 1.0 else []
+        vals += [getattr(c, q) for c in last.landmarks.values() if getattr(c, q) != 1.0]
+        if q != "attract":
+            vals += [getattr(w, q) for w in last.waypoints.values() if getattr(w, q) != 1.0]
+        if vals:
+            factors[q] = vals[0]
+    if not factors or not names:
+        return None
+    return Modification(landmarks={n: LandmarkChange(**factors) for n in names})

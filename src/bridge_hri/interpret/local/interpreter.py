@@ -16,7 +16,7 @@ from bridge_hri.editing import DEFAULT, EditParams
 from bridge_hri.errors import ConfigError
 from bridge_hri.interpret.base import Context, Reply
 from bridge_hri.interpret.local import lexicon as lx
-from bridge_hri.interpret.local.history import last_change, reference_change, rescope
+from bridge_hri.interpret.local.history import extend, last_change, reference_change, rescope
 from bridge_hri.interpret.local.normalize import normalize
 from bridge_hri.interpret.local.parser import GRADE_ONLY, Intent, Parse, grade, parse
 from bridge_hri.interpret.local.scope import SceneInfo, cached_info, is_body
@@ -269,6 +269,11 @@ class LocalInterpreter:
             last = last_change(context)
             if last is None:
                 return self._ask(seed, conf=0.4)
+            if p.reference == "extend":
+                ext = extend(last, tuple(p.mentioned_names))
+                if ext is None:
+                    return self._ask(seed, conf=0.4)
+                return ext, assurance(_said_mod(ext, info), seed, self.verbosity), min(conf, 0.85)
             mod = reference_change(p.reference, p.ref_k, p.ref_graded, last).clamped(
                 lx.K_MIN, lx.K_MAX)
             undo = p.reference in ("undo", "partial_undo", "other_way")

@@ -156,7 +156,10 @@ UNDO = (r"undo|un do|go back(?! a little| a bit| slightly| partway| some| a touc
         r"|back to (?:how|the way|what) (?:it|they) (?:was|were|used to be)"
         r"|(?:the )?(?:old|original|previous|earlier|usual) (?:speed|pace|pressure|force|way"
         r"|setting|position) (?:again|back)|as (?:it|they) (?:was|were) before"
-        r"|restore (?:it|that|the \w+)")
+        r"|restore (?:it|that|the \w+)"
+        r"|(?:the|that) (?:old|original|previous|earlier|former|usual|normal) (?:way|one|setting"
+        r"|speed|pace|pressure|force|version)|(?:that|this|it) (?:is|was|got|feels) (?:even |much "
+        r"|a lot |way )?worse|worse (?:now|than before)")
 OTHER_WAY = (r"(?:the )?other way(?: around| round)?|(?:the )?opposite(?: way| direction)?"
              r"|wrong (?:way|direction)|other direction|reverse direction"
              r"|i (?:meant|said) the opposite")
@@ -164,7 +167,9 @@ PARTIAL_UNDO = (r"too much|(?:a bit|a little|slightly|just a bit) too (?:much|fa
                 r"|not (?:quite )?(?:that|so|as|this) much|went too far|that is too far"
                 r"|too far|back a (?:little|bit)|go back (?:a little|a bit|slightly|partway)"
                 r"|(?:a bit|a little|halfway) back|tone it down|dial it (?:back|down)"
-                r"|back it (?:off|down)|rein it in")
+                r"|back it (?:off|down)|rein it in"
+                r"|(?:somewhere |something )?in between(?: the two)?$"
+                r"|halfway|half way|middle ground|meet (?:me )?(?:in the middle|halfway)")
 MORE = (r"more|again|keep going|even more|further|some more|a bit more|a little more|same again"
         r"|do (?:that|it) again|once more|do more|keep it up|continue|still not enough"
         r"|not enough|more of that|still|that direction|go on|turn it up"

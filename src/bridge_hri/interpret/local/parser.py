@@ -32,6 +32,7 @@ class Intent:
     direction: str | None = None  # shift direction (frame name)
     explicit_global: bool = False
     implicit: bool = False  # the target was not named ("closer", "away from it")
+    ambiguous: bool = False  # "take it easier": force unless the utterance talks about speed
 
 
 @dataclass
@@ -174,14 +175,19 @@ def _free(span: tuple[int, int], used: list[tuple[int, int]]) -> bool:
     return all(b <= x or a >= y for x, y in used)
 
 
-def _polarity(prefix: str, suffix: str, sign: int) -> int | None:
-    """The sign after negation / complaint / "less"; None when the cue is a satisfied remark."""
+def _polarity(prefix: str, suffix: str, sign: int, cue: str = "") -> int | None:
+    """The sign after negation / complaint / "less"; None when the cue is a satisfied remark.
+
+    A comparative ("if you were gentler", "it would be nicer slower") is a wish, not a
+    description, so only a strict complaint word ("too") flips it.
+    """
     words = prefix.split()[-5:]
     pre = " ".join(words)
     if re.match(r"^\s*enough\b", suffix):
         return sign if pt.NEG.search(pre) else None
     flip = False
-    if pt.NEG.search(pre) or lx.complaint_before(prefix):
+    comparative = bool(re.fullmatch(r"\w+(?:er|ier)|more \w+", cue))
+    if pt.NEG.search(pre) or lx.complaint_before(prefix, strict=comparative):
         flip = not flip
     if re.search(r"\bless\s+$", prefix) or re.search(r"\bless (?:a bit |so )?$", pre):
         flip = not flip
@@ -318,7 +324,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             if um is None or not _free(um.span(), used):
                 continue
             m = um
-            if re.search(r"\b(?:turn|speed|hurry|pick|ease|slow|let|lighten|calm|give)(?: \w+)? $",
+            if re.search(r"\b(?:turn|speed|hurry|pick|ease|slow|let|lighten|calm|give|tone|dial"
+                         r"|wind|settle|knock|cool|quiet|scale|toned|dialed|dialled)(?: \w+)? $",
                          clause[:m.start()]) or (m.group(0) == "down" and re.search(
                     r"\b(?:press|push|bear|weigh|pressing|pushing|presses|pushes)(?: it)? $",
                     clause[:m.start()])):
@@ -406,24 +413,28 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         final = noun or pt.FINAL.fullmatch(clause[a:b]) is not None
         if pt.THIRD_PARTY.match(clause) and not (final and not noun):
             continue  # "my son drives too fast", "I used to run fast" ("I can't feel it" is ours)
-        pol = sign if final else _polarity(prefix, suffix, sign)
+        pol = sign if final else _polarity(prefix, suffix, sign, clause[a:b])
         if pol is None or (pt.SATISFIED.search(clause[a:b + 25]) and not re.search(
                 r"\b(?:too|not|more|less|er)\b", prefix)):
             continue
         s, k, graded = _magnitude(clause, prefix, suffix, pol, clause[a:b])
         seen.add(quantity)
+        amb = quantity == "force" and bool(pt.AMBIGUOUS.fullmatch(clause[a:b])) \
+            and not pt.FORCE_TALK.search(clause)
         if scope_missing and not scope_names:
             parse.blocked.append(quantity)
             continue
         if stage is not None and not scope_names:
             wps = info.stages_for(stage, stage_target, toward=pt.TOWARD.search(clause) is not None)
             if wps:
-                out.append(Intent(quantity, s, k, graded, "stage", stage=stage, waypoints=wps))
+                out.append(Intent(quantity, s, k, graded, "stage", stage=stage, waypoints=wps,
+                                  ambiguous=amb))
                 continue
         if scope_names and not explicit_global:
-            out.append(Intent(quantity, s, k, graded, "landmark", scope_names))
+            out.append(Intent(quantity, s, k, graded, "landmark", scope_names, ambiguous=amb))
         else:
-            out.append(Intent(quantity, s, k, graded, explicit_global=explicit_global))
+            out.append(Intent(quantity, s, k, graded, explicit_global=explicit_global,
+                              ambiguous=amb))
     out.extend(pos)
     parse.evidence += len(used)
     return out
@@ -522,6 +533,10 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             groups[i] = (c, [replace(it, where=ref.where, names=ref.names, stage=ref.stage,
                                      waypoints=ref.waypoints) for it in got])
     intents = [it for _, got in groups for it in got]
+    if any(it.ambiguous for it in intents) and not pt.FORCE_TALK.search(text):
+        # "take it easier, you're going too fast": the easing is the slowing down
+        slow = {(it.sign, it.where) for it in intents if it.quantity == "velocity"}
+        intents = [it for it in intents if not (it.ambiguous and (it.sign, it.where) in slow)]
     p.intents = _merge(intents)
     if p.intents:
         for kind, rx in (("undo", pt.UNDO), ("other_way", pt.OTHER), ("partial_undo", pt.PARTIAL)):
@@ -536,6 +551,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             p.reference = "other_way"
         elif pt.PARTIAL.search(text):
             p.reference = "partial_undo"
+        elif p.mentioned_names and pt.EXTEND.search(text):
+            p.reference = "extend"  # "and at the elbow too": the last change at another place
         elif _reference_word(pt.LESS, text):
             p.reference = "less"
         elif _reference_word(pt.MORE, text) and not pt.QUESTION_START.match(text):

@@ -23,7 +23,7 @@ def rx(pattern: str) -> re.Pattern[str]:
 VEL = tuple((rx(p), s) for p, s in lx.VELOCITY_CUES)
 # force cues that are about speed when the clause talks about speed ("take it easier on the pace")
 AMBIGUOUS = rx(r"eas(?:ier|ily|y)|ease (?:up|off)|go easy|easy on|take (?:it|things) easy"
-               r"|lighten up|let up|calm\w*(?: down)?|relax\w*|gentl(?:e|er|y)")
+               r"|lighten up|let up|calm\w*(?: down)?|relax\w*")
 SPEED_TALK = rx(r"speed|pace|tempo|rush(?:ing)?|hurr(?:y|ying)|fast|quick(?:ly)?|slow(?:ly|er)?")
 FORCE_TALK = rx(r"pressure|force|press(?:ing)?|push(?:ing)?|hard|harder|rough(?:ly)?|firm\w*")
 FOR = tuple((rx(p), s) for p, s in lx.FORCE_CUES)
@@ -58,8 +58,9 @@ SHIFT = rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|furt
 BODY = re.compile(_START + r"(?:(left|right|other)\s+)?(" + body_word_pattern() + ")" + _END)
 STAGES = (
     ("retreat", rx(r"on the way back from (?:my|the|your) \w+"
-                   r"|(?:when|while|as|whenever|once|if|after) (?:you are |you |it is |it )?"
-                   r"(?:mov(?:e|es|ing) away|go(?:ing)? away|pull(?:s|ing)? (?:away|back|out)"
+                   r"|(?:when|while|as|whenever|once|if|after) (?:you are |you have |you |it is "
+                   r"|it has |it )?(?:mov(?:e|es|ing) away|go(?:ing)? away"
+                   r"|pull(?:s|ing)? (?:away|back|out)"
                    r"|leav(?:e|es|ing)|retreat(?:s|ing)?|back(?:s|ing)? (?:away|off|out)"
                    r"|com(?:e|es|ing) back|go(?:ing)? back|head(?:s|ing)? back|return(?:s|ing)?"
                    r"|withdraw(?:s|ing)?|(?:are )?done|finish(?:ed)?|lift(?:s|ing)? (?:off|up)"
@@ -93,9 +94,13 @@ STAGES = (
                    r"clean|feed|press|work)\w*(?: me| my \w+)?)|during (?:the )?(?:contact|wiping"
                    r"|scrubbing|washing|scratching|cleaning|feeding)")),
     ("start", rx(r"(?:at|in|near|towards?|for) (?:the )?(?:very )?(?:start|beginning)"
-                 r"(?: of (?:it|the \w+|each \w+))?|at first|to begin with|first part|early on")),
+                 r"(?: of (?:it|the \w+|each \w+))?|at first|to begin with|first part|early on"
+                 r"|(?:when|as|while|once) (?:you )?(?:start|begin)(?:s|ing)?(?! to)"
+                 r"|(?:on|at|during) (?:the |your )?(?:first|opening) (?:part|bit|stretch|move)")),
     ("end", rx(r"(?:at|in|near|towards?|for) (?:the )?(?:very )?end(?: of (?:it|the \w+))?"
-               r"|last part|at the finish|when (?:you are )?finishing|final part")),
+               r"|last part|at the finish|when (?:you are )?finishing|final part"
+               r"|(?:on|at|during) (?:the |your )?(?:last|final|closing)"
+               r" (?:part|bit|stretch|move)")),
 )
 # a clause that opens with its place ("near my elbow go slower ...")
 LEAD_PLACE = re.compile(r"^(?:and |but |also |please |just )?(?:near|around|at|on|by|over|in|for"
@@ -109,6 +114,9 @@ ARRIVAL = rx(r"(?:when|once|as soon as|whenever|after|if) (?:you |it |the \w+ )?
 STAGE_LEAD = re.compile(r"^(?:and |but |so |then )?(?:when|while|as|whenever|once|before|after"
                         r"|on the way|on your way|during|in between|between|at the (?:start"
                         r"|end|beginning|finish)|at first|to begin with)\b")
+EXTEND = rx(r"too|as well|also|likewise|same (?:for|at|with|on|near|around|goes for|there|here"
+            r"|thing)|the same|that goes for|do (?:that|it|this|the same) (?:for|at|on|near|around)"
+            r"|^(?:and|also|plus) (?:at|on|near|around|for|by|with) ")
 TOWARD = rx(r"(?:way|going|heading|coming|moving|go|back) (?:back )?(?:to|toward|towards)")
 GLOBAL = rx(r"overall|everywhere|in general|generally|the whole (?:time|way|thing|trajectory)"
             r"|all (?:the time|over|the way|along)|throughout|elsewhere|otherwise|the rest"
