@@ -128,8 +128,12 @@ def _find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[_Mention]
     taken: list[tuple[int, int]] = []
     for m in _PLACE_PREP.finditer(clause):
         w = m.group(1)
-        if w in _NOT_PLACES or w in lx.BODY_WORDS or w in info.objects or len(w) < 3:
+        if w in _NOT_PLACES or w in lx.BODY_WORDS or w in info.objects or len(w) < 3 \
+                or w in info.surface:
             continue
+        after = clause[m.end(1):].split(maxsplit=1)
+        if after and after[0] in info.objects:
+            continue  # a modifier of a name said next ("the desk lamp")
         parse.missing.append(w if not info.objects else f"the {w}")
         out.append(_Mention(m.start(1), m.end(1), (), w))
         taken.append((m.start(1), m.end(1)))

@@ -52,6 +52,7 @@ class SceneInfo:
     n: int
     x: np.ndarray  # (n, 3) waypoint positions [m]
     f: np.ndarray  # (n,) forces [N]
+    surface: frozenset[str] = frozenset()  # words for the worked surface ("desk", "counter")
 
     def stages_for(self, stage: str, target: tuple[str, ...] = (), toward: bool = False
                    ) -> tuple[int, ...]:
@@ -160,6 +161,20 @@ def _stages(labels: Sequence[str | None], x: np.ndarray, f: np.ndarray,
             "start": start, "end": end}
 
 
+_TASK_OBJECT = re.compile(r"^(?:wipe|clean|dust|scrub|polish|wash|sweep|erase|mop|wipe down"
+                          r"|clean off|write on|draw on)\s+(?:the |a |an |two |three |four |your )?"
+                          r"([a-z]+(?: [a-z]+)?)")
+
+
+def surface_words(scene: Scene) -> frozenset[str]:
+    """Words for the surface the task works on (the scene's name, the description's object)."""
+    out = set(re.findall(r"[a-z]+", (scene.name or "").lower()))
+    m = _TASK_OBJECT.match((scene.description or "").lower())
+    if m:
+        out.update(m.group(1).split())
+    return frozenset(w for w in out if len(w) > 2) - {"the", "and", "wiping", "cleaning"}
+
+
 def scene_info(scene: Scene, labels: Sequence[str | None]) -> SceneInfo:
     """Compute the facts (uncached); use :func:`cached_info` in the hot path."""
     lms = scene.landmarks
@@ -171,6 +186,9 @@ def scene_info(scene: Scene, labels: Sequence[str | None]) -> SceneInfo:
     person = tuple(v for v in visited if is_body(v))
     objects: dict[str, list[str]] = {}
     words: list[str] = []
+    surface = surface_words(scene)
+    heads = {re.findall(r"[a-z0-9]+", n.lower())[-1] for n in lms.names
+             if re.search(r"[a-z0-9]", n)}
     for name in lms.names:
         if is_body(name):
             continue
@@ -178,6 +196,8 @@ def scene_info(scene: Scene, labels: Sequence[str | None]) -> SceneInfo:
         head = toks[-1] if toks else name.lower()
         for t in toks:
             words.append(t)
+            if t in surface and t not in heads:
+                continue  # "press harder on the desk" is the surface, not the "desk lamp"
             for form in _plurals(t):
                 objects.setdefault(form, []).append(name)
         for syn in OBJECT_SYNONYMS.get(head, ()):
@@ -188,7 +208,7 @@ def scene_info(scene: Scene, labels: Sequence[str | None]) -> SceneInfo:
     stages = _stages(labels, traj.x, traj.f, person, lms)
     return SceneInfo(lms, tuple(labels), lms.visited_side(labels), visited, person, stages,
                      {k: tuple(v) for k, v in objects.items()}, tuple(dict.fromkeys(words)),
-                     frozenset(scene.frame.names()), len(traj), traj.x, traj.f)
+                     frozenset(scene.frame.names()), len(traj), traj.x, traj.f, surface)
 
 
 _CACHE: dict[tuple[int, int], tuple[Scene, tuple[str | None, ...], SceneInfo]] = {}
