@@ -113,6 +113,7 @@ DOMAIN_WORDS = (
     "wrist", "elbow", "shoulder", "forearm", "mouth", "arm", "hand", "knee", "ankle", "fingers",
     "slowly", "quickly", "strong", "stronger", "weaker", "hurry", "rough", "firm", "hard",
     "soft", "light", "pace", "forget", "again", "less", "more", "upper", "face", "chin",
+    "near", "gentler", "slowly", "rougher", "pressing", "scratch", "wipe",
 )
 # Known damage that edit distance alone would not catch safely (homophones in this domain).
 CONFUSIONS = {
@@ -217,7 +218,7 @@ def _best(token: str, words: tuple[str, ...], keys: dict[str, list[str]],
         if cand in scene and not named:
             continue  # object names are repaired only where a name is expected ("the mog")
         sim = similarity(token, cand)
-        need = 0.3 if cand in scene else 0.5 if len(key) >= 3 else 0.6
+        need = 0.3 if cand in scene else 0.4 if len(key) >= 3 else 0.6
         if sim >= need and (best is None or sim > best[0]):
             best = (sim, cand)
     if best is not None:

@@ -489,6 +489,18 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         if not got and pending_scope == "" and groups and groups[-1][1] and (
                 _has_place(c, info) or any(rx.search(c) for _, rx in pt.STAGES)):
             last = groups[-1][1][-1]
+            mm = re.match(r"^(?:and |but |then |a (?:bit|little|lot) |much |way |a touch )*"
+                          r"(more|less)\b", c)
+            if mm and last.quantity != "position":
+                # "less pressure near my wrist, more near my elbow": the same quantity, this way
+                word = _CUE_WORD[last.quantity][1 if mm.group(1) == "more" else -1]
+                again = _clause(f"{word} {c[mm.end():]}", info, Parse(), raw_question)
+                if again and again[0].quantity == last.quantity:
+                    k, graded = grade(c[:mm.start(1)]) if mm.start(1) else (last.k, last.graded)
+                    groups.append((c, [replace(again[0], k=k, graded=graded)]))
+                    comma_after.append(commas[i])
+                    leads.append(False)
+                    continue
             extra = _clause(f"near {c}", info, Parse(), raw_question) if last.where == \
                 "landmark" else []
             if last.where == "landmark" and not extra:
