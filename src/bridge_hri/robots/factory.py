@@ -7,8 +7,8 @@ from typing import Any
 from bridge_hri.errors import ConfigError
 from bridge_hri.robots.base import Robot
 
-AVAILABLE = ("sim", "fake")
-PLANNED = ("mujoco", "stretch", "ros2")  # named in DESIGN.md; not built yet
+AVAILABLE = ("sim", "fake", "mujoco")
+PLANNED = ("stretch", "ros2")  # named in DESIGN.md; not built yet
 
 
 def robot_names() -> list[str]:
@@ -27,6 +27,20 @@ def make_robot(name: str = "sim", **opts: Any) -> Robot:
 
         opts.pop("landmarks", None)
         return FakeRobot(**opts)
+    if key == "mujoco":
+        import importlib.util
+
+        from bridge_hri.errors import BackendError
+
+        missing = [pkg for mod, pkg in (("mujoco", "mujoco"),
+                                        ("stretch_urdf", "hello-robot-stretch-urdf"))
+                   if importlib.util.find_spec(mod) is None]
+        if missing:
+            raise BackendError(f"robot 'mujoco' needs {' and '.join(missing)}: "
+                               "pip install 'bridge-hri[sim]'")
+        from bridge_hri.robots.mujoco_stretch import MujocoStretch
+
+        return MujocoStretch(**opts)
     if key in PLANNED:
         raise ConfigError(f"robot '{name}' is not available yet; available: {', '.join(AVAILABLE)}"
                           f" (planned: {', '.join(PLANNED)})")
