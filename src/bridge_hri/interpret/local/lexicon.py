@@ -100,6 +100,7 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean) around|steer 
          r"|give me (?:some |more )?(?:space|room)|avoid|stay off|keep off|keep clear|clear of"
          r"|too close|so close|off (?:of )?my|distance|further away|farther away|not near"
          r"|(?:too|so) near|not (?:so|too|that) (?:close|near)"
+         r"|(?:so|too|that|as) (?:far|deep)(?: in| into| inside)"
          r"|give (?:me|it|my \w+|the \w+|your \w+)(?: \w+){0,3} (?:space|room|clearance|berth)")
 UP_WORDS = (r"further up|farther up|higher up|higher|up(?:ward|wards)?|above|upper|raise"
             r"|(?<=too )high|(?<=so )high")

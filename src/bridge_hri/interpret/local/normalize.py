@@ -290,6 +290,9 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
                                                 and out[-2] in ("my", "your"))
         if possessive and tok not in _BODY and tok not in FUNCTION_WORDS and len(tok) >= 3:
             body = _BODY_KEYS.get(phonetic(tok))  # "my rest" -> "my wrist", "my mouf" -> mouth
+            if body is None:  # "my mout" -> "my mouth": one edit of a body word
+                body = next((b for b in _BODY if b[0] == tok[0] and " " not in b
+                             and similarity(tok, b) >= 0.75), None)
             if body is not None and similarity(tok, body) >= 0.4:
                 out.append(body)
                 repairs.append((tok, body))

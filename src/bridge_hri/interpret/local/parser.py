@@ -260,7 +260,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     if stage_span is not None:
         inside = [mm for mm in mentions if stage_span[0] <= mm.start < stage_span[1] + 16]
         dest = inside and re.search(
-            r"\b(?:to|toward|towards|from|leave|leaving|reach|reaching|near|at|off|onto|on|into"
+            r"\b(?:to|toward|towards|from|leave|leaving|reach|reaching|near|at|off|onto|on|into|of"
             r"|approach|approaching|off of)"
             r" (?:my |the |your )?$",
             clause[stage_span[0]:inside[0].start])
@@ -490,7 +490,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                 _has_place(c, info) or any(rx.search(c) for _, rx in pt.STAGES)):
             last = groups[-1][1][-1]
             mm = re.match(r"^(?:and |but |then |a (?:bit|little|lot) |much |way |a touch )*"
-                          r"(more|less)\b", c)
+                          r"(more|less)\b(?! so)", c)
             if mm and last.quantity != "position":
                 # "less pressure near my wrist, more near my elbow": the same quantity, this way
                 word = _CUE_WORD[last.quantity][1 if mm.group(1) == "more" else -1]

@@ -66,11 +66,13 @@ STAGES = (
                    r"|withdraw(?:s|ing)?|(?:are )?done|finish(?:ed)?|lift(?:s|ing)? (?:off|up)"
                    r"|(?:tak|bring|brought|pull|draw|lift|mov|carr|swing)\w* (?:it|that|the \w+"
                    r"|your \w+)(?: back)? (?:away|back|out|off))"
-                   r"(?: from (?:me|my \w+|the \w+))?"
+                   r"(?: (?:from|out of|off of|off|away from) (?:me|my \w+|the \w+))?"
                    r"|on the way (?:back|out|away)|(?:on|during) (?:the |your )?(?:way back|return"
                    r"|retreat|withdrawal)|going back|moving away from me|away from me after"
                    r"|on your way (?:back|out)|after (?:touching|feeding|wiping|scratching)"
                    r"|after (?:each|every|the) (?:wipe|stroke|bite|pass|scratch|spoonful|touch)"
+                   r"|after (?:i |you )?(?:take|have|get|finish|eat|swallow)\w* (?:a |the |each "
+                   r"|my |every )?(?:bite|spoonful|mouthful|taste)"
                    r"|on (?:the|your) way up|(?:coming|going|moving|lifting) (?:back )?up")),
     ("approach", rx(r"(?:when|while|as|whenever|before|if) (?:you are |you |it is |it )?"
                     r"(?:com(?:e|es|ing)|mov(?:e|es|ing)|go(?:ing)?|head(?:s|ing)?"
@@ -117,7 +119,8 @@ STAGE_LEAD = re.compile(r"^(?:and |but |so |then )?(?:when|while|as|whenever|onc
 EXTEND = rx(r"too|as well|also|likewise|same (?:for|at|with|on|near|around|goes for|there|here"
             r"|thing)|the same|that goes for|do (?:that|it|this|the same) (?:for|at|on|near|around)"
             r"|^(?:and|also|plus) (?:at|on|near|around|for|by|with) ")
-TOWARD = rx(r"(?:way|going|heading|coming|moving|go|back) (?:back )?(?:to|toward|towards)")
+TOWARD = rx(r"(?:way|going|heading|coming|moving|go|back) (?:back )?(?:down |up |over )?"
+            r"(?:to|toward|towards)")
 GLOBAL = rx(r"overall|everywhere|in general|generally|the whole (?:time|way|thing|trajectory)"
             r"|all (?:the time|over|the way|along)|throughout|elsewhere|otherwise|the rest"
             r"|everywhere else|in total|on the whole|across the board")
