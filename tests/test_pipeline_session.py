@@ -197,3 +197,21 @@ def test_replay_from_the_log_ends_on_the_same_trajectory(line_scene: Scene,
     assert again.trajectory.allclose(s.trajectory, atol=1e-9)
     assert again.version == s.version
     assert [t.utterance for t in again.history] == [t.utterance for t in s.history]
+
+
+def test_a_spoken_reciprocal_undo_restores_the_exact_trajectory(line_scene: Scene) -> None:
+    """The paper's "undo that" is the reciprocal multiplier; for a landmark's Gaussian factor
+    (and an attraction) that only approximately reverts, so the session restores the stack."""
+    replies = {
+        "Harder at my wrist.": "left wrist:\n    force: 2.0\n    attract: 2.0\nPressing harder.",
+        "Undo that.": "left wrist:\n    force: 1/2.0\n    attract: 1/2.0\nUndoing that.",
+        "Softer at my wrist.": "left wrist:\n    force: 1/2.0\nSofter.",
+    }
+    s = Session(line_scene, FakeInterpreter(replies, name="fake:undo"))
+    s.handle("Harder at my wrist.")
+    turn = s.handle("Undo that.")
+    assert turn.changed and s.trajectory is line_scene.trajectory and not s.can_undo
+    # a reciprocal of something other than the last change is applied as an edit
+    s.handle("Harder at my wrist.")
+    s.handle("Softer at my wrist.")
+    assert s.can_undo and s.trajectory is not line_scene.trajectory

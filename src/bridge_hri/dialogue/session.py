@@ -59,6 +59,24 @@ class Turn:
 class _Undo:
     trajectory: Trajectory  # exactly what to restore
     n_exchanges: int  # the interpreter's history length before the change
+    modification: Modification  # the change that was applied
+
+
+def _undoes(mod: Modification, last: Modification, tol: float = 1e-9) -> bool:
+    """True when ``mod`` is the reciprocal of ``last``: the paper's spoken "undo that".
+
+    The reciprocal only approximately reverts a landmark change (the Gaussian factor
+    1 + (k - 1) g is not inverted by 1/k) or an attraction, so the session restores the exact
+    previous trajectory instead of applying it.
+    """
+    if last.is_identity():
+        return False
+    both = last.then(mod)
+    factors = [both.velocity, both.force,
+               *(k for c in both.landmarks.values() for k in (c.velocity, c.force, c.attract)),
+               *(k for c in both.waypoints.values() for k in (c.velocity, c.force))]
+    return (all(abs(k - 1.0) <= tol for k in factors)
+            and all(abs(d) <= tol for d in both.shift.values()))
 
 
 class Session:
@@ -139,9 +157,12 @@ class Session:
         else:
             reply = self._interpret(text)
         self.pending_question = None
-        after, capped, t_edit = before, frozenset[str](), 0.0
+        after, capped, t_edit, undone = before, frozenset[str](), 0.0, False
         if reply.stop:
             pass
+        elif (reply.changes and self.strategy != "baseline" and self._undo
+              and _undoes(reply.modification, self._undo[-1].modification)):
+            after, undone = self._undo.pop().trajectory, True
         elif reply.changes and self.strategy != "baseline":
             t1 = self.clock()
             try:
@@ -157,7 +178,8 @@ class Session:
             self.pending_question = reply.sentence
         changed = after != before
         if changed:
-            self._undo.append(_Undo(before, len(self._exchanges)))
+            if not undone:
+                self._undo.append(_Undo(before, len(self._exchanges), reply.modification))
             self._scene = self._scene.with_trajectory(after)
             self.version += 1
         if self.strategy != "baseline":
