@@ -71,8 +71,8 @@ class Gains:
     alike and the tool point follows a smoothed copy of the target's path; with zeta >= 1 that
     copy is never faster than the target (no overshoot)."""
 
-    omega: float = 60.0  # [rad/s] servo bandwidth; lag behind a target at speed v: 2 zeta v/omega
-    zeta: float = 1.0  # damping ratio (1 = critical)
+    omega: float = 80.0  # [rad/s] servo bandwidth; lag behind a target at speed v: 2 zeta v/omega
+    zeta: float = 1.3  # damping ratio (> 1: overdamped, covers the joints' inertial coupling)
     armature_slide: float = 2.0  # [kg] reflected drive inertia of base, lift and arm
     armature_wrist: float = 0.02  # [kg m^2] of the wrist joints
 
