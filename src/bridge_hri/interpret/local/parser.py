@@ -583,6 +583,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     if not p.intents and p.reference is None:
         short = len(text.split()) <= 4 and not pt.SMALLTALK.search(text)
         p.unclear = bool(((p.mentioned or p.missing) and short) or pt.UNCLEAR.search(text)
+                         or (p.mentioned and pt.DISCOMFORT.search(text))
                          or pt.NOUN.search(text) or p.blocked or p.unclear)
     return p
 
