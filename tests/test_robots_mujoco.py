@@ -201,3 +201,25 @@ def test_the_executor_drives_it(scratching: Scene) -> None:
     assert all(t.measured_force in (0.0, t.force) for t in ticks[1:])
     ex.stop("test")
     assert bot.state().stopped and ex.tick() is None
+
+
+def test_force_from_contacts_when_the_body_is_in_the_world(scratching: Scene) -> None:
+    """With body geoms the force is MuJoCo's contact force on the gripper, not the target."""
+    wrist = scratching.landmarks.position("left wrist")
+    clock = FakeClock()
+    bot = MujocoStretch(home=wrist + np.array([0.0, 0.0, 0.12]), landmarks=scratching.landmarks,
+                        clock=clock.now, body_radius=0.02)
+    bot.connect()
+    n_world = int(np.sum(bot.model.geom_bodyid == 0))
+    assert n_world == len(scratching.landmarks) + 4  # spheres + both arms' two segments
+    forces = []
+    for dz in (0.10, 0.03, 0.02):
+        bot.command(Setpoint(wrist + np.array([0.0, 0.0, dz]), 0.0, 3.0))
+        for _ in range(100):
+            clock.advance(DT)
+            bot.state()
+        forces.append(bot.state().force)
+    assert forces[0] == 0.0
+    assert 3.0 != forces[1] > 0.0
+    assert forces[2] > forces[1]  # a position servo pushed deeper presses harder
+    assert bot.state().x[2] > wrist[2] + 0.02  # the gripper rests on the limb, not inside it

@@ -20,9 +20,12 @@ Time is the injected clock, as in :class:`~bridge_hri.robots.sim.SimRobot`: each
 command() simulates the time elapsed since the last call (at most ``MAX_CATCHUP_S``; beyond that
 the arm is at rest and the rest is skipped), so a fake clock gives a deterministic robot.
 
-Force: with bodies in the world that the gripper can touch, the summed normal force of MuJoCo's
-contacts on the gripper; without (the default), the commanded force when the tool is within
-``contact_distance`` of the scene's body, using the kinematic sim's body model
+Force: with ``body_radius`` set, the scene's body is in the world as soft capsules along the
+limbs and spheres at the landmarks (:func:`~bridge_hri.robots.stretch_model.add_body`), and the
+force is the summed normal force of MuJoCo's contacts between them and the gripper. Without it
+(the default: the trajectories run a few cm above the limb axes, and a position-controlled tool
+pushed into a rigid limb would read hundreds of newtons) the force is the commanded force when
+the tool is within ``contact_distance`` of the body, using the kinematic sim's body model
 (:func:`bridge_hri.robots.sim.distance_to_body`).
 """
 
@@ -79,6 +82,7 @@ class MujocoStretch(RobotBase):
         base: sm.BasePose | None = None,  # where the base stands in the trajectory frame
         gains: sm.Gains | None = None,  # actuator gains
         ik_period: float = IK_PERIOD,  # [s] simulated time between IK updates
+        body_radius: float | None = None,  # [m] add the body as geoms the gripper touches
         clock: Callable[[], float] = time.perf_counter,  # [s]
     ) -> None:
         if not (np.isfinite(v_max) and v_max > 0):
@@ -94,6 +98,9 @@ class MujocoStretch(RobotBase):
         self.base = base or sm.BasePose()
         self.gains = gains or sm.Gains()
         self.ik_period = float(ik_period)
+        if body_radius is not None and not (np.isfinite(body_radius) and body_radius > 0):
+            raise ValueError(f"body_radius must be > 0, got {body_radius}")
+        self.body_radius = None if body_radius is None else float(body_radius)
         self._clock = clock
         self._segments = body_segments(self.landmarks)
         self._lock = threading.RLock()
@@ -113,7 +120,10 @@ class MujocoStretch(RobotBase):
     # model -------------------------------------------------------------------------------------
     def connect(self) -> None:
         mj = _require_mujoco()
-        model = sm.load_spec(self.base, self.gains).compile()
+        spec = sm.load_spec(self.base, self.gains)
+        if self.body_radius is not None:
+            sm.add_body(spec, self._segments, self.landmarks.positions, self.body_radius)
+        model = spec.compile()
         if model.nq != model.nv or model.nq != model.njnt:
             raise BackendError("the Stretch model must have only hinge and slide joints")
         with self._lock:

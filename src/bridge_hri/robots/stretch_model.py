@@ -164,3 +164,30 @@ def tune_gains(model: Any, data: Any, gains: Gains) -> None:
         model.actuator_gainprm[a, 0] = kp
         model.actuator_biasprm[a, 1] = -kp
         model.actuator_biasprm[a, 2] = -kv
+
+
+SKIN_SOLREF = (0.02, 1.0)  # [s], damping ratio: a soft contact (the skin gives a few mm)
+
+
+def add_body(spec: Any, segments: list[tuple[Any, Any]], points: Any, radius: float) -> int:
+    """Add the person as static capsules (one per limb segment) and spheres (one per landmark)
+    of ``radius`` [m] that only the gripper touches; returns how many geoms were added."""
+    import mujoco
+
+    if not radius > 0:
+        raise ValueError(f"body radius must be > 0, got {radius}")
+    world = spec.worldbody
+    n = 0
+    for a, b in segments:
+        g = world.add_geom(type=mujoco.mjtGeom.mjGEOM_CAPSULE, size=[radius, 0.0, 0.0])
+        g.fromto = [*map(float, a), *map(float, b)]
+        n += 1
+    for p in points:
+        world.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[radius, 0.0, 0.0],
+                       pos=[float(v) for v in p])
+        n += 1
+    for g in world.geoms:
+        g.contype, g.conaffinity = 0, 1
+        g.solref = list(SKIN_SOLREF)
+        g.rgba = [0.9, 0.7, 0.6, 1.0]
+    return n
