@@ -3,7 +3,7 @@
 Frame: a :class:`~bridge_hri.robots.base.Setpoint`'s ``x`` is in the trajectory frame (x forward
 from the robot toward the person, y left, z up, metres), which is also MuJoCo's world frame. The
 Stretch base stands at a :class:`~bridge_hri.robots.stretch_model.BasePose` in it (default
-x = -0.115 m, y = -0.07 m, yaw = +90 deg, so the sideways arm points along +x). The end effector
+x = -0.13 m, y = -0.07 m, yaw = +90 deg, so the sideways arm points along +x). The end effector
 is ``link_grasp_center``, the point between the SG3 fingertips (0.23 m past the gripper body):
 ``state().x`` is that point, with no further offset.
 

@@ -1,8 +1,9 @@
 """The Stretch 3 as a MuJoCo model, built from the URDF in ``hello-robot-stretch-urdf``.
 
-The URDF (SE3, DW3 wrist, SG3 gripper) is read from the installed package (found without
-importing it: its ``__init__`` needs ``stretch_body``), given a ``<mujoco><compiler>`` block so the
-meshes resolve, and compiled through :class:`mujoco.MjSpec`, which then adds what the URDF lacks:
+The URDF (SE3, DW3 wrist, SG3 gripper) is read from the installed package (located with
+``importlib.util.find_spec``, nothing of it is imported: its helpers need ``stretch_body``), given
+a ``<mujoco><compiler>`` block so the meshes resolve, and compiled through
+:class:`mujoco.MjSpec`, which then adds what the URDF lacks:
 
 - the base pose in the world (= trajectory) frame, and a slide joint ``base_translation`` along
   the base's drive axis (a differential drive can move only forward and back in place);
@@ -50,8 +51,10 @@ class BasePose:
 
     The arm extends toward the base's -y (its right side), so ``yaw = +pi/2`` (base forward
     along +y) points the arm along +x, toward the person. The default puts the retracted
-    gripper's tool point at x = 0.30 m and lets the 0.52 m telescoping arm reach x = 0.82 m; the
-    base slides along y (its drive axis) to cover the body's width.
+    gripper's tool point at x = 0.285 m (y = base y - 0.021 m + the base slide) and lets the
+    0.52 m telescoping arm reach x = 0.805 m; the lift covers z = 0.11-1.21 m (1.25 m with the
+    wrist pitched up) and the base slides +-0.5 m along y (its drive axis) across the body. The
+    built-in scenarios (x 0.30-0.74, y -0.30-0.26, z 0.72-1.24) are all inside that box.
     """
 
     x: float = -0.13  # [m] base_link origin
