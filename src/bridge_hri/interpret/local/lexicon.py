@@ -43,10 +43,13 @@ NEGATIONS = ("not", "never", "stop", "quit", "without", "nor")
 # up), -1 "less of it". Complaint words ("too fast") flip the sign in the parser.
 VELOCITY_CUES: tuple[tuple[str, int], ...] = (
     (r"speed (?:it |things |this )?up|hurry(?: up)?|rush(?:ing)?|pick up the pace"
+     r"|spend (?:a bit |a little |much |a lot )?less time|do not linger|do not dwell"
      r"|pick (?:it|the pace|things) up|step it up|accelerate|get a move on"
      r"|dragg?(?:ing|s)?(?: on)?|taking (?:forever|too long|ages|so long)|too long"
      r"|like a (?:snail|turtle|tortoise)|snail pace", +1),
     (r"slow(?:ed|s|ing)? (?:it |things |this |yourself )?down|take (?:your|its|it|more|the) time"
+     r"|spend (?:a bit |a little |much |a lot |some )?(?:more|extra|longer) time|linger(?:ing)?"
+     r"|dwell(?:ing)?|stay (?:a bit |a little )?longer|take longer"
      r"|decelerate|ease (?:off|up) (?:on )?the (?:speed|pace)", -1),
     (r"fast(?:er)?|quick(?:er|ly)?|rapid(?:ly)?|speedi(?:er|ly)|speedy|brisk(?:er|ly)?"
      r"|swift(?:er|ly)?|hast(?:y|ier)|zippier|sluggish|snappier", +1),
@@ -81,11 +84,14 @@ QUANTITY_NOUNS: Mapping[str, str] = {
     "pressure": "force", "force": "force", "strength": "force", "intensity": "force",
     "weight": "force",
 }
-NOUN_UP = (r"twice|too little|not enough|(?:could|can) (?:not|barely) feel|increase|increasing"
+NOUN_UP = (r"twice|too little|too (?:low|weak|small|light|soft|gentle|slow)|not enough"
+           r"|(?:is|are|seems|feels) (?:\w+ ){0,2}(?:low|weak)|(?:could|can) (?:not|barely) feel"
+           r"|increase|increasing"
            r"|raise"
            r"|more|higher|boost|up|add|bump|crank|extra|greater"
            r"|double|triple|turn up|bring up|pump")
-NOUN_DOWN = (r"half|halve|a third of|too much|too (?:strong|high|big|intense)|excessive|decrease"
+NOUN_DOWN = (r"half|halve|a third of|too much|too (?:strong|high|big|intense|hard|heavy|fast|quick)"
+             r"|excessive|decrease|(?:is|are|seems|feels|got) (?:\w+ ){0,2}(?:high|strong|intense)"
              r"|decreasing|reduce"
              r"|reducing|lower|less|fewer|down|drop|cut|lessen"
              r"|turn down|bring down|halve|minimi[sz]e|lighten|ease")

@@ -46,7 +46,10 @@ _CONTRACTIONS = (
     (r"\bshan't\b", "shall not"), (r"n't\b", " not"), (r"'re\b", " are"), (r"'m\b", " am"),
     (r"\b(it|that|this|there|what|he|she|who|where|how|here|something|everything|nothing"
      r"|someone|everyone|anything|one)'s\b", r"\1 is"), (r"'ll\b", " will"),
-    (r"'d\b", " would"), (r"'ve\b", " have"), (r"'s\b", ""), (r"\bgonna\b", "going to"),
+    (r"'d\b", " would"), (r"'ve\b", " have"),
+    (r"'s(?= (?:too|so|very|really|a bit|a little|not|fine|good|way|much|quite|perfect|great"
+     r"|okay|ok|better|worse|off|wrong|weird|strange|still|just|kind of|getting|going))", " is"),
+    (r"'s\b", ""), (r"\bgonna\b", "going to"),
     (r"\bwanna\b", "want to"), (r"\bgotta\b", "have to"), (r"\bya\b", "you"),
     (r"\bok\b|\bokay\b", "okay"),
 )

@@ -118,6 +118,7 @@ _PLACE_PREP = re.compile(r"\b(?:near|around|by|next to|close to|closer to|away f
 _NOT_PLACES = frozenset("""
 end start beginning way top bottom middle moment time same rest edge side corner area spot place
 front left right back first last whole other start finish next part table counter shelf motion
+lower upper top bottom middle second third big small little far near same
 trajectory path task speed pressure force pace job thing one cloth washcloth rag towel sponge
 spoon fork brush tool scratcher tray food robot gripper skin it way surface
 """.split())  # noqa: SIM905
@@ -311,7 +312,11 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             elif pt.ME.search(clause[m.end():]) or not mentions:
                 names = info.person
                 if not names:  # an object scene: "closer to me" names no landmark
-                    if pt.ME.search(clause[m.end():]):
+                    if pt.ME.search(clause[m.end():]) and "back" in info.frame_dirs:
+                        # the frame is the speaker's: toward me = back, away from me = forward
+                        pos.append(Intent("position", 1, k, graded, "global", mode="shift",
+                                          direction="back" if s > 0 else "forward"))
+                    elif pt.ME.search(clause[m.end():]):
                         parse.blocked.append("position")
                     else:  # "more on the left side": leave the words to the frame
                         used.remove(m.span())
@@ -332,8 +337,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                          r"|wind|settle|knock|cool|quiet|scale|toned|dialed|dialled)(?: \w+)? $",
                          clause[:m.start()]) or (m.group(0) == "down" and re.search(
                     r"\b(?:press|push|bear|weigh|pressing|pushing|presses|pushes)(?: it)? $",
-                    clause[:m.start()])):
-                continue
+                    clause[:m.start()])) or (m.group(0) in ("lower", "upper", "higher")
+                                             and re.search(r"\b(?:the|my|your|that|this) $",
+                                                           clause[:m.start()])):
+                continue  # "the lower shelf" is a place word, not a move
             used.append(m.span())
             pre = clause[:m.start()]
             if lx.complaint_before(pre, strict=True):
@@ -378,6 +385,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             pre = clause[:m.start()]
             s = -1 if (neg_clause and re.search(r"\b(?:not|no|never|stop|do not|avoid|without)\b",
                                                 pre)) else 1
+            if verb and pt.WARNING.search(pre):
+                s = -1  # "careful, you'll hit the vase", "you keep bumping my elbow"
             _, k, graded = _magnitude(clause, pre, clause[m.end():], s)
             position_targets.add(after[0])
             used.append(m.span())

@@ -121,6 +121,9 @@ EXTEND = rx(r"too|as well|also|likewise|same (?:for|at|with|on|near|around|goes 
             r"|^(?:and|also|plus) (?:at|on|near|around|for|by|with) ")
 # said of a named body part, a complaint to ask about ("my wrist is a bit sore")
 DISCOMFORT = rx(r"sore|sensitive|achy|aching|irritated|raw|bruised|stiff|tender|numb|itch(?:y|es)?")
+# before a contact verb, a warning: the contact is to avoid ("you'll hit the vase")
+WARNING = rx(r"you will|you are going to|you are about to|you (?:almost|nearly|just|keep|always)"
+             r"|you are|you might|you could|careful|watch out|mind|do not want|be careful")
 TOWARD = rx(r"(?:way|going|heading|coming|moving|go|back) (?:back )?(?:down |up |over )?"
             r"(?:to|toward|towards)")
 GLOBAL = rx(r"overall|everywhere|in general|generally|the whole (?:time|way|thing|trajectory)"
