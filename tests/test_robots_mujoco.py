@@ -57,6 +57,11 @@ def test_model_loads_at_home(scratching: Scene) -> None:
         q = bot.joint_positions()
         assert set(q) >= {"base_translation", "joint_lift", "arm", "joint_wrist_yaw"}
         assert 0.0 <= q["arm"] <= 0.52 and 0.0 <= q["joint_lift"] <= 1.1
+    with MujocoStretch(clock=clock.now) as rest:  # no home: the REST posture, arm along +x
+        q = rest.joint_positions()
+        assert q["joint_lift"] == pytest.approx(0.8) and q["arm"] == pytest.approx(0.2)
+        x = rest.state().x
+        assert x[0] == pytest.approx(0.285 + 0.2, abs=0.002) and 0.85 < x[2] < 0.95
 
 
 def test_tracks_the_scratching_path_under_the_cap(scratching: Scene) -> None:
