@@ -200,7 +200,9 @@ UNCLEAR = (r"feel(?:s|ing)? (?:weird|strange|odd|off|wrong|bad|funny|not right|u
            r"|(?:a )?different (?:spot|place|area|way)|not (?:there|that spot|here)"
            r"|something (?:is )?(?:off|wrong|not right)|not (?:how|what) i (?:wanted|meant|asked"
            r"|expected|had in mind|like|want)|not (?:happy|pleased|satisfied)|unhappy|dissatisfied"
-           r"|(?:not|never) (?:quite |really |exactly )?(?:what|how) (?:i|it should)")
+           r"|(?:not|never) (?:quite |really |exactly )?(?:what|how) (?:i|it should)"
+           r"|not (?:clean|done) (?:yet|enough)|still (?:dirty|wet|itchy|itches)"
+           r"|missed (?:a |some )?spots?")
 
 _COMPLAINT = re.compile(
     r"\b(?:too|overly|way too|far too|so|excessively"

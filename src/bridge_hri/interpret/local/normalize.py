@@ -191,6 +191,7 @@ def basic(text: str) -> str:
     t = re.sub(r"[^a-z0-9.,'/ -]", " ", t)
     t = t.replace(",", " , ")
     t = t.replace("'", " ").replace("-", " ")
+    t = re.sub(r"\b(?:back and forth|to and fro|forth and back)\b", " ", t)  # the motion itself
     t = " ".join(t.split())
     t = re.sub(r"^(?:, )+|(?: ,)+$", "", re.sub(r"(?:, )+,", ",", t)).strip(" ,")
     t = t.replace(" ,", ",")

@@ -496,7 +496,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             groups[-1][1][-1] = replace(last, k=k, graded=True)  # "faster, a little"
             continue
         if not got and pending_scope == "" and groups and groups[-1][1] and (
-                _has_place(c, info) or any(rx.search(c) for _, rx in pt.STAGES)):
+                (_has_place(c, info) and pt.PLACE_PHRASE.match(c))
+                or any(rx.search(c) for _, rx in pt.STAGES)):
             last = groups[-1][1][-1]
             mm = re.match(r"^(?:and |but |then |a (?:bit|little|lot) |much |way |a touch )*"
                           r"(more|less)\b(?! so)", c)

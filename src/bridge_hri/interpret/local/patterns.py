@@ -36,7 +36,8 @@ ATTRACT_STRONG = rx(r"closer|nearer|toward(?:s)?|approach|in closer|more on|more
                     r"|concentrate on|over to|aim for|head (?:for|to)|lean in|come in|move in")
 ATTRACT_WEAK = rx(r"near|close to|on|at|to|around")
 FAR = rx(r"(?:too|so|very|a bit too|a little too|way too) far (?:away|off|from)(?: from)?"
-         r"|(?:does|do|can|could|will) not (?:reach|get to|touch)"
+         r"|(?:it|you|that|this|they|spoon|cloth|brush|sponge|towel) (?:does|do|can|could|will|is"
+         r"|are) not (?:reach|get to|touch|reaching|getting to|touching)"
          r"|not close enough|could be closer|not near enough")
 CONTACT_VERB = rx(r"touch(?:es|ing)?|hit(?:s|ting)?|knock(?:s|ing)?(?: over| into)?"
                   r"|bump(?:s|ing)?(?: into)?|brush(?:es|ing)?(?: against)?|graz(?:e|es|ing)"
@@ -107,6 +108,12 @@ STAGES = (
 # a clause that opens with its place ("near my elbow go slower ...")
 LEAD_PLACE = re.compile(r"^(?:and |but |also |please |just )?(?:near|around|at|on|by|over|in|for"
                         r"|with|close to|next to|when you are at) (?:my|the|your|that|this) ")
+# a clause that is only a place, added to the change before it ("faster, near my wrist")
+PLACE_PHRASE = re.compile(r"^(?:and |but |especially |mainly |mostly |only |just |particularly "
+                          r"|even |also |more |less |a bit |a little )*(?:near|around|at|on|by|over"
+                          r"|in|for|with|close to|next to|toward|towards|along|across|under|above"
+                          r"|below|my|the|your|both|left|right|from)\b(?!.* (?:is|are|was|were|has"
+                          r"|have|does|do|did|will|can) )")
 THERE = rx(r"there|there too|in there|at that (?:spot|place|part)|as well|same (?:place|spot)"
            r"|(?<=[a-z] )too$")
 ARRIVAL = rx(r"(?:when|once|as soon as|whenever|after|if) (?:you |it |the \w+ )?(?:get|gets|got"
