@@ -50,8 +50,10 @@ _KNOWN_RX = re.compile("|".join(
                              lx.DOWN_WORDS.replace("(?<=too )", "").replace("(?<=so )", ""))))
 _YES = re.compile(r"^(?:yes|yeah|yep|sure|please|okay|ok|correct|right|exactly|do that|"
                   r"yes please|please do|go ahead)(?: please| do that| that)*$")
-_NO = re.compile(r"^(?:no|nope|nah|no thanks|no thank you|not really|nothing|nothing really"
-                 r"|never ?mind|forget it|it is fine|it is okay|all good|leave it)(?: thanks)?$")
+_NO_WORD = (r"(?:no|nope|nah|no thanks|no thank you|not really|nothing|nothing really"
+            r"|never ?mind|forget it|it is fine|it is okay|all good|leave it|that is fine"
+            r"|it is all right|do not worry|thanks|thank you|okay|sorry)")
+_NO = re.compile(rf"^{_NO_WORD}(?:,? {_NO_WORD})*$")
 _RESUME = re.compile(r"^(?:okay |ok |alright |please |you can )*(?:keep going|continue|go on|"
                      r"carry on|resume|start again|go ahead|proceed|you can go)(?: now| please)*$")
 _EVEN = re.compile(r"\b(?:even|still|again)\b")
@@ -245,6 +247,10 @@ class LocalInterpreter:
             intents = p.intents
             if question_names:
                 intents = [self._rescoped(it, question_names) for it in intents]
+            intents = [it for it in intents if it.names or it.quantity != "position"
+                       or it.mode == "shift"]  # a move away from nothing named
+            if not intents:
+                return self._ask(seed, conf=0.5)
             mod = build(intents)
             even = bool(_EVEN.search(text))
             last = last_change(context) if even else None

@@ -107,6 +107,7 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean) around|steer 
          r"|too close|so close|off (?:of )?my|distance|further away|farther away|not near"
          r"|(?:too|so) near|not (?:so|too|that) (?:close|near)"
          r"|(?:so|too|that|as) (?:far|deep)(?: in| into| inside)"
+         r"|(?:more|some|a bit more|a little more|extra|enough) (?:space|room|clearance)"
          r"|give (?:me|it|my \w+|the \w+|your \w+)(?: \w+){0,3} (?:space|room|clearance|berth)")
 UP_WORDS = (r"further up|farther up|higher up|higher|up(?:ward|wards)?|above|upper|raise"
             r"|(?<=too )high|(?<=so )high")
@@ -171,7 +172,7 @@ OTHER_WAY = (r"(?:the )?other way(?: around| round)?|(?:the )?opposite(?: way| d
              r"|wrong (?:way|direction)|other direction|reverse direction"
              r"|i (?:meant|said) the opposite")
 PARTIAL_UNDO = (r"too much|(?:a bit|a little|slightly|just a bit) too (?:much|far)|overdid it"
-                r"|not (?:quite )?(?:that|so|as|this) much|went too far|that is too far"
+                r"|not (?:quite )?(?:that|so|as|this) (?:much|far)|went too far|that is too far"
                 r"|too far|back a (?:little|bit)|go back (?:a little|a bit|slightly|partway)"
                 r"|(?:a bit|a little|halfway) back|tone it down|dial it (?:back|down)"
                 r"|back it (?:off|down)|rein it in"

@@ -318,6 +318,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                                           direction="back" if s > 0 else "forward"))
                     elif pt.ME.search(clause[m.end():]):
                         parse.blocked.append("position")
+                    elif s < 0:  # "keep your distance": from the place asked about, if any
+                        pos.append(Intent("position", s, k, graded, "landmark", (),
+                                          mode="attract", implicit=True))
                     else:  # "more on the left side": leave the words to the frame
                         used.remove(m.span())
                         parse.unclear = True
