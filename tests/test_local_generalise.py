@@ -254,3 +254,49 @@ def test_unclear_asks_and_changes_nothing(utterance: str) -> None:
 ])
 def test_a_stop_said_on_its_own_anywhere(text: str, stop: bool) -> None:
     assert is_explicit_stop(text) is stop
+
+
+@pytest.mark.parametrize(("heard", "expected"), [
+    ("your pressing to hard", {"force": "down"}),
+    ("the speed is two fast", {"velocity": "down"}),
+    ("to much pressure", {"force": "down"}),
+    ("lite pressure please", {"force": "down"}),
+])
+def test_homophones_of_too_and_you_are(heard: str, expected: dict[str, str]) -> None:
+    assert effects(ask("bathing", heard)) == expected
+
+
+def test_to_before_a_verb_stays_to() -> None:
+    assert normalize("me to slow down").text == "me to slow down"
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("Not much slower, just a little.", {"velocity": "down"}),
+    ("Pressure's too low.", {"force": "up"}),
+    ("Speed's a bit high.", {"velocity": "down"}),
+    ("Spend more time near my wrist.", {"left wrist.velocity": "down"}),
+    ("Take it easy on my elbow.", {"left elbow.force": "down"}),
+])
+def test_more_phrasings(utterance: str, expected: dict[str, str]) -> None:
+    assert effects(ask("bathing", utterance)) == expected
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("Careful, you'll hit the flowers.", {"flower vase.attract": "down"}),
+    ("Don't touch the mug.", {"coffee mug.attract": "down"}),
+    ("Move a little toward me.", {"shift.forward": "down"}),
+    ("Go further away from me.", {"shift.forward": "up"}),
+    ("Go back and forth faster.", {"velocity": "up"}),
+])
+def test_object_scene_phrasings(utterance: str, expected: dict[str, str]) -> None:
+    assert effects(ask("table-wiping", utterance)) == expected
+
+
+def test_unnamed_distance_answers_the_question_or_asks() -> None:
+    q = ("Something's wrong near the stove.",
+         "global:\n    clarification: true\nWhat would you like me to change near the stove?")
+    r = ask(KITCHEN, "It's too hot, keep your distance.", (q,), pending=q[1].split("\n")[-1])
+    assert effects(r) == {"stove.attract": "down"}
+    assert effects(ask(KITCHEN, "Keep your distance.")) == {"clarify": "yes"}
+    r = ask(KITCHEN, "Nothing, never mind.", (q,), pending=q[1].split("\n")[-1])
+    assert effects(r) == {} and not r.sentence

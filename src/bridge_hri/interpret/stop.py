@@ -18,7 +18,8 @@ _TAIL = (r"(?:please|now|right now|immediately|at once|stop|it|this instant"
 # "stop <task verb>ing": the task itself, not one of its qualities (those are changes).
 _TASK = (r"(?:moving|wiping|scratching|feeding|washing|bathing|cleaning|dusting|scrubbing|rubbing"
          r"|everything|all motion|the motion|the task|what you are doing|what you're doing"
-         r"|working|going|it|that|this|now|the robot|right now|immediately"
+         r"|working|going|it|that|this|now|the robot|right now|immediately|pressing|pushing"
+         r"|touching me|doing that|doing this|doing it"
          r"|the arm|your arm)")
 _EXPLICIT = re.compile(
     rf"^{_LEAD}"

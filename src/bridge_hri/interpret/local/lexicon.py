@@ -16,17 +16,20 @@ K_MIN = 1.0 / 3.0
 
 # Graded words -> multiplier (as an increase; a decrease uses the reciprocal). Longest first.
 GRADES: tuple[tuple[str, float], ...] = (
-    (r"(?:a |the )?(?:tiny|teeny|wee|little tiny) (?:little )?(?:bit|touch|amount)", 1.15),
+    (r"(?:a |the )?(?:tiny|teeny|wee|little tiny|tiniest|smallest|slightest|teeniest)"
+     r" (?:little )?(?:bit|touch|amount)", 1.15),
     (r"a (?:hair|smidge|smidgen|tad|touch|notch)|a tad|tad", 1.2),
     (r"ever so slightly|(?:just )?barely|marginally|very slightly", 1.15),
     (r"(?:quite |rather )?a lot|lots|loads|a great deal|a ton|tons|heaps", 2.5),
     (r"way too|far too|much too|way(?= (?:more|less|too|\w+er\b))|far(?= (?:more|less|\w+er\b))"
      r"|by far|so much|a whole lot|extremely|super|hugely|massively"
      r"|as (?:\w+ )?as (?:you can|possible)|really really|tremendously|drastically"
-     r"|dramatically|enormously|immensely", 3.0),
+     r"|dramatically|enormously|immensely|incredibly|unbelievably|insanely|ridiculously"
+     r"|hugely|as much as (?:you can|possible)", 3.0),
     (r"quite a bit|a fair bit|a good bit|a fair amount|a good amount|quite a lot", 1.9),
     (r"(?:a )?(?:little |wee |small )?bit|a little|slightly|somewhat|a touch|just a little"
-     r"|a smidge|kind of|kinda|sort of|a little more|a little less|mildly|gradually", 1.4),
+     r"|a smidge|kind of|kinda|sort of|a little more|a little less|mildly|gradually|moderately"
+     r"|not (?:too |that |so )?much|not a lot|a little bit|a tiny bit more", 1.4),
     (r"much|really|very|quite|significantly|considerably|substantially|a good deal|plenty"
      r"|seriously|totally|too too|noticeably", 2.5),
 )
@@ -90,7 +93,8 @@ NOUN_UP = (r"twice|too little|too (?:low|weak|small|light|soft|gentle|slow)|not 
            r"|raise"
            r"|more|higher|boost|up|add|bump|crank|extra|greater"
            r"|double|triple|turn up|bring up|pump")
-NOUN_DOWN = (r"half|halve|a third of|too much|too (?:strong|high|big|intense|hard|heavy|fast|quick)"
+NOUN_DOWN = (r"half|halve|a third of|too much|hardly any|barely any|very little|almost no"
+             r"|minimal|too (?:strong|high|big|intense|hard|heavy|fast|quick)"
              r"|excessive|decrease|(?:is|are|seems|feels|got) (?:\w+ ){0,2}(?:high|strong|intense)"
              r"|decreasing|reduce"
              r"|reducing|lower|less|fewer|down|drop|cut|lessen"

@@ -106,7 +106,7 @@ daughter son sister brother wife husband mother father nurse doctor friend frien
 house room door window table chair bed car drive drives driving driven run runs running ran eat
 eating ate sleep sleeping slept tired hungry thirsty sore happy sad glad mad angry scared afraid
 worried excited bored funny silly strange weird odd good bad better best worse worst wait rest big
-waiting hold holding hang hanging help helping thank thanks please sorry excuse pardon
+waiting hold holding hang hanging help helping thank thanks please sorry excuse pardon pass
 """.split())  # noqa: SIM905
 # Domain words a damaged word may be repaired to.
 DOMAIN_WORDS = (
@@ -116,7 +116,7 @@ DOMAIN_WORDS = (
     "wrist", "elbow", "shoulder", "forearm", "mouth", "arm", "hand", "knee", "ankle", "fingers",
     "slowly", "quickly", "strong", "stronger", "weaker", "hurry", "rough", "firm", "hard",
     "soft", "light", "pace", "forget", "again", "less", "more", "upper", "face", "chin",
-    "near", "gentler", "slowly", "rougher", "pressing", "scratch", "wipe",
+    "near", "gentler", "slowly", "rougher", "pressing", "scratch", "wipe", "careful",
 )
 # Known damage that edit distance alone would not catch safely (homophones in this domain).
 CONFUSIONS = {
@@ -136,6 +136,7 @@ CONFUSIONS = {
     "fore arm": "forearm", "four arm": "forearm", "for arm": "forearm", "jen tell": "gentle",
     "gent ler": "gentler", "jen tler": "gentler", "gentle or": "gentler", "shoulda": "shoulder",
     "shoal der": "shoulder", "mount": "mouth", "stap": "stop", "stob": "stop",
+    "lite": "light", "lyte": "light", "liter": "lighter",
 }
 _DETERMINERS = frozenset({"the", "my", "your", "this", "that", "those", "these", "near", "from",
                           "by", "around", "to", "of", "toward", "towards", "avoid"})
@@ -181,6 +182,16 @@ for _w in sorted(BODY_WORDS, key=len):  # the shortest body word for each sound
         _BODY_KEYS.setdefault(phonetic(_w), _w)
 
 
+_TOO_RE = re.compile(r"(?:^|(?<=\bis )|(?<=\bare )|(?<=\bam )|(?<=\bwas )|(?<=\bwere )|(?<=ing )"
+                     r"|(?<=\bway )|(?<=\bfar )|(?<=\bfeels )|(?<=\bseems )|(?<=\bbit )|(?<=\bit ))"
+                     r"(?:to|two)(?= (?:much|fast|slow|hard|rough|close|near|gentle|soft|high"
+                     r"|low|strong|quick|far|light|heavy|firm|weak|little|tight|deep|intense"
+                     r"|slowly|quickly|roughly|firmly|heavily)\b(?! down| up| it| things| off))")
+_YOUR_RE = re.compile(r"\byour (?!(?:thing|things|ring|morning|evening|wedding|building|painting"
+                      r"|clothing|wing|string|ceiling|sibling|spring|feeling|feelings)\b)"
+                      r"(?=(?:\w+ing|too|so|very|being|really|a bit|kind of|not)\b)")
+
+
 def basic(text: str) -> str:
     """Lower case, contractions expanded, punctuation dropped, number words for percentages."""
     t = text.lower().replace("’", "'").replace("‘", "'")
@@ -192,6 +203,8 @@ def basic(text: str) -> str:
     t = t.replace(",", " , ")
     t = t.replace("'", " ").replace("-", " ")
     t = re.sub(r"\b(?:back and forth|to and fro|forth and back)\b", " ", t)  # the motion itself
+    t = _TOO_RE.sub("too", t)  # heard "to fast" / "two hard"
+    t = _YOUR_RE.sub("you are ", t)  # heard "your pressing too hard"
     t = " ".join(t.split())
     t = re.sub(r"^(?:, )+|(?: ,)+$", "", re.sub(r"(?:, )+,", ",", t)).strip(" ,")
     t = t.replace(" ,", ",")
@@ -223,7 +236,7 @@ def _best(token: str, words: tuple[str, ...], keys: dict[str, list[str]],
             continue  # object names are repaired only where a name is expected ("the mog")
         sim = similarity(token, cand)
         need = 0.3 if cand in scene else 0.4 if len(key) >= 3 else 0.6
-        if sim >= need and (best is None or sim > best[0]):
+        if sim >= need - 1e-9 and (best is None or sim > best[0]):
             best = (sim, cand)
     if best is not None:
         return best[1]

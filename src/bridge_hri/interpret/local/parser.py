@@ -192,6 +192,8 @@ def _polarity(prefix: str, suffix: str, sign: int, cue: str = "") -> int | None:
         return sign if pt.NEG.search(pre) else None
     flip = False
     comparative = bool(re.fullmatch(r"\w+(?:er|ier)|more \w+", cue))
+    if comparative and re.search(r"\bnot (?:too |that |so )?(?:much|a lot|way|far) $", prefix):
+        return sign  # "not much slower, just a little": a small change, not the opposite
     if pt.NEG.search(pre) or lx.complaint_before(prefix, strict=comparative):
         flip = not flip
     if re.search(r"\bless\s+$", prefix) or re.search(r"\bless (?:a bit |so )?$", pre):
