@@ -64,6 +64,8 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"(?! \w+ly| gentl| soft| light)", +1),
     (r"(?:press|push)(?:ing)?(?: (?:a|a bit|a little|a tad|a touch|slightly|just|somewhat|much"
      r"|a lot|way|bit|little|tad|touch|notch))* (?:less|lighter|softer)", -1),
+    (r"(?:press|push)(?:ing|es)? (?:too much|so much|too hard|so hard|way too much)", -1),
+    (r"(?:press|push)(?:ing|es)? (?:a lot|that much|really hard|very hard)", +1),
     (r"press(?:ing)? (?:down )?(?:harder|more(?! \w+ly| gentl| soft| light| careful)|firmer|in)"
      r"|push(?:ing)? (?:harder|more(?! \w+ly| gentl| soft| light)|in)"
      r"|dig in|bear down|put (?:some )?(?:more )?(?:weight|muscle|effort) (?:into|in)", +1),
@@ -78,6 +80,7 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
 )
 # Cues that already are complaints: their sign is final (no "too" / "is" flip).
 FINAL_CUES = (r"dragg?(?:ing|s)?(?: on)?|taking (?:forever|too long|ages|so long)|too long"
+              r"|(?:press|push)(?:ing|es)? (?:too much|so much|too hard|so hard|way too much)"
               r"|like a (?:snail|turtle|tortoise)|snail pace"
               r"|(?:can ?not|barely|hardly|scarcely|do not|can only just) feel"
               r" (?:(?:the|your|this|that) )?\w+")

@@ -107,6 +107,7 @@ house room door window table chair bed car drive drives driving driven run runs 
 eating ate sleep sleeping slept tired hungry thirsty sore happy sad glad mad angry scared afraid
 worried excited bored funny silly strange weird odd good bad better best worse worst wait rest big
 waiting hold holding hang hanging help helping thank thanks please sorry excuse pardon pass
+handed handle handy
 """.split())  # noqa: SIM905
 # Domain words a damaged word may be repaired to.
 DOMAIN_WORDS = (

@@ -167,7 +167,9 @@ SELF = re.compile(r"(?:\bi (?:feel|am|was|felt|get)|\bi am feeling|\bwe are|\bhe
                   r"|\bthey are|\bmy (?!\w+ (?:is|feels) (?:too|so))\w+ (?:is|was))"
                   r"(?: (?:so|very|really|kind of|a bit|pretty))?\s*$")
 ADDRESS = rx(r"you|it|this|that|go|move|be|please|could|can|would|the robot|make|keep|get")
-QUESTION_START = re.compile(r"^(?!how about|what about|why not|what if)(?:how|what|why|where|who"
+QUESTION_START = re.compile(r"^(?!how about|what about|why not|what if|do you (?:think|mind|reckon)"
+                            r"|is it possible|is there (?:any )?way|are you able|would it be"
+                            r"|do you want to)(?:how|what|why|where|who"
                             r"|when (?:is|are|will|do|does|did|can)|are you|is it|is that"
                             r"|do you|did you|have you)\b")
 SATISFIED = rx(r"(?:is|are|feels|seems) (?:fine|good|okay|great|perfect|right|just right)"
