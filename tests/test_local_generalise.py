@@ -300,3 +300,18 @@ def test_unnamed_distance_answers_the_question_or_asks() -> None:
     assert effects(ask(KITCHEN, "Keep your distance.")) == {"clarify": "yes"}
     r = ask(KITCHEN, "Nothing, never mind.", (q,), pending=q[1].split("\n")[-1])
     assert effects(r) == {} and not r.sentence
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("Everything faster except near my wrist.", {"velocity": "up", "left wrist.velocity": "down"}),
+    ("Faster, but not near my wrist.", {"velocity": "up", "left wrist.velocity": "down"}),
+    ("Slower, except at the elbow.", {"velocity": "down", "left elbow.velocity": "up"}),
+    ("Faster everywhere but my wrist.", {"velocity": "up", "left wrist.velocity": "down"}),
+    ("Don't go near my wrist.", {"left wrist.attract": "down"}),
+    ("Slower on my wrist and elbow.",
+     {"left wrist.velocity": "down", "left elbow.velocity": "down"}),
+    ("When you're at my wrist, slow down and ease up.",
+     {"left wrist.velocity": "down", "left wrist.force": "down"}),
+])
+def test_exceptions_and_lists_of_places(utterance: str, expected: dict[str, str]) -> None:
+    assert effects(ask("bathing", utterance)) == expected

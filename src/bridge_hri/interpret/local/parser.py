@@ -416,6 +416,12 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 else:
                     parse.blocked.append(d)
     # velocity / force
+    ex = pt.EXCEPT.search(clause)
+    excluded = tuple(n for i, mm in enumerate(mentions) if ex is not None and mm.start >= ex.end()
+                     and i not in position_targets for n in mm.names)
+    if excluded:  # "faster everywhere except near my wrist": global, undone at the wrist
+        position_targets |= {i for i, mm in enumerate(mentions) if mm.start >= ex.end()}
+        explicit_global = True
     scope_names = tuple(n for i, mm in enumerate(mentions) if i not in position_targets
                         for n in mm.names)
     scope_missing = any(not mm.names for i, mm in enumerate(mentions) if i not in position_targets)
@@ -453,6 +459,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         else:
             out.append(Intent(quantity, s, k, graded, explicit_global=explicit_global,
                               ambiguous=amb))
+    if excluded:
+        out.extend(Intent(it.quantity, -it.sign, it.k, it.graded, "landmark", excluded)
+                   for it in list(out) if it.quantity != "position" and it.where == "global")
     out.extend(pos)
     parse.evidence += len(used)
     return out
@@ -486,6 +495,16 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     comma_after: list[bool] = []
     leads: list[bool] = []  # the group's scope was said first ("near my elbow, go slower")
     for i, c in enumerate(clauses):
+        if groups and pt.EXCEPT_LEAD.match(c) and not _has_cue(c) and _has_place(c, info):
+            probe = Parse()
+            _find_mentions(c, info, probe)
+            glob = [it for it in groups[-1][1] if it.quantity != "position"
+                    and it.where == "global"]
+            if probe.mentioned_names and glob:  # "faster, but not near my wrist"
+                names = tuple(probe.mentioned_names)
+                groups[-1][1].extend(Intent(it.quantity, -it.sign, it.k, it.graded, "landmark",
+                                            names) for it in glob)
+                continue
         if i + 1 < len(clauses) and pt.STAGE_LEAD.match(c) and not _has_cue(c) \
                 and any(rx.search(c) for _, rx in pt.STAGES):
             pending_scope += c + " "  # "while you're coming toward me, go slower"
@@ -501,7 +520,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             groups[-1][1][-1] = replace(last, k=k, graded=True)  # "faster, a little"
             continue
         if not got and pending_scope == "" and groups and groups[-1][1] and (
-                (_has_place(c, info) and pt.PLACE_PHRASE.match(c))
+                (_has_place(c, info) and (pt.PLACE_PHRASE.match(c) or len(c.split()) <= 2))
                 or any(rx.search(c) for _, rx in pt.STAGES)):
             last = groups[-1][1][-1]
             mm = re.match(r"^(?:and |but |then |a (?:bit|little|lot) |much |way |a touch )*"
@@ -564,7 +583,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             groups[i] = (c, [replace(it, where=ref.where, names=ref.names, stage=ref.stage,
                                      waypoints=ref.waypoints) for it in got])
     intents = [it for _, got in groups for it in got]
-    if any(it.ambiguous for it in intents) and not pt.FORCE_TALK.search(text):
+    if any(it.ambiguous for it in intents) and not pt.FORCE_TALK.search(text) \
+            and pt.EASIER.search(text):
         # "take it easier, you're going too fast": the easing is the slowing down
         slow = {(it.sign, it.where) for it in intents if it.quantity == "velocity"}
         intents = [it for it in intents if not (it.ambiguous and (it.sign, it.where) in slow)]

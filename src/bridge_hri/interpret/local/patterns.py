@@ -24,6 +24,11 @@ VEL = tuple((rx(p), s) for p, s in lx.VELOCITY_CUES)
 # force cues that are about speed when the clause talks about speed ("take it easier on the pace")
 AMBIGUOUS = rx(r"eas(?:ier|ily|y)|ease (?:up|off)|go easy|easy on|take (?:it|things) easy"
                r"|lighten up|let up|calm\w*(?: down)?|relax\w*")
+EASIER = rx(r"eas(?:ier|ily|y)")  # "take it easier": speed or force, by what else is said
+EXCEPT = rx(r"except(?: for| at| near| around| on)?|apart from|other than|but not|excluding"
+            r"|besides|not (?:at|near|around|on)|(?<=everywhere )but|(?<=everything )but")
+EXCEPT_LEAD = re.compile(r"^(?:but |and )?(?:except|not|apart from|other than|excluding|besides"
+                         r"|leaving out|skip)\b")
 SPEED_TALK = rx(r"speed|pace|tempo|rush(?:ing)?|hurr(?:y|ying)|fast|quick(?:ly)?|slow(?:ly|er)?")
 FORCE_TALK = rx(r"pressure|force|press(?:ing)?|push(?:ing)?|hard|harder|rough(?:ly)?|firm\w*")
 FOR = tuple((rx(p), s) for p, s in lx.FORCE_CUES)
@@ -140,7 +145,8 @@ GRADES = tuple((rx(p), k) for p, k in lx.GRADES)
 NEG = rx(r"not|never|stop|quit|nor|without|do not|can not|avoid|no more|no need(?: to)?"
          r"|no reason to|need not|no point")
 ENOUGH = rx(r"enough")
-SPLIT = re.compile(r"\s*(?:,|;|\band\b(?! a half)|\bbut\b|\balso\b|\bplus\b|\bthen\b"
+SPLIT = re.compile(r"\s*(?:,|;|\band\b(?! a half)|(?<!everywhere )(?<!everything )\bbut\b"
+                   r"|\balso\b|\bplus\b|\bthen\b"
                    r"|\bas well as\b"
                    r"|\bwhile also\b|\band also\b)\s*")
 UNDO = rx(lx.UNDO)
