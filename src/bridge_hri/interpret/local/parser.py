@@ -419,7 +419,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     ex = pt.EXCEPT.search(clause)
     excluded = tuple(n for i, mm in enumerate(mentions) if ex is not None and mm.start >= ex.end()
                      and i not in position_targets for n in mm.names)
-    if excluded:  # "faster everywhere except near my wrist": global, undone at the wrist
+    if excluded and ex is not None:  # "faster everywhere except near my wrist": undone there
         position_targets |= {i for i, mm in enumerate(mentions) if mm.start >= ex.end()}
         explicit_global = True
     scope_names = tuple(n for i, mm in enumerate(mentions) if i not in position_targets
