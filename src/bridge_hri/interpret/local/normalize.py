@@ -149,6 +149,7 @@ _FRAGMENTS = frozenset({"or", "er", "her", "a", "tell", "bow", "arm", "sure", "l
 _BODY = frozenset(BODY_WORDS)
 _BODY_KEYS: dict[str, str] = {}  # phonetic key -> body word (filled once phonetic() exists)
 _SHORT_GRADES = ("bit", "tad", "lot")
+# body words to try, the ones this domain talks about most first (ties go to them)
 
 
 @dataclass(frozen=True)
@@ -178,6 +179,8 @@ def phonetic(word: str) -> str:
     return re.sub(r"(.)\1+", r"\1", key)
 
 
+_BODY_ORDER = tuple(sorted((w for w in _BODY if " " not in w),
+                           key=lambda w: (w not in DOMAIN_WORDS, w)))
 for _w in sorted(BODY_WORDS, key=len):  # the shortest body word for each sound
     if " " not in _w and BODY_WORDS[_w] != "skin":
         _BODY_KEYS.setdefault(phonetic(_w), _w)
@@ -309,8 +312,20 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
         if possessive and tok not in _BODY and tok not in FUNCTION_WORDS and len(tok) >= 3:
             body = _BODY_KEYS.get(phonetic(tok))  # "my rest" -> "my wrist", "my mouf" -> mouth
             if body is None:  # "my mout" -> "my mouth": one edit of a body word
-                body = next((b for b in _BODY if b[0] == tok[0] and " " not in b
+                body = next((b for b in _BODY_ORDER if b[0] == tok[0] and " " not in b
                              and similarity(tok, b) >= 0.75), None)
+            if body is None and len(tok) >= 4:  # "my list" -> "my wrist": the same ending
+                body = next((b for b in _BODY_ORDER if " " not in b and len(b) >= 4
+                             and tok[-3:] == b[-3:] and similarity(tok, b) >= 0.6), None)
+            nxt_tok = toks[i + 1] if i + 1 < len(toks) else ","
+            if body is None and nxt_tok != "," and nxt_tok not in _BODY:
+                glued = next((b for b in _BODY_ORDER if " " not in b and len(b) >= 4
+                              and similarity(tok + nxt_tok, b) >= 0.7), None)
+                if glued is not None:  # "my hell bow" -> "my elbow"
+                    out.append(glued)
+                    repairs.append((f"{tok} {nxt_tok}", glued))
+                    i += 2
+                    continue
             if body is not None and similarity(tok, body) >= 0.4:
                 out.append(body)
                 repairs.append((tok, body))

@@ -160,7 +160,8 @@ SMALLTALK = rx(r"love|like|nice|pretty|beautiful|lovely|favou?rite|bought|gift|o
 THIRD_PARTY = re.compile(
     r"^(?:i|he|she|they|we|my (?!arm|wrist|elbow|hand|skin|forearm|shoulder|mouth|face)\w+"
     r"|our \w+|his \w+|her \w+|people|everyone|somebody|someone)\b(?!.*\b(?:you|it|this|that"
-    r"|want|would like|like it|need|needs|prefer|wish|could use|please|robot)\b)")
+    r"|want|would like|like it|need|needs|prefer|wish|could use|please|robot|said|say|mean|meant"
+    r"|asked|told|think|guess|suppose|hope)\b)")
 CONTENT = rx(r"(?:speed|pace|pressure|force|it|this|that|everything) (?:is|feels|seems) "
              r"(?:fine|good|perfect|great|right|nice|okay|just right|comfortable|lovely|ideal)"
              r"|i like (?:the|this|that|it|how)|(?:fast|slow|gentle|soft|firm|hard) enough"
