@@ -52,7 +52,8 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r"|like a (?:snail|turtle|tortoise)|snail pace", +1),
     (r"slow(?:ed|s|ing)? (?:it |things |this |yourself )?down|take (?:your|its|it|more|the) time"
      r"|spend (?:a bit |a little |much |a lot |some )?(?:more|extra|longer) time|linger(?:ing)?"
-     r"|dwell(?:ing)?|stay (?:a bit |a little )?longer|take longer"
+     r"|dwell(?:ing)?|(?:stay|wait|pause|hold|remain) (?:a bit |a little |much |a lot )?longer"
+     r"|take longer|(?:give|leave|allow) (?:me |it )?(?:a bit |a little |some )?(?:more|extra) time"
      r"|decelerate|ease (?:off|up) (?:on )?the (?:speed|pace)", -1),
     (r"fast(?:er)?|quick(?:er|ly)?|rapid(?:ly)?|speedi(?:er|ly)|speedy|brisk(?:er|ly)?"
      r"|swift(?:er|ly)?|hast(?:y|ier)|zippier|sluggish|snappier", +1),
@@ -135,7 +136,8 @@ BODY_WORDS: Mapping[str, str] = {
     "bicep": "upper arm", "biceps": "upper arm", "arm": "arm", "arms": "arm",
     "shoulder": "shoulder", "shoulders": "shoulder", "mouth": "mouth", "lips": "mouth",
     "lip": "mouth", "face": "face", "chin": "chin", "cheek": "cheek", "cheeks": "cheek",
-    "nose": "nose", "head": "head", "forehead": "forehead", "eyes": "eyes", "eye": "eyes",
+    "nose": "nose", "jaw": "jaw", "teeth": "teeth", "head": "head", "forehead": "forehead",
+    "eyes": "eyes", "eye": "eyes",
     "neck": "neck", "chest": "chest", "stomach": "stomach", "belly": "stomach",
     "tummy": "stomach", "waist": "waist", "hip": "hip", "hips": "hip", "leg": "leg",
     "legs": "leg", "thigh": "thigh", "knee": "knee", "knees": "knee", "shin": "shin",

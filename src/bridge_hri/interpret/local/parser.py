@@ -259,6 +259,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     used: list[tuple[int, int]] = []
     stage, stage_span = _stage(clause, used)
     mentions = _find_mentions(clause, info, parse)
+    all_mentions = list(mentions)
+    stage_spans = [stage_span] if stage_span is not None else []
     stage_target: tuple[str, ...] = ()
     if stage_span is not None:
         inside = [mm for mm in mentions if stage_span[0] <= mm.start < stage_span[1] + 16]
@@ -272,6 +274,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             mentions = [mm for mm in mentions if mm is not inside[0]]
             stage_span = (stage_span[0], max(stage_span[1], inside[0].end))
             used.append(stage_span)
+            stage_spans.append(stage_span)
     for mm in mentions:
         used.append((mm.start, mm.end))
     mention_spans = {(mm.start, mm.end) for mm in mentions}
@@ -282,8 +285,17 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     out: list[Intent] = []
     cues = _cues(clause, used)
     if stage is not None and not cues and stage_span in used:
-        used.remove(stage_span)
+        # no speed or force word: the stage words are a place or a move ("move toward my elbow")
+        for sp in stage_spans:
+            if sp in used:
+                used.remove(sp)
+        for mm in all_mentions:
+            if mm not in mentions:
+                used.append((mm.start, mm.end))
+                mention_spans.add((mm.start, mm.end))
+        mentions = all_mentions
         stage = None
+        stage_target = ()
     position_targets: set[int] = set()
     # position: attract / repel with a named target
     pos: list[Intent] = []

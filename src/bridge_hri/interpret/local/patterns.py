@@ -79,6 +79,7 @@ STAGES = (
                    r"|after (?:each|every|the) (?:wipe|stroke|bite|pass|scratch|spoonful|touch)"
                    r"|after (?:i |you )?(?:take|have|get|finish|eat|swallow)\w* (?:a |the |each "
                    r"|my |every )?(?:bite|spoonful|mouthful|taste)"
+                   r"|after (?:i|you) (?:eat|chew|swallow|have eaten|finish eating)\w*"
                    r"|on (?:the|your) way up|(?:coming|going|moving|lifting) (?:back )?up")),
     ("approach", rx(r"(?:when|while|as|whenever|before|if) (?:you are |you |it is |it )?"
                     r"(?:com(?:e|es|ing)|mov(?:e|es|ing)|go(?:ing)?|head(?:s|ing)?"
@@ -93,6 +94,7 @@ STAGES = (
                     r"|com(?:e|ing) in|mov(?:e|ing) in|on the way (?:back )?to (?:my|the|your) \w+"
                     r"|on (?:the|your) way down|(?:coming|going|moving) down (?:onto|to)"
                     r"|^(?:please |now |just |and )?approach(?:es|ing)?(?= |$)"
+                    r"|(?<=[a-z] )(?:toward|towards) (?:me|my \w+|your \w+)"
                     r"|(?:the|your|on the|on your|for the) approach")),
     ("between", rx(r"(?:in )?between (?:strokes|wipes|bites|passes|rows|scratches|spoonfuls"
                    r"|each \w+|them|touches)|when (?:you are )?not touching (?:me|my \w+)"

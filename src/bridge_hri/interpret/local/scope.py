@@ -18,6 +18,7 @@ from bridge_hri.landmarks import CHAINS, GROUPS, Landmarks, split_side
 from bridge_hri.scene import Scene
 
 _BODY_BASES = frozenset({b for chain in CHAINS for b in chain} | set(GROUPS) | {"lips", "cheek"})
+_FACE_PARTS = frozenset({"nose", "chin", "cheek", "lips", "jaw", "teeth", "face"})
 _STOP = frozenset({"the", "a", "an", "of", "my", "your", "and", "on", "in", "with", "to"})
 
 
@@ -94,6 +95,8 @@ class SceneInfo:
         names = self.landmarks.resolve(base, side or self.side)
         if not names and side is None:
             names = self.landmarks.resolve(base, None)
+        if not names and base in _FACE_PARTS:  # "too close to my nose": the face is the mouth
+            names = self.landmarks.resolve("face", None)
         return names
 
     def find_objects(self, words: Sequence[str]) -> tuple[list[str], str | None]:
