@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import contextlib
 import hashlib
+import importlib
 import os
 import pickle
 import time
@@ -222,11 +223,9 @@ def _model_params(extra_buffers: bool) -> Iterator[None]:
     ``Llama.__init__`` reads ``llama_cpp.llama_cpp.llama_model_default_params()``; this wraps that
     function for the duration of the constructor only.
     """
-    low: Any
-    try:
-        import llama_cpp.llama_cpp as low
-    except ImportError:  # a stand-in llama_cpp (tests) or a build without the low-level API
-        low = None
+    low: Any = None
+    with contextlib.suppress(ImportError):  # a stand-in llama_cpp (tests) or no low-level API
+        low = importlib.import_module("llama_cpp.llama_cpp")
     if low is None or extra_buffers or not any(f[0] == "use_extra_bufts"
                                 for f in getattr(low.llama_model_params, "_fields_", ())):
         yield
