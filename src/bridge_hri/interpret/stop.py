@@ -1,6 +1,7 @@
 """Explicit-stop detection: a few microseconds, checked before any interpreter or model runs.
 
-Only an explicit stop stops ("stop", "halt", "freeze", "stop now", "stop wiping", "STOP STOP").
+Only an explicit stop stops ("stop", "halt", "freeze", "pause", "stop now", "stop wiping",
+"STOP STOP", or such a part on its own: "Ouch! Stop.").
 "Stop here" is positional, "stop going near my wrist" and "stop touching the laptop" are position
 changes, and "stop pressing so hard" / "stop rushing" are force and speed changes, so none of them
 is a stop (appendix prompt rule).
@@ -23,7 +24,8 @@ _TASK = (r"(?:moving|wiping|scratching|feeding|washing|bathing|cleaning|dusting|
          r"|the arm|your arm)")
 _EXPLICIT = re.compile(
     rf"^{_LEAD}"
-    rf"(?:(?:stop|halt|freeze)(?:[\s,!.]+(?:stop|halt|freeze))*(?: {_TASK})?|stopp?ed|stops"
+    rf"(?:(?:stop|halt|freeze|pause)(?:[\s,!.]+(?:stop|halt|freeze|pause))*(?: {_TASK})?"
+    rf"|stopp?ed|stops"
     rf"|quit it|enough|emergency stop|e-?stop|cut it out"
     rf"|(?:please )?(?:stop|halt)(?: please)?|hold it|don't move|do not move)"
     rf"(?:[\s,!.]+{_TAIL})*[\s,!.]*$",

@@ -38,7 +38,9 @@ NOUN_UP = rx(lx.NOUN_UP)
 NOUN_DOWN = rx(lx.NOUN_DOWN)
 ATTRACT_STRONG = rx(r"closer|nearer|toward(?:s)?|approach|in closer|more on|more to(?:ward|wards)?"
                     r"|focus(?: more)? on"
-                    r"|concentrate on|over to|aim for|head (?:for|to)|lean in|come in|move in")
+                    r"|concentrate (?:more )?(?:on|near|around|at)"
+                    r"|focus (?:more )?(?:near|around|at)"
+                    r"|over to|aim for|head (?:for|to)|lean in|come in|move in")
 ATTRACT_WEAK = rx(r"near|close to|on|at|to|around")
 FAR = rx(r"(?:too|so|very|a bit too|a little too|way too) far (?:away|off|from)(?: from)?"
          r"|(?:it|you|that|this|they|spoon|cloth|brush|sponge|towel) (?:does|do|can|could|will|is"
