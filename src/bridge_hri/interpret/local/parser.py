@@ -564,7 +564,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                 if again:
                     groups[-1][1][-1] = _replace_k(again[0], last)
                     continue
-        leads.append(bool(pending_scope) or bool(pt.LEAD_PLACE.match(c)))
+        leads.append(bool(pending_scope) or bool(pt.LEAD_PLACE.match(c))
+                     or bool(pt.STAGE_LEAD.match(c)))
         pending_scope = ""
         groups.append((c, got))
         comma_after.append(commas[i])
