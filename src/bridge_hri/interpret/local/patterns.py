@@ -134,7 +134,7 @@ STAGE_LEAD = re.compile(r"^(?:and |but |so |then )?(?:when|while|as|whenever|onc
                         r"|end|beginning|finish)|at first|to begin with)\b")
 EXTEND = rx(r"too|as well|also|likewise|same (?:for|at|with|on|near|around|goes for|there|here"
             r"|thing)|the same|that goes for|do (?:that|it|this|the same) (?:for|at|on|near|around)"
-            r"|^(?:and|also|plus) (?:at|on|near|around|for|by|with) ")
+            r"|^(?:and|also|plus) (?:at|on|near|around|for|by|with)")
 # said of a named body part, a complaint to ask about ("my wrist is a bit sore")
 DISCOMFORT = rx(r"sore|sensitive|achy|aching|irritated|raw|bruised|stiff|tender|numb|itch(?:y|es)?")
 # before a contact verb, a warning: the contact is to avoid ("you'll hit the vase")
