@@ -315,3 +315,25 @@ def test_unnamed_distance_answers_the_question_or_asks() -> None:
 ])
 def test_exceptions_and_lists_of_places(utterance: str, expected: dict[str, str]) -> None:
     assert effects(ask("bathing", utterance)) == expected
+
+
+@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+    ("scratching", "Better, but still a bit slow.", {"velocity": "up"}),
+    ("bathing", "A bit rough.", {"force": "down"}),
+    ("bathing", "Kind of fast.", {"velocity": "down"}),
+    ("bathing", "Go a bit slow.", {"velocity": "down"}),
+    ("scratching", "That feels better.", {}),
+    ("bathing", "When you come in go slower and softer.",
+     {"wp.velocity": "1,2,6,10,14", "wp.velocity.dir": "down", "wp.force": "1,2,6,10,14",
+      "wp.force.dir": "down"}),
+    ("feeding", "You move too quickly toward my face.",
+     {"wp.velocity": "5,6,12,13,19,20", "wp.velocity.dir": "down"}),
+    ("feeding", "Give me more time at my mouth.", {"mouth.velocity": "down"}),
+    ("feeding", "Too close to my nose.", {"mouth.attract": "down"}),
+    ("bathing", "Move toward my elbow.", {"left elbow.attract": "up"}),
+    ("bathing", "I said slower", {"velocity": "down"}),
+    ("bathing", "Pause.", {"stop": "yes"}),
+])
+def test_descriptions_stages_and_more(scene: str, utterance: str,
+                                      expected: dict[str, str]) -> None:
+    assert effects(ask(scene, utterance)) == expected

@@ -192,6 +192,8 @@ def _polarity(prefix: str, suffix: str, sign: int, cue: str = "") -> int | None:
         return sign if pt.NEG.search(pre) else None
     flip = False
     comparative = bool(re.fullmatch(r"\w+(?:er|ier)|more \w+", cue))
+    if not comparative and _described(prefix, cue, suffix):
+        return -sign  # "still a bit slow", "kind of rough": what is wrong, not what to do
     if comparative and re.search(r"\bnot (?:too |that |so )?(?:much|a lot|way|far) $", prefix):
         return sign  # "not much slower, just a little": a small change, not the opposite
     if pt.NEG.search(pre) or lx.complaint_before(prefix, strict=comparative):
@@ -199,6 +201,24 @@ def _polarity(prefix: str, suffix: str, sign: int, cue: str = "") -> int | None:
     if re.search(r"\bless\s+$", prefix) or re.search(r"\bless (?:a bit |so )?$", pre):
         flip = not flip
     return -sign if flip else sign
+
+
+_BASE_ADJ = re.compile(r"slow|fast|quick|hard|rough|firm|strong|heavy|soft|gentle|light|weak")
+_GRADED_TAIL = re.compile(r"(?:^|\b(?:still|but|now|yet|and|okay|hmm|um|it|this|that)) "
+                          r"(?:(?:a bit|a little|kind of|rather|quite|pretty|very|really|somewhat"
+                          r"|slightly|a tad|a touch|way) )+$")
+_VERB = re.compile(r"\b(?:go|move|be|press|scratch|wipe|take|keep|stay|make|do|get|push|rub"
+                   r"|scrub|feed|dust|clean|wash)\b")
+
+
+def _described(prefix: str, cue: str, suffix: str = "") -> bool:
+    """A bare adjective after a grade and no verb describes the motion ("still a bit slow")."""
+    pre = prefix if prefix.endswith(" ") or not prefix else prefix + " "
+    return bool(_BASE_ADJ.fullmatch(cue) and _GRADED_TAIL.search(" " + pre)
+                and not _VERB.search(prefix) and not _REQUEST.search(prefix + " " + suffix))
+
+
+_REQUEST = re.compile(r"\b(?:please|could|can|would|will|should|try|want|like|need)\b")
 
 
 def _cues(clause: str, used: list[tuple[int, int]]) -> list[tuple[str, int, int, int, bool]]:

@@ -170,8 +170,9 @@ CONTENT = rx(r"(?:speed|pace|pressure|force|it|this|that|everything) (?:is|feels
              r"(?:fine|good|perfect|great|right|nice|okay|just right|comfortable|lovely|ideal)"
              r"|i like (?:the|this|that|it|how)|(?:fast|slow|gentle|soft|firm|hard) enough"
              r"|(?:thanks|thank you)(?: so much| very much| a lot)?")
-ACK = re.compile(r"^(?:oh |yes |yeah |okay |ah |wow |great |good )*(?:that is |this is |it is |"
-                 r"now )?(?:much |way |a lot |so )?(?:good|great|better|perfect|fine|nice|"
+ACK = re.compile(r"^(?:oh |yes |yeah |okay |ah |ahh |wow |great |good |mmm |oh yes )*(?:that is |"
+                 r"this is |it is |now |(?:that|this|it) (?:feels|seems|looks|is getting) )?"
+                 r"(?:much |way |a lot |so |even )?(?:good|great|better|perfect|fine|nice|"
                  r"lovely|okay|excellent|wonderful|right|just right|awesome|comfortable|much "
                  r"better)(?: now| thanks| thank you| like that| keep it like that)*$")
 SELF = re.compile(r"(?:\bi (?:feel|am|was|felt|get)|\bi am feeling|\bwe are|\bhe is|\bshe is"
