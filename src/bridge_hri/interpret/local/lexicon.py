@@ -213,7 +213,7 @@ UNCLEAR = (r"feel(?:s|ing)? (?:weird|strange|odd|off|wrong|bad|funny|not right|u
            r"|expected|had in mind|like|want)|not (?:happy|pleased|satisfied)|unhappy|dissatisfied"
            r"|(?:not|never) (?:quite |really |exactly )?(?:what|how) (?:i|it should)"
            r"|not (?:clean|done) (?:yet|enough)|still (?:dirty|wet|itchy|itches)"
-           r"|missed (?:a |some )?spots?")
+           r"|missed (?:a |some )?spots?|(?:more|less) (?:comfortable|pleasant)|nicer")
 
 _COMPLAINT = re.compile(
     r"\b(?:too|overly|way too|far too|so|excessively"
