@@ -278,7 +278,8 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
         return Normalized("", (), 0)
     words, keys, targets = _targets(extra)
     scene = frozenset(extra)
-    protected = FUNCTION_WORDS | COMMON_WORDS | targets | frozenset(known)
+    known_set = frozenset(known)
+    protected = FUNCTION_WORDS | COMMON_WORDS | targets | known_set
     out: list[str] = []
     repairs: list[tuple[str, str]] = []
     unknown = 0
@@ -309,13 +310,15 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
         prev = out[-1] if out else ""
         possessive = prev in ("my", "your") or (prev in ("left", "right") and len(out) > 1
                                                 and out[-2] in ("my", "your"))
-        if possessive and tok not in _BODY and tok not in FUNCTION_WORDS and len(tok) >= 3:
+        if possessive and tok not in _BODY and tok not in FUNCTION_WORDS and len(tok) >= 3 \
+                and tok not in targets and tok not in known_set \
+                and not (known_rx is not None and known_rx.fullmatch(tok)):
             body = _BODY_KEYS.get(phonetic(tok))  # "my rest" -> "my wrist", "my mouf" -> mouth
             if body is None:  # "my mout" -> "my mouth": one edit of a body word
                 body = next((b for b in _BODY_ORDER if b[0] == tok[0] and " " not in b
                              and similarity(tok, b) >= 0.75), None)
             if body is None and len(tok) >= 4:  # "my list" -> "my wrist": the same ending
-                body = next((b for b in _BODY_ORDER if " " not in b and len(b) >= 4
+                body = next((b for b in _BODY_ORDER if b in DOMAIN_WORDS and len(b) >= 4
                              and tok[-3:] == b[-3:] and similarity(tok, b) >= 0.6), None)
             nxt_tok = toks[i + 1] if i + 1 < len(toks) else ","
             if body is None and nxt_tok != "," and nxt_tok not in _BODY:
