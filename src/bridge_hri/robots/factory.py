@@ -7,8 +7,8 @@ from typing import Any
 from bridge_hri.errors import ConfigError
 from bridge_hri.robots.base import Robot
 
-AVAILABLE = ("sim", "fake", "mujoco")
-PLANNED = ("stretch", "ros2")  # named in DESIGN.md; not built yet
+AVAILABLE = ("sim", "fake", "mujoco", "ros2")
+PLANNED = ("stretch",)  # named in DESIGN.md; not built yet
 
 
 def robot_names() -> list[str]:
@@ -41,6 +41,16 @@ def make_robot(name: str = "sim", **opts: Any) -> Robot:
         from bridge_hri.robots.mujoco_stretch import MujocoStretch
 
         return MujocoStretch(**opts)
+    if key == "ros2":
+        import importlib.util
+
+        from bridge_hri.errors import BackendError
+
+        if importlib.util.find_spec("rclpy") is None:
+            raise BackendError("robot 'ros2' needs rclpy: pip install 'bridge-hri[ros]'")
+        from bridge_hri.robots.ros2 import Ros2Robot
+
+        return Ros2Robot(**opts)
     if key in PLANNED:
         raise ConfigError(f"robot '{name}' is not available yet; available: {', '.join(AVAILABLE)}"
                           f" (planned: {', '.join(PLANNED)})")
