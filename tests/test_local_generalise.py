@@ -337,3 +337,12 @@ def test_exceptions_and_lists_of_places(utterance: str, expected: dict[str, str]
 def test_descriptions_stages_and_more(scene: str, utterance: str,
                                       expected: dict[str, str]) -> None:
     assert effects(ask(scene, utterance)) == expected
+
+
+def test_still_too_far_is_more_and_a_stage_can_be_added() -> None:
+    closer = ("Closer to my mouth.", "mouth:\n    attract: 2.0\nI'll come closer to your mouth.")
+    assert effects(ask("feeding", "Still too far.", (closer,))) == {"mouth.attract": "up"}
+    way = ("Slower on the way to my mouth.",
+           "waypoint 5:\n    velocity: 1/2.0\nwaypoint 6:\n    velocity: 1/2.0\nI'll go slower.")
+    got = effects(ask("feeding", "And on the way back too.", (way,)))
+    assert got == {"wp.velocity": "8,9,15,16,22,23", "wp.velocity.dir": "down"}

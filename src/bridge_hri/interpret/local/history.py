@@ -70,8 +70,10 @@ def rescope(quantity: str, factor: float, last: Modification) -> Modification | 
                         waypoints={i: WaypointChange(force=factor) for i in wps})
 
 
-def extend(last: Modification, names: tuple[str, ...]) -> Modification | None:
-    """"And at my elbow too": the last change's multipliers, at the landmarks ``names``."""
+def extend(last: Modification, names: tuple[str, ...], waypoints: tuple[int, ...] = ()
+           ) -> Modification | None:
+    """"And at my elbow too": the last change's multipliers, at the landmarks ``names`` (or
+    the stage ``waypoints``: "and on the way back too")."""
     factors: dict[str, float] = {}
     for q in ("velocity", "force", "attract"):
         vals = [getattr(last, q)] if q != "attract" and getattr(last, q) != 1.0 else []
@@ -80,6 +82,9 @@ def extend(last: Modification, names: tuple[str, ...]) -> Modification | None:
             vals += [getattr(w, q) for w in last.waypoints.values() if getattr(w, q) != 1.0]
         if vals:
             factors[q] = vals[0]
+    if waypoints and factors:
+        vf = {q: k for q, k in factors.items() if q != "attract"}
+        return Modification(waypoints={i: WaypointChange(**vf) for i in waypoints}) if vf else None
     if not factors or not names:
         return None
     return Modification(landmarks={n: LandmarkChange(**factors) for n in names})

@@ -276,7 +276,8 @@ class LocalInterpreter:
             if last is None:
                 return self._ask(seed, conf=0.4)
             if p.reference == "extend":
-                ext = extend(last, tuple(p.mentioned_names))
+                wps = info.stages_for(p.extend_stage) if p.extend_stage else ()
+                ext = extend(last, tuple(p.mentioned_names), wps)
                 if ext is None:
                     return self._ask(seed, conf=0.4)
                 return ext, assurance(_said_mod(ext, info), seed, self.verbosity), min(conf, 0.85)

@@ -52,6 +52,7 @@ class Parse:
     stop_here: bool = False
     blocked: list[str] = field(default_factory=list)  # requests we cannot carry out here
     evidence: int = 0  # words explained by the parse (for confidence)
+    extend_stage: str | None = None  # "and on the way back too": the stage to repeat it at
 
 
 @dataclass
@@ -633,10 +634,15 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             p.reference = "undo"
         elif pt.OTHER.search(text):
             p.reference = "other_way"
+        elif pt.STILL.search(text):
+            p.reference = "more"  # "still too far": not enough yet
         elif pt.PARTIAL.search(text):
             p.reference = "partial_undo"
         elif p.mentioned_names and pt.EXTEND.search(text):
             p.reference = "extend"  # "and at the elbow too": the last change at another place
+        elif pt.EXTEND.search(text) and _stage(text, [])[0] is not None:
+            p.reference = "extend"  # "and on the way back too"
+            p.extend_stage = _stage(text, [])[0]
         elif _reference_word(pt.LESS, text):
             p.reference = "less"
         elif _reference_word(pt.MORE, text) and not pt.QUESTION_START.match(text):

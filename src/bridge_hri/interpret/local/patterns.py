@@ -140,6 +140,8 @@ DISCOMFORT = rx(r"sore|sensitive|achy|aching|irritated|raw|bruised|stiff|tender|
 # before a contact verb, a warning: the contact is to avoid ("you'll hit the vase")
 WARNING = rx(r"you will|you are going to|you are about to|you (?:almost|nearly|just|keep|always)"
              r"|you are|you might|you could|careful|watch out|mind|do not want|be careful")
+STILL = rx(r"still (?:too far(?: away)?|not (?:close|near) enough|too (?:slow|fast|hard|soft|gentle"
+           r"|rough|weak|strong)|not enough)")
 TOWARD = rx(r"(?:way|going|heading|coming|moving|go|back) (?:back )?(?:down |up |over )?"
             r"(?:to|toward|towards)")
 GLOBAL = rx(r"overall|everywhere|in general|generally|the whole (?:time|way|thing|trajectory)"
