@@ -81,8 +81,8 @@ def _display(names: tuple[str, ...], p: Parse, info: SceneInfo) -> str:
         if any(w.split()[-1] in n.lower() for n in names):
             word = w
             break
-    if word is None and len(names) > 1:
-        word = p.mentioned[0] if p.mentioned else None
+    if word is None and p.mentioned:  # "your face" for the mouth: the person's word
+        word = p.mentioned[0]
     if word is None:
         word = names[0] if names else "that"
         if info.side is not None and word.startswith(info.side + " "):
