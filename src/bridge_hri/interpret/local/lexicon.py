@@ -187,11 +187,13 @@ PARTIAL_UNDO = (r"too much|(?:a bit|a little|slightly|just a bit) too (?:much|fa
                 r"|(?:a bit|a little|halfway) back|tone it down|dial it (?:back|down)"
                 r"|back it (?:off|down)|rein it in"
                 r"|(?:somewhere |something )?in between(?: the two)?$"
-                r"|halfway|half way|middle ground|meet (?:me )?(?:in the middle|halfway)")
+                r"|halfway|half way|middle ground|meet (?:me )?(?:in the middle|halfway)"
+                r"|halve (?:it|that|this)|half (?:of )?that")
 MORE = (r"more|again|keep going|even more|further|some more|a bit more|a little more|same again"
         r"|do (?:that|it) again|once more|do more|keep it up|continue|still not enough"
         r"|not enough|more of that|still|that direction|go on|turn it up"
-        r"|(?:increase|boost|raise|amplify|intensify|strengthen|up) (?:it|that|this|them)")
+        r"|(?:increase|boost|raise|amplify|intensify|strengthen|up) (?:it|that|this|them)"
+        r"|(?:double|triple) (?:it|that|this)|twice that|do (?:it|that) twice")
 LESS = (r"less|a bit less|a little less|turn it down|not as much|fewer"
         r"|(?:reduce|decrease|lessen|lower|cut|soften|weaken|scale back|tone down) (?:it|that|this"
         r"|them)(?! down| up)|(?:reduce|decrease|lessen|cut back|scale back|scale down)(?= |$)")
@@ -259,4 +261,6 @@ def number_factor(text: str) -> float | None:
         return 3.0
     if re.search(r"\ba quarter\b", text):
         return 1.25
+    if re.search(r"\b(?:a|one) fifth\b", text):
+        return 1.2
     return None
