@@ -121,7 +121,8 @@ class Arm:
     def connected_to(self, robot: Ros2Robot) -> bool:
         """Both directions discovered: the bridge's publishers and our pose publisher."""
         return (robot.wait_for_driver(WAIT_S) and eventually(
-            lambda: all(s.get_publisher_count() > 0 for s in self.subs)
+            lambda: robot.sources > 0
+            and all(s.get_publisher_count() > 0 for s in self.subs)
             and self.pose_pub.get_subscription_count() > 0
             and self.wrench_pub.get_subscription_count() > 0))
 
@@ -189,7 +190,7 @@ def test_sends_setpoints_speed_force_and_reads_the_echo(arm: Arm, robot: Ros2Rob
         assert arm.frames == ["base_link"] * 5
         assert arm.speeds == pytest.approx([0.01 * i for i in range(5)])
         assert arm.forces == pytest.approx([1.0 + i for i in range(5)])
-        assert arm.stops == [False]  # connect() released the latch
+    assert eventually(lambda: arm.stops == [False])  # connect() released the latch (late-joiner)
     echoed = xs[-1] + [0.001, 0, 0]
     assert eventually(lambda: bool(np.allclose(robot.state().x, echoed)))
     assert robot.received and robot.sent == 5
@@ -229,6 +230,21 @@ def test_close_publishes_a_final_stop(arm: Arm) -> None:
     assert arm.connected_to(bot)
     bot.close()
     assert eventually(lambda: arm.stops[-1:] == [True])
+
+
+def test_reconnects_after_close_and_waits_for_the_first_pose(arm: Arm) -> None:
+    bot = Ros2Robot(domain_id=DOMAIN, home=p(0.1, 0.2, 0.3))
+    for _ in range(2):
+        bot.connect()
+        assert arm.connected_to(bot) and not bot.received
+        assert not bot.wait_for_driver(0.05, pose=True)  # the arm only echoes setpoints
+        bot.command(Setpoint(p(0.3, 0.2, 0.1)))
+        assert bot.wait_for_driver(WAIT_S, pose=True)
+        assert eventually(lambda: bool(np.allclose(bot.state().x, [0.301, 0.2, 0.1])))
+        bot.close()
+        bot.stop()  # after close: a no-op
+        assert eventually(lambda: arm.pose_pub.get_subscription_count() == 0)  # it has gone
+    assert eventually(lambda: len(arm.setpoints) == 2 and arm.stops.count(True) == 2)
 
 
 def test_two_robots_coexist_in_one_process(arm: Arm) -> None:

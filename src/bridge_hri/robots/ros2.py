@@ -177,6 +177,7 @@ class Ros2Robot(RobotBase):
         self._exec: Any = None
         self._thread: threading.Thread | None = None
         self._pub: dict[str, Any] = {}
+        self._state_sub: Any = None
         self._reset_state()
         self.sent = 0  # setpoints published
         self.dropped = 0  # setpoints not published because stop had latched
@@ -212,8 +213,8 @@ class Ros2Robot(RobotBase):
                 "force": node.create_publisher(ros["Float64"], t["force"], cmd_qos),
                 "stop": node.create_publisher(ros["Bool"], t["stop"], stop_qos),
             }
-            node.create_subscription(ros["PoseStamped"], t["state"], self._on_pose,
-                                     ros["sensor_qos"])
+            self._state_sub = node.create_subscription(ros["PoseStamped"], t["state"],
+                                                       self._on_pose, ros["sensor_qos"])
             node.create_subscription(ros["WrenchStamped"], t["wrench"], self._on_wrench,
                                      ros["sensor_qos"])
             executor = ros["Executor"](context=ctx)
@@ -244,7 +245,7 @@ class Ros2Robot(RobotBase):
             self._thread.join(SPIN_JOIN_S)
         self._node.destroy_node()
         self._ctx.try_shutdown()
-        self._ctx = self._node = self._exec = self._thread = None
+        self._ctx = self._node = self._exec = self._thread = self._state_sub = None
         self._pub = {}
 
     @property
@@ -253,15 +254,22 @@ class Ros2Robot(RobotBase):
         pub = self._pub.get("setpoint")
         return 0 if pub is None else int(pub.get_subscription_count())
 
-    def wait_for_driver(self, timeout_s: float = 5.0) -> bool:
-        """Block until an arm driver subscribes to the setpoints (real seconds); True if one did.
+    @property
+    def sources(self) -> int:
+        """How many publishers of the measured pose have been discovered (0 when not connected)."""
+        return 0 if self._node is None else int(
+            self._node.count_publishers(self._state_sub.topic_name))
 
-        Setpoints published before discovery completes reach nobody, so call this after connect()
-        when the first commands matter.
+    def wait_for_driver(self, timeout_s: float = 5.0, *, pose: bool = False) -> bool:
+        """Block until an arm driver subscribes to the setpoints and, with ``pose``, its first
+        pose has come in (``timeout_s`` real seconds at most); True if so.
+
+        Setpoints published before discovery completes reach nobody, and until a pose arrives
+        state() reports ``home``, so call this after connect() and before the executor starts.
         """
         self._require_connected()
         deadline = time.monotonic() + timeout_s
-        while self.listeners == 0:
+        while self.listeners == 0 or (pose and not self.received):
             if time.monotonic() >= deadline:
                 return False
             time.sleep(0.01)
@@ -303,10 +311,14 @@ class Ros2Robot(RobotBase):
         if pub is None:  # not connected: nothing is moving on our account
             return
         sent = self.sent
-        pub.publish(self._ros["Bool"](data=True))
-        with self._send:  # a command that slipped out meanwhile gets a stop after it
-            if self.sent != sent:
-                pub.publish(self._ros["Bool"](data=True))
+        try:
+            pub.publish(self._ros["Bool"](data=True))
+            with self._send:  # a command that slipped out meanwhile gets a stop after it
+                if self.sent != sent:
+                    pub.publish(self._ros["Bool"](data=True))
+        except Exception:
+            if self.connected:
+                raise  # else close() destroyed the publisher meanwhile, after its own stop
 
     def release(self) -> None:
         """Undo the stop latch: publish stop False and accept setpoints again."""
