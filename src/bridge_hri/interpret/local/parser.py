@@ -423,8 +423,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             pre = clause[:m.start()]
             s = -1 if (neg_clause and re.search(r"\b(?:not|no|never|stop|do not|avoid|without)\b",
                                                 pre)) else 1
-            if verb and pt.WARNING.search(pre):
-                s = -1  # "careful, you'll hit the vase", "you keep bumping my elbow"
+            third = re.search(r"(?:es|[^s]s)$", m.group(0).split()[0])  # "the spoon hits"
+            if verb and (pt.WARNING.search(pre) or third or pt.NEG.search(pre)):
+                s = -1  # "careful, you'll hit the vase", "the spoon hits my teeth"
             _, k, graded = _magnitude(clause, pre, clause[m.end():], s)
             position_targets.add(after[0])
             used.append(m.span())
@@ -544,7 +545,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             continue
         got = _clause(pending_scope + c, info, p, raw_question)
         if not got and i + 1 < len(clauses) and _own_scope(c, info) \
-                and not pt.UNCLEAR.search(c):
+                and (not pt.UNCLEAR.search(c) or _has_cue(clauses[i + 1])):
             pending_scope += c + " "  # "near my wrist, go slower"; "at the end, when you leave"
             continue
         if not got and groups and groups[-1][1] and GRADE_ONLY.match(c):
@@ -714,12 +715,17 @@ def _merge(intents: list[Intent]) -> list[Intent]:
     """Drop exact repeats ("slow down, slower"): one intent per quantity and scope."""
     out: list[Intent] = []
     keys: set[tuple[object, ...]] = set()
+    def _key(it: Intent) -> tuple[object, ...]:
+        if it.quantity == "position" and it.mode in ("attract", "step"):
+            # "higher, toward the elbow": one move toward the elbow, said twice
+            return (it.quantity, it.names, it.sign)
+        return (it.quantity, it.where, it.names, it.waypoints, it.mode, it.direction)
+
     for it in intents:
-        key = (it.quantity, it.where, it.names, it.waypoints, it.mode, it.direction)
+        key = _key(it)
         if key in keys:
             if it.graded:  # "slower, much slower": the graded repeat says how much
-                out = [it if (o.quantity, o.where, o.names, o.waypoints, o.mode,
-                              o.direction) == key and not o.graded else o for o in out]
+                out = [it if _key(o) == key and not o.graded else o for o in out]
             continue
         keys.add(key)
         out.append(it)

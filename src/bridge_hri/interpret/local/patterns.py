@@ -48,7 +48,8 @@ FAR = rx(r"(?:too|so|very|a bit too|a little too|way too) far (?:away|off|from)(
          r"|not close enough|could be closer|not near enough")
 CONTACT_VERB = rx(r"touch(?:es|ing)?|hit(?:s|ting)?|knock(?:s|ing)?(?: over| into)?"
                   r"|bump(?:s|ing)?(?: into)?|brush(?:es|ing)?(?: against)?|graz(?:e|es|ing)"
-                  r"|poke|poking|run into|crash into|smack(?:ing)?|nudg(?:e|ing)")
+                  r"|poke|poking|run into|crash into|smack(?:ing)?|nudg(?:e|ing)"
+                  r"|(?:ram|jam|shove|stab|jab)(?:s|med|ming|bing|bed)?(?: \w+){0,2} into")
 REPEL = rx(lx.REPEL)
 UP = rx(lx.UP_WORDS)
 DOWN = rx(lx.DOWN_WORDS)
