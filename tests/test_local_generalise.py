@@ -346,3 +346,22 @@ def test_still_too_far_is_more_and_a_stage_can_be_added() -> None:
            "waypoint 5:\n    velocity: 1/2.0\nwaypoint 6:\n    velocity: 1/2.0\nI'll go slower.")
     got = effects(ask("feeding", "And on the way back too.", (way,)))
     assert got == {"wp.velocity": "8,9,15,16,22,23", "wp.velocity.dir": "down"}
+
+
+def test_double_or_halve_the_last_change() -> None:
+    assert ask("bathing", "Double it.", (FASTER,)).modification.velocity == pytest.approx(2.0)
+    assert 0.6 < ask("bathing", "Halve it.", (FASTER,)).modification.velocity < 0.8
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("The spoon hits my teeth.", {"mouth.attract": "down"}),
+    ("Don't ram the spoon into my mouth.", {"mouth.attract": "down"}),
+    ("Careful near my mouth, go slowly.", {"mouth.velocity": "down"}),
+])
+def test_feeding_contact_complaints(utterance: str, expected: dict[str, str]) -> None:
+    assert effects(ask("feeding", utterance)) == expected
+
+
+def test_one_move_said_twice_counts_once() -> None:
+    m = ask("scratching", "Please scratch higher, toward the elbow.").modification
+    assert m.landmarks["left elbow"].attract == pytest.approx(2.0)
