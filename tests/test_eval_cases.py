@@ -77,7 +77,7 @@ def test_missing_file(tmp_path: Path) -> None:
     assert "cannot read" in str(err) and err.source.endswith("absent.yaml")
 
 
-def test_ids_unique_across_files_and_reply_maps_skipped(tmp_path: Path) -> None:
+def test_ids_may_repeat_across_files_and_reply_maps_skipped(tmp_path: Path) -> None:
     a = write(tmp_path, GOOD, "a.yaml")
     gold = write(tmp_path, '"Softer on my elbow.": "left elbow:\\n    force: 1/2.0\\nOk."\n',
                  "gold.yaml")
@@ -85,8 +85,9 @@ def test_ids_unique_across_files_and_reply_maps_skipped(tmp_path: Path) -> None:
     assert [c.id for c in load_cases([a, gold], on_skip=skipped.append)] == ["ok-one"]
     assert skipped == [gold]
     b = write(tmp_path, GOOD, "b.yaml")
-    with pytest.raises(CaseFileError, match="duplicate case id 'ok-one'"):
-        load_cases([a, b])
+    both = load_cases([a, b])
+    assert [c.id for c in both] == ["ok-one", "ok-one"]
+    assert [Path(c.source).name for c in both] == ["a.yaml", "b.yaml"]
 
 
 def test_relative_trajectory_path(tmp_path: Path) -> None:

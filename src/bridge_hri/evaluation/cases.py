@@ -448,14 +448,14 @@ def _expectation(m: _CaseModel, scene: Scene,
 
 def load_cases(paths: Iterable[str | Path], *, params: EditParams = DEFAULT,
                on_skip: Callable[[Path], None] | None = None) -> list[Case]:
-    """Load several case files; ids must be unique across them.
+    """Load several case files. Ids are unique within a file; two files (say, two people's
+    sets) may reuse an id, and each result in the report names its file (``source``).
 
     A reply map (a ``fake:FILE`` such as ``gold.yaml`` lying next to the cases, so that
     ``cases/dev/*.yaml`` can be given) is skipped and reported through ``on_skip``.
     """
     scenes: dict[str, Scene] = {}
     out: list[Case] = []
-    first: dict[str, Case] = {}
     for p in paths:
         path = Path(p)
         if path.is_file() and path.suffix in (".yaml", ".yml"):
@@ -464,11 +464,5 @@ def load_cases(paths: Iterable[str | Path], *, params: EditParams = DEFAULT,
                 if on_skip is not None:
                     on_skip(path)
                 continue
-        for case in load_case_file(path, params=params, scenes=scenes):
-            if case.id in first:
-                prev = first[case.id]
-                raise CaseFileError(f"duplicate case id '{case.id}' (also {prev.source}:"
-                                    f"{prev.line})", source=case.source, line=case.line)
-            first[case.id] = case
-            out.append(case)
+        out.extend(load_case_file(path, params=params, scenes=scenes))
     return out
