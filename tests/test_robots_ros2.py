@@ -17,9 +17,11 @@ from typing import Any
 import numpy as np
 import pytest
 
-rclpy = pytest.importorskip("rclpy", reason="ROS 2 backend: pip install 'bridge-hri[ros]'")
-pytest.importorskip("std_msgs.msg", reason="ROS 2 backend: pip install 'bridge-hri[ros]'")
-pytest.importorskip("geometry_msgs.msg", reason="ROS 2 backend: pip install 'bridge-hri[ros]'")
+# ImportError too: installed wheels whose libraries are not on LD_LIBRARY_PATH (see ros2.py)
+WHY = "ROS 2 backend: pip install 'bridge-hri[ros]' (in a fresh python, for its LD_LIBRARY_PATH)"
+rclpy = pytest.importorskip("rclpy", reason=WHY, exc_type=ImportError)
+pytest.importorskip("std_msgs.msg", reason=WHY, exc_type=ImportError)
+pytest.importorskip("geometry_msgs.msg", reason=WHY, exc_type=ImportError)
 try:
     from rclpy.impl.implementation_singleton import rclpy_implementation  # noqa: F401
 except ImportError as e:  # the wheels' libraries are not on LD_LIBRARY_PATH

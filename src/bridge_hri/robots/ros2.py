@@ -35,6 +35,11 @@ Stop latches here too: stop() publishes True at once from the calling thread (no
 first), and from then on command() publishes nothing (each dropped setpoint is counted in
 ``dropped``) until connect() or release(). A command already in flight on another thread is
 followed by a second stop True, the pattern :meth:`bridge_hri.runtime.executor.Executor.stop` uses.
+Executor.start() does not call release(): after a stop, call it before starting again.
+
+After connect(), :meth:`Ros2Robot.wait_for_driver` blocks until a driver subscribes to the
+setpoints (and, with ``pose=True``, its first pose has arrived): setpoints sent before discovery
+reach nobody.
 
 state(): the latest received pose, the velocity as a finite difference of the last two poses
 (their header stamps when both are set and increasing, else their arrival times), and the latest
