@@ -21,7 +21,11 @@ _TASK = (r"(?:moving|wiping|scratching|feeding|washing|bathing|cleaning|dusting|
          r"|everything|all motion|the motion|the task|what you are doing|what you're doing"
          r"|working|going|it|that|this|now|the robot|right now|immediately|pressing|pushing"
          r"|touching me|doing that|doing this|doing it"
-         r"|the arm|your arm)")
+         r"|the arm|your arm"
+         # "stop the spoon / the robot arm": the tool or the robot, a name of one or two words.
+         # A false stop is safe and a missed one is not, so any "stop the <word>" said on its
+         # own is a stop ("stop the spoon here" is not: "here" makes it positional).
+         r"|(?:the|that|this|your)(?: (?!here\b|there\b)[a-z]+){1,2})")
 _EXPLICIT = re.compile(
     rf"^{_LEAD}"
     rf"(?:(?:stop|halt|freeze|pause)(?:[\s,!.]+(?:stop|halt|freeze|pause))*(?: {_TASK})?"

@@ -1,0 +1,23 @@
+"""Explicit stops stop; positional or qualitative "stop ..." phrases do not (appendix rule)."""
+
+from __future__ import annotations
+
+import pytest
+
+from bridge_hri.interpret.stop import is_explicit_stop
+
+STOPS = ["Stop.", "STOP STOP", "please stop", "Stop the robot arm.", "Wait, wait, stop the cloth.",
+         "stop that thing", "Ouch! Stop.", "halt", "freeze", "stop now please", "stop moving"]
+NOT_STOPS = ["stop here", "Stop right here.", "stop going near my wrist", "stop pressing so hard",
+             "stop the cloth here", "stop the pressure near my wrist", "don't stop",
+             "Stop going up so far toward my elbow."]
+
+
+@pytest.mark.parametrize("text", STOPS)
+def test_explicit_stops(text: str) -> None:
+    assert is_explicit_stop(text)
+
+
+@pytest.mark.parametrize("text", NOT_STOPS)
+def test_not_stops(text: str) -> None:
+    assert not is_explicit_stop(text)
