@@ -79,7 +79,7 @@ class Arm:
                    signal_handler_options=SignalHandlerOptions.NO)
         self.node = Node("arm", context=self.ctx, use_global_arguments=False,
                          start_parameter_services=False)
-        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+        latched = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,  # every change
                              durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.pose_pub = self.node.create_publisher(PoseStamped, "bridge/ee_pose", 10)
         self.wrench_pub = self.node.create_publisher(WrenchStamped, "bridge/ee_wrench", 10)
@@ -311,3 +311,20 @@ def test_factory_says_how_to_install_when_rclpy_is_missing(monkeypatch: pytest.M
                         lambda name, *a: None if name == "rclpy" else real(name, *a))
     with pytest.raises(BackendError, match=r"pip install 'bridge-hri\[ros\]'"):
         make_robot("ros2")
+
+
+def test_an_executor_restart_after_stop_needs_release(arm: Arm, robot: Ros2Robot) -> None:
+    x = np.array([[0.1, 0.2, 0.3], [0.11, 0.2, 0.3]])
+    traj = Trajectory.from_arrays(x, np.full(2, 0.05), np.array([0.0, 0.0]))
+    ex = Executor(robot, traj, rate_hz=50.0, clock=RealClock())
+    ex.start()
+    ex.tick()
+    ex.stop("heard stop")
+    ex.start()  # the robot is still latched: this tick's setpoint is dropped
+    ex.tick()
+    assert robot.dropped == 1 and robot.state().stopped
+    robot.release()
+    ex.start()
+    ex.tick()
+    assert eventually(lambda: len(arm.setpoints) == 2 and arm.stops[-2:] == [True, False])
+    assert robot.sent == 2 and not robot.state().stopped

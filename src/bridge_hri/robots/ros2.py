@@ -26,10 +26,11 @@ Per command() the speed and force targets go out first, then the setpoint; DDS k
 topic but not across topics, so a driver should use the latest value of each. Outgoing topics are
 reliable, keep-last 10 (they match reliable and best-effort subscribers); ``bridge/stop`` is
 reliable and transient-local, depth 1, so a driver that joins late still reads the latest stop
-state. The two incoming topics are subscribed best-effort (sensor-data QoS), which matches either
-kind of publisher. A driver should also hold position when setpoints stop arriving (a watchdog of a
-few control periods): close() publishes stop True and waits briefly for it to be acknowledged, but
-a killed process sends nothing.
+state (subscribe reliable + transient-local; with depth 1 a stop released within milliseconds can
+be seen only as its release, depth 10 sees every change). The two incoming topics are subscribed
+best-effort (sensor-data QoS), which matches either kind of publisher. A driver should also hold
+position when setpoints stop arriving (a watchdog of a few control periods): close() publishes stop
+True and waits briefly for it to be acknowledged, but a killed process sends nothing.
 
 Stop latches here too: stop() publishes True at once from the calling thread (no lock waited on
 first), and from then on command() publishes nothing (each dropped setpoint is counted in
