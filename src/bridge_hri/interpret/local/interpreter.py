@@ -227,7 +227,7 @@ class LocalInterpreter:
         if is_explicit_stop(utterance):
             return self._stop()
         info = cached_info(context.scene, context.labels)
-        extra = tuple(info.object_words)
+        extra = tuple(dict.fromkeys((*info.object_words, *sorted(info.surface))))
         norm = normalize(utterance, _KNOWN, extra, _KNOWN_RX)
         text = norm.text
         if norm.repairs and is_explicit_stop(text):

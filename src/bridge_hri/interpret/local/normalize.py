@@ -138,6 +138,8 @@ CONFUSIONS = {
     "gent ler": "gentler", "jen tler": "gentler", "gentle or": "gentler", "shoulda": "shoulder",
     "shoal der": "shoulder", "mount": "mouth", "stap": "stop", "stob": "stop",
     "lite": "light", "lyte": "light", "liter": "lighter",
+    "precious": "pressure", "preshure": "pressure", "presure": "pressure", "pressures": "pressure",
+    "fresher": "pressure",
 }
 _DETERMINERS = frozenset({"the", "my", "your", "this", "that", "those", "these", "near", "from",
                           "by", "around", "to", "of", "toward", "towards", "avoid"})
@@ -343,6 +345,14 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
             if short is not None:  # "slow down a bid" -> "a bit"
                 out.append(short)
                 repairs.append((tok, short))
+                i += 1
+                continue
+        if tok in COMMON_WORDS and tok not in targets and i > 0 and toks[i - 1] in _DETERMINERS:
+            sound = next((w for w in scene if phonetic(w) == phonetic(tok) and w[0] == tok[0]
+                          and similarity(tok, w) >= 0.5), None)
+            if sound is not None:  # "on the bored" -> "on the board": a scene's own word
+                out.append(sound)
+                repairs.append((tok, sound))
                 i += 1
                 continue
         if tok in protected or tok.isdigit() or len(tok) < 3:

@@ -93,12 +93,16 @@ def _magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
         if sign > 0:
             return sign, min(1.0 + p, lx.K_MAX), True
         return sign, lx.K_MAX if p >= 1 - lx.K_MIN else 1.0 / (1.0 - p), True
-    if re.search(r"\bby (?:a )?half\b", clause):
+    if re.search(r"\bby (?:about |around |roughly |maybe |nearly |almost |approximately )?"
+                 r"(?:a )?half\b", clause):
         return sign, (2.0 if sign < 0 else 1.5), True
-    if re.search(r"\bby a third\b|\ba third (?:slower|less|faster|more|lower|higher|harder"
+    if re.search(r"\bby (?:about |around |roughly |maybe |nearly |almost |approximately "
+                 r"|something like |say )?a third\b"
+                 r"|\ba third (?:slower|less|faster|more|lower|higher|harder"
                  r"|softer|gentler|lighter|quicker|firmer)", clause):
         return sign, (1.5 if sign < 0 else 4.0 / 3.0), True
-    if re.search(r"\bby a quarter\b|\ba quarter (?:slower|less|faster|more|harder|softer"
+    if re.search(r"\bby (?:about |around |roughly |maybe |nearly |almost |approximately )?"
+                 r"a quarter\b|\ba quarter (?:slower|less|faster|more|harder|softer"
                  r"|gentler|lighter|quicker|firmer)", clause):
         return sign, (4.0 / 3.0 if sign < 0 else 1.25), True
     if re.search(r"\bhalf again\b", clause):
@@ -334,7 +338,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 i for i, mm in enumerate(mentions) if i not in position_targets]
             s = 1 if sign == 2 else sign
             pre = clause[:m.start()]
-            if sign == 1 and (re.search(r"\b(?:not|no|never|stop|do not)\b(?: \w+){0,3}\s*$", pre)
+            if sign == 1 and (re.search(r"\b(?:not|no|never|stop|do not)\b(?: \w+){0,4}\s*$", pre)
+                             or re.search(r"\b(?:too|so) far(?: up| down| over| in)?\s*$", pre)
                              or lx.complaint_before(pre, strict=True)):
                 s = -s
             _, k, graded = _magnitude(clause, pre, clause[m.end():], s, m.group(0))
@@ -379,9 +384,21 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                                              and re.search(r"\b(?:the|my|your|that|this) $",
                                                            clause[:m.start()])):
                 continue  # "the lower shelf" is a place word, not a move
+            if re.match(r" (?:by|at|near|around|beside|next to|on|in) (?:my|the|your) ",
+                        clause[m.end():]) and re.search(
+                    r"\b(?:when|while|once|whenever|as|if)(?: \w+){1,3} $", clause[:m.start()]):
+                continue  # "when you're down by my wrist": where it is, not a move
+            if re.search(r"\b(?:turn|put|bring|keep)(?: \w+){1,2} $", clause[:m.start()]) \
+                    and not re.search(r"\b(?:it|that|this|yourself|the (?:cloth|brush|spoon"
+                                      r"|sponge|arm|tool|towel|scratcher|washcloth))(?: \w+)? $",
+                                      clause[:m.start()]):
+                continue  # "turn the telly down": some other thing, not the motion
             used.append(m.span())
             pre = clause[:m.start()]
-            if lx.complaint_before(pre, strict=True):
+            too_far = bool(re.search(r"\b(?:too|so|that|this) far(?: \w+)? $", pre))
+            negated = bool(re.search(r"\b(?:not|no|never|stop|quit|do not)\b(?: \w+){0,3} $",
+                                     pre))
+            if lx.complaint_before(pre, strict=True) or too_far:
                 sign = -sign
             _, k, graded = _magnitude(clause, pre, clause[m.end():], 1, m.group(0))
             limb_words = [mm for mm in mentions if mm.names and any(
@@ -394,7 +411,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                              or (m.group(0) in ("above", "below", "beneath", "under")
                                  and re.fullmatch(r" (?:my|the|your) ", clause[m.end():mm.start])))]
             if targeted:
-                pos.append(Intent("position", 1, k, graded, "landmark", targeted[0].names,
+                # "stop going up so far toward my elbow": less of that move, away from it
+                s_t = -1 if (negated or too_far) else 1
+                pos.append(Intent("position", s_t, k, graded, "landmark", targeted[0].names,
                                   mode="attract"))
                 break
             if (limb_words or info.anchor_is_limb()) and anchor is not None:
@@ -484,6 +503,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             continue
         if stage is not None and not scope_names:
             wps = info.stages_for(stage, stage_target, toward=pt.TOWARD.search(clause) is not None)
+            wps = _first_or_last(clause, stage, wps)
             if wps:
                 out.append(Intent(quantity, s, k, graded, "stage", stage=stage, waypoints=wps,
                                   ambiguous=amb))
@@ -499,6 +519,33 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     out.extend(pos)
     parse.evidence += len(used)
     return out
+
+
+_FIRST = re.compile(r"\b(?:at|in) the (?:very )?(?:start|beginning)\b|\bat first\b"
+                    r"|\bto begin with\b"
+                    r"|\b(?:you )?first (?:come|go|move|head|get|approach|bring|reach)\b"
+                    r"|\bthe first time\b")
+_LAST = re.compile(r"\bat the (?:very )?end\b|\bthe (?:last|final) time\b"
+                   r"|\b(?:you )?(?:finally|last) (?:leave|go|move|head|come|pull)\b")
+
+
+def _first_or_last(clause: str, stage: str, wps: tuple[int, ...]) -> tuple[int, ...]:
+    """"at the start, when you first come over": only the first run of a repeated stage."""
+    if stage in ("start", "end") or not wps:
+        return wps
+    runs: list[list[int]] = []
+    for w in wps:
+        if runs and w == runs[-1][-1] + 1:
+            runs[-1].append(w)
+        else:
+            runs.append([w])
+    if len(runs) < 2:
+        return wps
+    if _FIRST.search(clause):
+        return tuple(runs[0])
+    if _LAST.search(clause):
+        return tuple(runs[-1])
+    return wps
 
 
 def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
@@ -543,6 +590,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                 and any(rx.search(c) for _, rx in pt.STAGES):
             pending_scope += c + " "  # "while you're coming toward me, go slower"
             continue
+        if not pending_scope and any(g for _, g in groups) and pt.REASON.match(c):
+            continue  # "less pressure on my wrist, it's tender": the reason, not a new change
         got = _clause(pending_scope + c, info, p, raw_question)
         if not got and i + 1 < len(clauses) and _own_scope(c, info) \
                 and (not pt.UNCLEAR.search(c) or _has_cue(clauses[i + 1])):

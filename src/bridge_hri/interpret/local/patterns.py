@@ -41,7 +41,7 @@ ATTRACT_STRONG = rx(r"closer|nearer|toward(?:s)?|approach|in closer|more on|more
                     r"|concentrate (?:more )?(?:on|near|around|at)"
                     r"|focus (?:more )?(?:near|around|at)"
                     r"|over to|aim for|head (?:for|to)|lean in|come in|move in")
-ATTRACT_WEAK = rx(r"near|close to|on|at|to|around")
+ATTRACT_WEAK = rx(r"near|close to|on|at|to|around|over|across|onto|on top of")
 FAR = rx(r"(?:too|so|very|a bit too|a little too|way too) far (?:away|off|from)(?: from)?"
          r"|(?:it|you|that|this|they|spoon|cloth|brush|sponge|towel) (?:does|do|can|could|will|is"
          r"|are) not (?:reach|get to|touch|reaching|getting to|touching)"
@@ -79,14 +79,18 @@ STAGES = (
                    r"(?: (?:from|out of|off of|off|away from) (?:me|my \w+|the \w+))?"
                    r"|on the way (?:back|out|away)|(?:on|during) (?:the |your )?(?:way back|return"
                    r"|retreat|withdrawal)|going back|moving away from me|away from me after"
-                   r"|on your way (?:back|out)|after (?:touching|feeding|wiping|scratching)"
+                   r"|on your way (?:back|out)"
+                   r"|after (?:the |each |every |your )?(?:touching|feeding|wiping"
+                   r"|scratching|washing|scrubbing|cleaning|rubbing|dusting|polishing)"
                    r"|after (?:each|every|the) (?:wipe|stroke|bite|pass|scratch|spoonful|touch)"
                    r"|after (?:i |you )?(?:take|have|get|finish|eat|swallow)\w* (?:a |the |each "
                    r"|my |every )?(?:bite|spoonful|mouthful|taste)"
                    r"|after (?:i|you) (?:eat|chew|swallow|have eaten|finish eating)\w*"
                    r"|on (?:the|your) way up|(?:coming|going|moving|lifting) (?:back )?up"
-                   r"|(?:going|moving|heading|pulling|backing) (?:out|away|off)(?! from)")),
+                   r"|(?:going|moving|heading|pulling|backing) (?:out|away|off)(?! from)"
+                   r"|^(?:and |then )?(?:heading|coming|going|moving|on the way) back(?! to)")),
     ("approach", rx(r"(?:when|while|as|whenever|before|if) (?:you are |you |it is |it )?"
+                    r"(?:first |just |then |still )?"
                     r"(?:com(?:e|es|ing)|mov(?:e|es|ing)|go(?:ing)?|head(?:s|ing)?"
                     r"|approach(?:es|ing)?|get(?:s|ting)?"
                     r"|(?:bring|carr|mov|tak|lift|swing)\w* (?:it|that|the \w+|your \w+)"
@@ -98,7 +102,13 @@ STAGES = (
                     r"|on the way (?:in|to me|toward me|towards me|over|there)"
                     r"|(?:on|during) (?:the |your )?(?:approach|way in|way to me|way over)"
                     r"|coming (?:toward|towards|to|at) me|before (?:you )?(?:touch|reach)\w*"
-                    r"|com(?:e|ing) in|mov(?:e|ing) in|on the way (?:back )?to (?:my|the|your) \w+"
+                    r"|com(?:e|ing) in|mov(?:e|ing) in"
+                    r"|on (?:the|your) way (?:back )?to (?:my|the|your) \w+"
+                    r"|^(?:and |then |when )?(?:coming|heading|moving|going|getting|on the way)"
+                    r" (?:over |in |across |up |down )?(?:to|toward|towards) (?:me|my \w+|the \w+)"
+                    r"|(?:getting|bringing|carrying|taking|moving|lifting) (?:it|that|the \w+"
+                    r"|food|the food|each \w+) (?:over |up |across )?(?:to|toward|towards)"
+                    r" (?:me|my \w+)"
                     r"|on (?:the|your) way down|(?:coming|going|moving) down (?:onto|to)"
                     r"|^(?:please |now |just |and )?approach(?:es|ing)?(?= |$)"
                     r"|(?<=[a-z] )(?:toward|towards) (?:me|my \w+|your \w+)"
@@ -129,9 +139,12 @@ PLACE_PHRASE = re.compile(r"^(?:and |but |especially |mainly |mostly |only |just
                           r"|below|my|the|your|both|left|right|from)\b(?!.* (?:is|are|was|were|has"
                           r"|have|does|do|did|will|can) )")
 THERE = rx(r"there|there too|in there|at that (?:spot|place|part)|as well|same (?:place|spot)"
+           r"|(?:that|this|those) (?:part|bit|section|stretch|stage|parts|bits)"
            r"|(?<=[a-z] )too$")
 ARRIVAL = rx(r"(?:when|once|as soon as|whenever|after|if) (?:you |it |the \w+ )?(?:get|gets|got"
-             r"|reach|reaches|arrive|arrives|are|is|come|comes) (?:to |at |near |up to )?"
+             r"|reach|reaches|arrive|arrives|are|is|come|comes) (?:to |at |near |up to |close to "
+             r"|closer to |near to |right up to |really close to |right by |by |next to "
+             r"|(?:down|up|over|right) (?:by|at|near|to|around) )?"
              r"(?:my|the|your) \w+")
 # a clause that only says when ("while you're coming toward me, go slower")
 STAGE_LEAD = re.compile(r"^(?:and |but |so |then )?(?:when|while|as|whenever|once|before|after"
@@ -142,6 +155,16 @@ EXTEND = rx(r"too|as well|also|likewise|same (?:for|at|with|on|near|around|goes 
             r"|^(?:and|also|plus) (?:at|on|near|around|for|by|with)")
 # said of a named body part, a complaint to ask about ("my wrist is a bit sore")
 DISCOMFORT = rx(r"sore|sensitive|achy|aching|irritated|raw|bruised|stiff|tender|numb|itch(?:y|es)?")
+# after a change, why it is wanted ("less pressure on my wrist, it's tender"): no change of its own
+REASON = re.compile(r"^(?:because |as |since |cause |cos |coz )?"
+                    r"(?:it|they|that|this|my \w+(?: \w+)?)"
+                    r" (?:is|are|feels|feel|gets|get|has been|have been|was|seems)(?: getting)?"
+                    r"(?: (?:a bit|a little|really|very|so|quite|rather|pretty|kind of|still|all))*"
+                    r" (?:sore|sensitive|achy|aching|irritated|raw|bruised|stiff|tender|numb|itchy"
+                    r"|arthritic|fragile|delicate|painful|hurting|ticklish|swollen|sunburnt"
+                    r"|sunburned|healing|weak|injured|broken|bad|not great)$"
+                    r"|^(?:because |as |since )?(?:it|that|this|they) (?:hurts|hurt|stings|aches)"
+                    r"(?: a bit| a little| a lot)?$")
 # before a contact verb, a warning: the contact is to avoid ("you'll hit the vase")
 WARNING = rx(r"you will|you are going to|you are about to|you (?:almost|nearly|just|keep|always)"
              r"|you are|you might|you could|careful|watch out|mind|do not want|be careful")

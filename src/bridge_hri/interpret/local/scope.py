@@ -169,12 +169,20 @@ _TASK_OBJECT = re.compile(r"^(?:wipe|clean|dust|scrub|polish|wash|sweep|erase|mo
                           r"([a-z]+(?: [a-z]+)?)")
 
 
+_SURFACE_HEADS = ("board", "table", "top", "desk", "shelf", "counter", "screen", "window",
+                  "wall", "floor", "door", "mirror", "glass")
+
+
 def surface_words(scene: Scene) -> frozenset[str]:
     """Words for the surface the task works on (the scene's name, the description's object)."""
     out = set(re.findall(r"[a-z]+", (scene.name or "").lower()))
     m = _TASK_OBJECT.match((scene.description or "").lower())
     if m:
         out.update(m.group(1).split())
+    for w in list(out):  # "whiteboard" is also "the board", "tabletop" "the table"
+        for head in _SURFACE_HEADS:
+            if w.endswith(head) and len(w) > len(head) + 2:
+                out.add(head)
     return frozenset(w for w in out if len(w) > 2) - {"the", "and", "wiping", "cleaning"}
 
 
