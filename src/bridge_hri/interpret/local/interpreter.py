@@ -17,7 +17,12 @@ from bridge_hri.errors import ConfigError
 from bridge_hri.interpret.base import Context, Reply
 from bridge_hri.interpret.local import lexicon as lx
 from bridge_hri.interpret.local.history import extend, last_change, reference_change, rescope
-from bridge_hri.interpret.local.normalize import normalize
+from bridge_hri.interpret.local.normalize import (
+    COMMON_WORDS,
+    DOMAIN_WORDS,
+    FUNCTION_WORDS,
+    normalize,
+)
 from bridge_hri.interpret.local.parser import GRADE_ONLY, Intent, Parse, grade, parse
 from bridge_hri.interpret.local.scope import SceneInfo, cached_info, is_body
 from bridge_hri.interpret.local.sentences import (
@@ -57,6 +62,26 @@ _NO = re.compile(rf"^{_NO_WORD}(?:,? {_NO_WORD})*$")
 _RESUME = re.compile(r"^(?:okay |ok |alright |please |you can )*(?:keep going|continue|go on|"
                      r"carry on|resume|start again|go ahead|proceed|you can go)(?: now| please)*$")
 _EVEN = re.compile(r"\b(?:even|still|again)\b")
+# "Jenny, could you ...": a name said first, then a comma, speaks to someone else in the room
+_VOCATIVE = re.compile(r"^\s*(?:(?:hey|oh|um|er|so|and|okay|ok) )?([A-Z][a-z]{2,})\s*,")
+_NOT_NAMES = frozenset("""
+hmm hmmm mm mmm ow oww ouch oops ooh oh ah ahh aah eek whoa woah hey um uh er erm yikes argh ugh
+wow gosh jeez blimey crikey oi yo sorry excuse wait listen look well actually okay alright right
+yes yeah yep no nope nah please now so then also and but robot hello hi thanks cheers careful
+gosh goodness lord god heavens dear ooo aye ah ha
+""".split())  # noqa: SIM905
+
+
+def _vocative(utterance: str, info: SceneInfo) -> bool:
+    """True when the utterance opens by calling a person by name ("Jenny, could you ...")."""
+    m = _VOCATIVE.match(utterance)
+    if m is None:
+        return False
+    w = m.group(1).lower()
+    return not (w in _NOT_NAMES or w in _KNOWN or w in lx.BODY_WORDS or w in FUNCTION_WORDS
+                or w in COMMON_WORDS or w in DOMAIN_WORDS or w in info.objects
+                or w in info.surface or _KNOWN_RX.fullmatch(w) is not None
+                or bool(normalize(w, _KNOWN, tuple(info.object_words)).repairs))  # "Fasta,"
 
 
 def shift_distance(k: float) -> float:
@@ -227,6 +252,8 @@ class LocalInterpreter:
         if is_explicit_stop(utterance):
             return self._stop()
         info = cached_info(context.scene, context.labels)
+        if _vocative(utterance, info):
+            return Modification(), "", 0.7  # said to someone else: not for the robot
         extra = tuple(dict.fromkeys((*info.object_words, *sorted(info.surface))))
         norm = normalize(utterance, _KNOWN, extra, _KNOWN_RX)
         text = norm.text

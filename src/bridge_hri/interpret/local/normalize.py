@@ -198,6 +198,10 @@ _YOUR_RE = re.compile(r"\byour (?!(?:thing|things|ring|morning|evening|wedding|b
                       r"(?=(?:\w+ing|too|so|very|being|really|a bit|kind of|not)\b)")
 
 
+_ROUGHLY_RE = re.compile(r"\broughly (?=(?:a|an|one|two|three|four|half|twice|double|triple"
+                         r"|the same|as|by|\d+)\b)")
+
+
 def basic(text: str) -> str:
     """Lower case, contractions expanded, punctuation dropped, number words for percentages."""
     t = text.lower().replace("’", "'").replace("‘", "'")
@@ -210,6 +214,7 @@ def basic(text: str) -> str:
     t = t.replace("'", " ").replace("-", " ")
     t = re.sub(r"\b(?:back and forth|to and fro|forth and back)\b", " ", t)  # the motion itself
     t = _TOO_RE.sub("too", t)  # heard "to fast" / "two hard"
+    t = _ROUGHLY_RE.sub("about ", t)  # "roughly a third faster": a hedge, not rough handling
     t = _YOUR_RE.sub("you are ", t)  # heard "your pressing too hard"
     t = " ".join(t.split())
     t = re.sub(r"^(?:, )+|(?: ,)+$", "", re.sub(r"(?:, )+,", ",", t)).strip(" ,")

@@ -332,6 +332,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             if stage is not None and not mentions and cues and re.fullmatch(
                     r"(?:\w+ )?(?:away|back|out|closer|nearer|in|in closer)", m.group(0)):
                 continue  # "when you're done, move away faster": the stage, said twice
+            if stage is not None and cues and not mentions and re.fullmatch(
+                    r"toward|towards", m.group(0)) and re.match(r" me\b", clause[m.end():]):
+                continue  # "coming in toward me, slow down": where, not a move
             used.append(m.span())
             targets = [i for i, mm in enumerate(mentions) if mm.start >= m.start()
                        and i not in position_targets] or [
@@ -377,7 +380,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 continue
             m = um
             if re.search(r"\b(?:turn|speed|hurry|pick|ease|slow|let|lighten|calm|give|tone|dial"
-                         r"|wind|settle|knock|cool|quiet|scale|toned|dialed|dialled)(?: \w+)? $",
+                         r"|wind|settle|knock|cool|quiet|scale|toned|dialed|dialled)"
+                         r"(?: \w+){0,2} $",
                          clause[:m.start()]) or (m.group(0) == "down" and re.search(
                     r"\b(?:press|push|bear|weigh|pressing|pushing|presses|pushes)(?: it)? $",
                     clause[:m.start()])) or (m.group(0) in ("lower", "upper", "higher")

@@ -149,7 +149,8 @@ ARRIVAL = rx(r"(?:when|once|as soon as|whenever|after|if) (?:you |it |the \w+ )?
 # a clause that only says when ("while you're coming toward me, go slower")
 STAGE_LEAD = re.compile(r"^(?:and |but |so |then )?(?:when|while|as|whenever|once|before|after"
                         r"|on the way|on your way|during|in between|between|at the (?:start"
-                        r"|end|beginning|finish)|at first|to begin with)\b")
+                        r"|end|beginning|finish)|at first|to begin with"
+                        r"|(?:coming|heading|moving|going|getting|bringing|carrying) )\b")
 EXTEND = rx(r"too|as well|also|likewise|same (?:for|at|with|on|near|around|goes for|there|here"
             r"|thing)|the same|that goes for|do (?:that|it|this|the same) (?:for|at|on|near|around)"
             r"|^(?:and|also|plus) (?:at|on|near|around|for|by|with)")

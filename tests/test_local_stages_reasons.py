@@ -1,0 +1,146 @@
+"""Phenomena found by reading the (demoted) heldout2 failures, each with phrasings of our own.
+
+Stage phrases said as gerunds or with "first" / "your way", hedged fractions, reason clauses,
+moves said as "too far" / "stop going so far", things said to someone else, "wipe over X",
+and recognition damage to scene words. Expectations are on the modification's structure.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from test_local_generalise import effects
+from test_local_helpers import ask
+
+WHITEBOARD = "cases/heldout2/scenes/whiteboard.yaml"
+SLOWER = ("Slower.", "global:\n    velocity: 1/2.0\nI'll go slower.")
+
+
+@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+    # the approach, said as a gerund or "on your way to"
+    ("scratching", "On your way to my arm, go slower", {"wp.velocity": "1,2"}),
+    ("scratching", "Coming in toward me, slow down", {"wp.velocity": "1,2"}),
+    ("table-wiping", "On your way to the table, slow down", {"wp.velocity": "1,2"}),
+    ("scratching", "Moving toward my wrist, go gentler", {"wp.force": "1,2"}),
+    # the retreat: "heading back", "after the <task>", "done and coming back"
+    ("scratching", "Heading back, speed up", {"wp.velocity": "13,14"}),
+    ("table-wiping", "when you're finished and coming back, faster please",
+     {"wp.velocity": "21,22"}),
+    ("scratching", "When you pull away after scratching, go slower.", {"wp.velocity": "13,14"}),
+    # carrying the food to the person is the approach to the mouth
+    ("feeding", "Go faster bringing the spoon to my mouth", {"wp.velocity": "5,6,12,13,19,20"}),
+    ("feeding", "Be slower carrying it to me", {"wp.velocity": "5,6,12,13,19,20"}),
+])
+def test_stage_phrases(scene: str, utterance: str, expected: dict[str, str]) -> None:
+    got = effects(ask(scene, utterance))
+    assert {k: v for k, v in got.items() if not k.endswith(".dir")} == expected
+
+
+def test_first_time_is_the_first_run_of_a_repeated_stage() -> None:
+    got = effects(ask("feeding", "At the start, when you first go to the bowl, speed up"))
+    assert got == {"wp.velocity": "1,2", "wp.velocity.dir": "up"}
+
+
+@pytest.mark.parametrize("utterance", [
+    "Coming over to my arm is too slow, speed that bit up",
+    "On the way to me it's a bit fast, slow that part down",
+])
+def test_that_part_points_back_to_the_stage(utterance: str) -> None:
+    got = effects(ask("scratching", utterance))
+    assert set(got) == {"wp.velocity", "wp.velocity.dir"} and got["wp.velocity"] == "1,2"
+
+
+@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+    ("feeding", "Slow down once you get near my mouth", {"mouth.velocity": "down"}),
+    ("feeding", "Speed up when you're close to my mouth", {"mouth.velocity": "up"}),
+    ("bathing", "when you're over by my elbow, press harder", {"left elbow.force": "up"}),
+    ("bathing", "once you're up at my elbow, go faster", {"left elbow.velocity": "up"}),
+])
+def test_arriving_at_a_place_is_that_place(scene: str, utterance: str,
+                                           expected: dict[str, str]) -> None:
+    assert effects(ask(scene, utterance)) == expected
+
+
+@pytest.mark.parametrize(("utterance", "quantity", "ratio"), [
+    ("Cut the speed by about a third", "velocity", 1 / 1.5),
+    ("Make it roughly a third faster", "velocity", 4 / 3),
+    ("Ease off the pressure by around a half", "force", 0.5),
+    ("slower by roughly half", "velocity", 0.5),
+])
+def test_hedged_fractions(utterance: str, quantity: str, ratio: float) -> None:
+    m = ask("bathing", utterance).modification
+    assert getattr(m, quantity) == pytest.approx(ratio, rel=0.02)
+    other = "force" if quantity == "velocity" else "velocity"
+    assert getattr(m, other) == 1.0
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("Gentler near my elbow, it's a bit sore", {"left elbow.force": "down"}),
+    ("Slow down around my wrist because it's sensitive", {"left wrist.velocity": "down"}),
+    ("Less force at my wrist, it hurts", {"left wrist.force": "down"}),
+])
+def test_a_reason_clause_adds_no_change(utterance: str, expected: dict[str, str]) -> None:
+    assert effects(ask("bathing", utterance)) == expected
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("You're going way too far up", {"left wrist.attract": "up"}),
+    ("Stop moving so far toward my shoulder", {"left shoulder.attract": "down"}),
+    ("Don't go up so far toward my elbow", {"left elbow.attract": "down"}),
+    ("you keep going too far toward my shoulder", {"left shoulder.attract": "down"}),
+])
+def test_too_far_a_move_is_less_of_it(utterance: str, expected: dict[str, str]) -> None:
+    assert effects(ask("bathing", utterance)) == expected
+
+
+@pytest.mark.parametrize("utterance", [
+    "Jenny, could you open the window?",
+    "Mark, can you go slower?",
+    "Sarah, turn the radio down please",
+    "turn the lights down",
+])
+def test_said_to_someone_else_changes_nothing(utterance: str) -> None:
+    r = ask("bathing", utterance)
+    assert r.modification.is_identity() and not r.clarification
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("Ouch, that's too hard", {"force": "down"}),
+    ("Ow, slower", {"velocity": "down"}),
+    ("Fasta, please", {"velocity": "up"}),
+    ("Elbow, gentler please", {"left elbow.force": "down"}),
+])
+def test_an_interjection_or_place_first_is_not_a_name(utterance: str,
+                                                     expected: dict[str, str]) -> None:
+    assert effects(ask("bathing", utterance)) == expected
+
+
+@pytest.mark.parametrize("utterance", ["Ditch that please", "Actually, scrap it.",
+                                       "cancel what i just said"])
+def test_scrap_that_undoes(utterance: str) -> None:
+    r = ask("feeding", utterance, (SLOWER,))
+    assert r.modification.velocity == pytest.approx(2.0)
+
+
+@pytest.mark.parametrize(("scene", "utterance", "name"), [
+    (WHITEBOARD, "Don't wipe across the photo", "photo"),
+    (WHITEBOARD, "Avoid wiping over the calendar", "calendar"),
+    ("table-wiping", "Don't wipe over the laptop", "laptop"),
+    ("table-wiping", "don't go over the plate", "plate"),
+])
+def test_not_over_an_object_repels(scene: str, utterance: str, name: str) -> None:
+    assert effects(ask(scene, utterance)) == {f"{name}.attract": "down"}
+
+
+def test_wipe_over_an_object_attracts() -> None:
+    assert effects(ask(WHITEBOARD, "wipe over the calendar")) == {"calendar.attract": "up"}
+
+
+@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+    (WHITEBOARD, "press harder on the bored", {"force": "up"}),
+    (WHITEBOARD, "wipe the board more gently", {"force": "down"}),
+    ("bathing", "too much precious on my wrist", {"left wrist.force": "down"}),
+])
+def test_recognition_damage_to_scene_and_quantity_words(scene: str, utterance: str,
+                                                        expected: dict[str, str]) -> None:
+    assert effects(ask(scene, utterance)) == expected
