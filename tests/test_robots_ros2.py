@@ -313,18 +313,16 @@ def test_factory_says_how_to_install_when_rclpy_is_missing(monkeypatch: pytest.M
         make_robot("ros2")
 
 
-def test_an_executor_restart_after_stop_needs_release(arm: Arm, robot: Ros2Robot) -> None:
+def test_an_executor_restart_after_stop_releases_the_robot(arm: Arm, robot: Ros2Robot) -> None:
     x = np.array([[0.1, 0.2, 0.3], [0.11, 0.2, 0.3]])
     traj = Trajectory.from_arrays(x, np.full(2, 0.05), np.array([0.0, 0.0]))
     ex = Executor(robot, traj, rate_hz=50.0, clock=RealClock())
     ex.start()
     ex.tick()
     ex.stop("heard stop")
-    ex.start()  # the robot is still latched: this tick's setpoint is dropped
-    ex.tick()
-    assert robot.dropped == 1 and robot.state().stopped
-    robot.release()
-    ex.start()
+    ex.tick()  # stopped: nothing is sent
+    assert robot.state().stopped and robot.sent == 1
+    ex.start()  # a new start releases the robot's latch, then moves again
     ex.tick()
     assert eventually(lambda: len(arm.setpoints) == 2 and arm.stops[-2:] == [True, False])
     assert robot.sent == 2 and not robot.state().stopped

@@ -33,7 +33,8 @@ def _common(p: argparse.ArgumentParser, *, scale: float) -> None:
                    help="study strategy: BRIDGE, the silent ablation, or no modification")
     p.add_argument("--robot", default="sim", metavar="NAME",
                    help="robot backend: sim (kinematic simulator, default), mujoco (Stretch 3 in "
-                        "MuJoCo, extra [sim]) or fake")
+                        "MuJoCo, extra [sim]), ros2 (an arm driver over ROS 2 topics, extra [ros]) "
+                        "or fake")
     p.add_argument("--speak", action="store_true",
                    help="say the robot's sentences (or write WAVs into --out when there is no "
                         "loudspeaker); never holds up the motion")

@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from bridge_hri.errors import BackendError
 from bridge_hri.interpret.base import Interpreter
 from bridge_hri.plotting import Marker, PlotResult, plot_progress
 from bridge_hri.robots import make_robot
@@ -93,8 +94,18 @@ def _drain(rig: Rig) -> None:
                           progress=round(ev.progress, 4), version=ev.version, detail=ev.detail)
 
 
+DRIVER_WAIT_S = 5.0  # [s] how long a networked robot (ros2) may take to show its driver
+
+
 def start(rig: Rig) -> None:
     rig.robot.connect()
+    # A networked robot drops setpoints sent before its driver is discovered, and reports its
+    # home pose until the first real one arrives: wait for both before moving.
+    wait = getattr(rig.robot, "wait_for_driver", None)
+    if callable(wait) and not wait(DRIVER_WAIT_S, pose=True):
+        rig.robot.close()
+        raise BackendError(f"robot '{getattr(rig.robot, 'name', '?')}': no arm driver answered "
+                           f"within {DRIVER_WAIT_S:.0f} s (is it running, on this ROS domain?)")
     rig.executor.start()
     rig.executor.spawn()
     if rig.log is not None:

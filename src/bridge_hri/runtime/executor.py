@@ -194,8 +194,12 @@ class Executor:
     def start(self, trajectory: Trajectory | None = None) -> None:
         """Begin (or, after stop or finish, begin again) at the trajectory's start.
 
-        The tool blends in from wherever the robot reports it is, so a restart never jumps.
+        The tool blends in from wherever the robot reports it is, so a restart never jumps. A
+        robot that latches its own stop (``release()``, e.g. ros2) is released first.
         """
+        release = getattr(self.robot, "release", None)
+        if callable(release):
+            release()
         here = np.array(self.robot.state().x, dtype=np.float64)
         with self._lock:
             if trajectory is not None:
