@@ -144,3 +144,28 @@ def test_wipe_over_an_object_attracts() -> None:
 def test_recognition_damage_to_scene_and_quantity_words(scene: str, utterance: str,
                                                         expected: dict[str, str]) -> None:
     assert effects(ask(scene, utterance)) == expected
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("you're handling me roughly", {"force": "down"}),
+    ("you are scrubbing me hard", {"force": "down"}),
+    ("you are going slowly", {"velocity": "up"}),
+])
+def test_a_description_of_what_you_are_doing_is_a_complaint(utterance: str,
+                                                            expected: dict[str, str]) -> None:
+    assert effects(ask("bathing", utterance)) == expected
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("You went too far down, go back up toward my elbow a bit", {"left elbow.attract": "up"}),
+    ("go down a bit, closer to my wrist", {"left wrist.attract": "up"}),
+    ("Could you maybe not go up as far", {"left wrist.attract": "up"}),
+    ("don't go up toward my elbow", {"left elbow.attract": "down"}),
+])
+def test_a_named_target_says_where_a_move_goes(utterance: str, expected: dict[str, str]) -> None:
+    assert effects(ask("bathing", utterance)) == expected
+
+
+def test_a_grade_on_the_move_carries_to_its_target() -> None:
+    m = ask("bathing", "go down a bit, closer to my wrist").modification
+    assert 1.0 < m.landmarks["left wrist"].attract < 2.0

@@ -223,7 +223,9 @@ _COMPLAINT = re.compile(
     r"\b(?:too|overly|way too|far too|so|excessively"
     r"|(?:is|are|am|feels|feel|seems|seem|was|were|going|moving|pressing|being|getting|looks)"
     r"(?: (?:quite|very|really|pretty|kind of|kinda|a bit|a little|rather|way|sort of|awfully"
-    r"|terribly|super|incredibly))?)\s+$")
+    r"|terribly|super|incredibly))?"
+    r"|(?:you are|you were|you have been|it is|it was) \w+ing(?: me| it| things| my \w+)?"
+    r"(?: (?:quite|very|really|pretty|kind of|a bit|a little|rather|awfully))?)\s+$")
 
 
 _STRICT_COMPLAINT = re.compile(r"\b(?:too|overly|way too|far too|so|excessively)\s+$")

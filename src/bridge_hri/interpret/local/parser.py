@@ -402,8 +402,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             too_far = bool(re.search(r"\b(?:too|so|that|this) far(?: \w+)? $", pre))
             negated = bool(re.search(r"\b(?:not|no|never|stop|quit|do not)\b(?: \w+){0,3} $",
                                      pre))
-            if lx.complaint_before(pre, strict=True) or too_far:
-                sign = -sign
+            if lx.complaint_before(pre, strict=True) or too_far or negated:
+                sign = -sign  # "too far up", "not up as far": the other way
             _, k, graded = _magnitude(clause, pre, clause[m.end():], 1, m.group(0))
             limb_words = [mm for mm in mentions if mm.names and any(
                 w in mm.word for w in ("arm", "leg", "wrist", "elbow", "hand", "shoulder",
@@ -676,6 +676,12 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         # "take it easier, you're going too fast": the easing is the slowing down
         slow = {(it.sign, it.where) for it in intents if it.quantity == "velocity"}
         intents = [it for it in intents if not (it.ambiguous and (it.sign, it.where) in slow)]
+    if any(it.mode == "attract" and it.sign > 0 and not it.implicit for it in intents):
+        # "too far down, go back up toward my elbow": the named target says where the move goes
+        steps = [it for it in intents if it.mode == "step" and it.graded]
+        intents = [it if not (steps and it.mode == "attract" and it.sign > 0 and not it.graded)
+                   else replace(it, k=steps[0].k, graded=True)
+                   for it in intents if it.mode != "step"]  # "down a bit, closer to my wrist"
     p.intents = _merge(intents)
     if p.intents:
         for kind, rx in (("undo", pt.UNDO), ("other_way", pt.OTHER), ("partial_undo", pt.PARTIAL)):
