@@ -169,3 +169,18 @@ def test_a_named_target_says_where_a_move_goes(utterance: str, expected: dict[st
 def test_a_grade_on_the_move_carries_to_its_target() -> None:
     m = ask("bathing", "go down a bit, closer to my wrist").modification
     assert 1.0 < m.landmarks["left wrist"].attract < 2.0
+
+
+@pytest.mark.parametrize("utterance", [
+    "On the way home, go slower",
+    "When you're done wiping, go back faster",
+    "when you're heading back to the start, speed up",
+    "Going back home, slow down",
+])
+def test_going_home_is_the_retreat_and_back_is_not_a_shift(utterance: str) -> None:
+    got = effects(ask("table-wiping", utterance))
+    assert set(got) == {"wp.velocity", "wp.velocity.dir"} and got["wp.velocity"] == "21,22"
+
+
+def test_go_back_alone_is_still_a_shift() -> None:
+    assert effects(ask("table-wiping", "move back")) == {"shift.forward": "down"}

@@ -463,7 +463,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             m = sm
             word = next(g for g in m.groups() if g)
             nxt = clause[m.end():m.end() + 12]
-            if not re.match(r"\s*(?:wrist|elbow|shoulder|arm|hand|side of)", nxt):
+            if stage == "retreat" and cues and word.startswith("back"):
+                pass  # "when you're done, go back faster": the retreat, said twice
+            elif not re.match(r"\s*(?:wrist|elbow|shoulder|arm|hand|side of)", nxt):
                 d = lx.SHIFT_DIRS[word]
                 used.append(m.span())
                 _, k, graded = _magnitude(clause, clause[:m.end()], clause[m.end():], 1)

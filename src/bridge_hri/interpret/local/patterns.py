@@ -88,7 +88,11 @@ STAGES = (
                    r"|after (?:i|you) (?:eat|chew|swallow|have eaten|finish eating)\w*"
                    r"|on (?:the|your) way up|(?:coming|going|moving|lifting) (?:back )?up"
                    r"|(?:going|moving|heading|pulling|backing) (?:out|away|off)(?! from)"
-                   r"|^(?:and |then )?(?:heading|coming|going|moving|on the way) back(?! to)")),
+                   r"|^(?:and |then )?(?:heading|coming|going|moving|on the way) back(?! to)"
+                   r"|on (?:the|your) way (?:back )?home"
+                   r"|(?:going|heading|coming|getting) (?:back )?home"
+                   r"|(?:going|heading|moving) back to (?:the start|where you started|your (?:home"
+                   r"|starting|rest) \w+)")),
     ("approach", rx(r"(?:when|while|as|whenever|before|if) (?:you are |you |it is |it )?"
                     r"(?:first |just |then |still )?"
                     r"(?:com(?:e|es|ing)|mov(?:e|es|ing)|go(?:ing)?|head(?:s|ing)?"
