@@ -184,3 +184,25 @@ def test_going_home_is_the_retreat_and_back_is_not_a_shift(utterance: str) -> No
 
 def test_go_back_alone_is_still_a_shift() -> None:
     assert effects(ask("table-wiping", "move back")) == {"shift.forward": "down"}
+
+
+@pytest.mark.parametrize("utterance", ["Tell my daughter to slow down",
+                                       "ask the nurse to be gentler",
+                                       "Could you remind him to press harder"])
+def test_a_request_passed_on_to_someone_else_changes_nothing(utterance: str) -> None:
+    r = ask("feeding", utterance)
+    assert r.modification.is_identity() and not r.clarification
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("tell the robot to slow down", {"velocity": "down"}),
+    ("get closer to the bowl", {"bowl.attract": "up"}),
+    ("Slow as you get near my face", {"mouth.velocity": "down"}),
+])
+def test_requests_to_the_robot_still_count(utterance: str, expected: dict[str, str]) -> None:
+    assert effects(ask("feeding", utterance)) == expected
+
+
+def test_just_before_arriving_is_the_approach() -> None:
+    got = effects(ask("feeding", "Just before you get to my mouth, go slower"))
+    assert got == {"wp.velocity": "5,6,12,13,19,20", "wp.velocity.dir": "down"}

@@ -72,6 +72,12 @@ gosh goodness lord god heavens dear ooo aye ah ha
 """.split())  # noqa: SIM905
 
 
+# "tell my daughter to slow down": a request passed on to someone else
+_RELAYED = re.compile(r"^(?:please |could you |can you |would you )?(?:tell|ask|remind)"
+                      r" (?!(?:the robot|yourself|it|the arm|the machine)\b)"
+                      r"(?:my \w+|the \w+|him|her|them|someone|somebody|everyone) to\b")
+
+
 def _vocative(utterance: str, info: SceneInfo) -> bool:
     """True when the utterance opens by calling a person by name ("Jenny, could you ...")."""
     m = _VOCATIVE.match(utterance)
@@ -257,6 +263,8 @@ class LocalInterpreter:
         extra = tuple(dict.fromkeys((*info.object_words, *sorted(info.surface))))
         norm = normalize(utterance, _KNOWN, extra, _KNOWN_RX)
         text = norm.text
+        if _RELAYED.match(text):
+            return Modification(), "", 0.7  # for someone else to do
         if norm.repairs and is_explicit_stop(text):
             return self._stop()
         seed = text or utterance

@@ -145,13 +145,15 @@ PLACE_PHRASE = re.compile(r"^(?:and |but |especially |mainly |mostly |only |just
 THERE = rx(r"there|there too|in there|at that (?:spot|place|part)|as well|same (?:place|spot)"
            r"|(?:that|this|those) (?:part|bit|section|stretch|stage|parts|bits)"
            r"|(?<=[a-z] )too$")
-ARRIVAL = rx(r"(?:when|once|as soon as|whenever|after|if) (?:you |it |the \w+ )?(?:get|gets|got"
+ARRIVAL = rx(r"(?:when|once|as soon as|whenever|after|if|as|while|just as|right as)"
+             r" (?:you |it |the \w+ )?(?:get|gets|got"
              r"|reach|reaches|arrive|arrives|are|is|come|comes) (?:to |at |near |up to |close to "
              r"|closer to |near to |right up to |really close to |right by |by |next to "
              r"|(?:down|up|over|right) (?:by|at|near|to|around) )?"
              r"(?:my|the|your) \w+")
 # a clause that only says when ("while you're coming toward me, go slower")
-STAGE_LEAD = re.compile(r"^(?:and |but |so |then )?(?:when|while|as|whenever|once|before|after"
+STAGE_LEAD = re.compile(r"^(?:and |but |so |then )?(?:just |right |only |even |especially )?"
+                        r"(?:when|while|as|whenever|once|before|after"
                         r"|on the way|on your way|during|in between|between|at the (?:start"
                         r"|end|beginning|finish)|at first|to begin with"
                         r"|(?:coming|heading|moving|going|getting|bringing|carrying) )\b")
