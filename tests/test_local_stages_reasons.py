@@ -206,3 +206,19 @@ def test_requests_to_the_robot_still_count(utterance: str, expected: dict[str, s
 def test_just_before_arriving_is_the_approach() -> None:
     got = effects(ask("feeding", "Just before you get to my mouth, go slower"))
     assert got == {"wp.velocity": "5,6,12,13,19,20", "wp.velocity.dir": "down"}
+
+
+@pytest.mark.parametrize(("utterance", "quantity", "ratio"), [
+    ("slow it down by two thirds", "velocity", 1 / 3),
+    ("go a third as fast", "velocity", 1 / 3),
+    ("press two thirds as hard", "force", 2 / 3),
+    ("faster by two thirds", "velocity", 5 / 3),
+])
+def test_fractions_of_the_current_value(utterance: str, quantity: str, ratio: float) -> None:
+    m = ask("bathing", utterance).modification
+    assert getattr(m, quantity) == pytest.approx(ratio, rel=0.02)
+
+
+@pytest.mark.parametrize("utterance", ["Oh wait, I didn't mean that", "that's not what I meant"])
+def test_disowning_the_last_change_undoes_it(utterance: str) -> None:
+    assert ask("feeding", utterance, (SLOWER,)).modification.velocity == pytest.approx(2.0)

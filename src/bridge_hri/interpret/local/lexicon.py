@@ -161,6 +161,8 @@ UNDO = (r"undo|un do|go back(?! a little| a bit| slightly| partway| some| a touc
         r"|back to (?:the )?(?:old|original|previous|first) (?:way|one|setting|speed|pressure)"
         r"|forget (?:that|it|this|what i (?:just )?said|about it|i said that)"
         r"|never ?mind|cancel (?:that|it|the last)|revert|scratch that|take (?:that|it) back"
+        r"|i did not mean (?:that|it)|(?:that is|that was|it is) not what i (?:meant|wanted|said)"
+        r"|let us not do that"
         r"|(?:scrap|ditch|drop|bin|cancel|undo|lose) (?:that|it|the last (?:one|change|thing)"
         r"|what i (?:just )?said)(?= |$|,)"
         r"|reverse (?:that|it|the last)|put it back"

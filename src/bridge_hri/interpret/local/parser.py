@@ -93,6 +93,17 @@ def _magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
         if sign > 0:
             return sign, min(1.0 + p, lx.K_MAX), True
         return sign, lx.K_MAX if p >= 1 - lx.K_MIN else 1.0 / (1.0 - p), True
+    m = re.search(r"\b(a|one|two|three) (third|quarter)s? (?:as|the)\b", clause)
+    if m:  # "a third as fast": a factor below one
+        frac = {"a": 1, "one": 1, "two": 2, "three": 3}[m.group(1)] / (
+            3.0 if m.group(2) == "third" else 4.0)
+        return -1, min(1.0 / frac, lx.K_MAX), True
+    m = re.search(r"\bby (?:about |around |roughly |maybe |nearly |almost |approximately )?"
+                  r"(two|three) (thirds|quarters)\b", clause)
+    if m:  # "slow it down by two thirds": x (1 - 2/3)
+        frac = {"two": 2, "three": 3}[m.group(1)] / (3.0 if m.group(2) == "thirds" else 4.0)
+        return sign, (min(round(1.0 / (1.0 - frac), 6), lx.K_MAX) if sign < 0
+                      else 1.0 + frac), True
     if re.search(r"\bby (?:about |around |roughly |maybe |nearly |almost |approximately )?"
                  r"(?:a )?half\b", clause):
         return sign, (2.0 if sign < 0 else 1.5), True
