@@ -222,3 +222,25 @@ def test_fractions_of_the_current_value(utterance: str, quantity: str, ratio: fl
 @pytest.mark.parametrize("utterance", ["Oh wait, I didn't mean that", "that's not what I meant"])
 def test_disowning_the_last_change_undoes_it(utterance: str) -> None:
     assert ask("feeding", utterance, (SLOWER,)).modification.velocity == pytest.approx(2.0)
+
+
+@pytest.mark.parametrize("utterance", [
+    "My grandson is coming over to visit",
+    "I went up to London last week",
+    "I feel a bit down today",
+    "The nurse was rough with me yesterday",
+    "Years ago my brother went too fast on his bike",
+])
+def test_stories_about_others_or_other_times_change_nothing(utterance: str) -> None:
+    r = ask("bathing", utterance)
+    assert r.modification.is_identity() and not r.clarification
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("I want you lower", {"left wrist.attract": "up"}),
+    ("I'd like it closer to my wrist", {"left wrist.attract": "up"}),
+    ("You were too rough yesterday", {"force": "down"}),
+    ("we should go up a bit", {"left shoulder.attract": "up"}),
+])
+def test_requests_said_with_i_or_we_still_count(utterance: str, expected: dict[str, str]) -> None:
+    assert effects(ask("bathing", utterance)) == expected

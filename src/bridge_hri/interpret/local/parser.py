@@ -533,6 +533,12 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     if excluded:
         out.extend(Intent(it.quantity, -it.sign, it.k, it.graded, "landmark", excluded)
                    for it in list(out) if it.quantity != "position" and it.where == "global")
+    if (pt.THIRD_PARTY.match(clause) and not re.search(
+            r"\b(?:should|could|can|let us|need|must|ought|better)\b", clause)) \
+            or pt.ELSEWHEN.search(clause):
+        pos = []  # "my grandson is coming over", "I went up to London": not a move for us
+        if pt.ELSEWHEN.search(clause):
+            out = []  # "the nurse was rough with me yesterday": another time, not this motion
     out.extend(pos)
     parse.evidence += len(used)
     return out

@@ -203,6 +203,12 @@ THIRD_PARTY = re.compile(
     r"|our \w+|his \w+|her \w+|people|everyone|somebody|someone)\b(?!.*\b(?:you|it|this|that"
     r"|want|would like|like it|need|needs|prefer|wish|could use|please|robot|said|say|mean|meant"
     r"|asked|told|think|guess|suppose|hope)\b)")
+# a story about another time, said of no one here ("the nurse was rough with me yesterday")
+ELEWHEN_TIME = (r"yesterday|last (?:week|night|month|year|weekend|christmas|summer)|years ago"
+                r"|the other day|when i was (?:young|little|a \w+)|as a (?:child|kid|boy|girl)"
+                r"|back in the day|a (?:week|month|year) ago")
+ELSEWHEN = re.compile(r"^(?!.*\b(?:you|your|it|this|robot|today|now|again|still)\b).*\b(?:"
+                      + ELEWHEN_TIME + r")\b")
 CONTENT = rx(r"(?:speed|pace|pressure|force|it|this|that|everything) (?:is|feels|seems) "
              r"(?:fine|good|perfect|great|right|nice|okay|just right|comfortable|lovely|ideal)"
              r"|i like (?:the|this|that|it|how)|(?:fast|slow|gentle|soft|firm|hard) enough"
