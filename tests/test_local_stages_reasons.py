@@ -244,3 +244,21 @@ def test_stories_about_others_or_other_times_change_nothing(utterance: str) -> N
 ])
 def test_requests_said_with_i_or_we_still_count(utterance: str, expected: dict[str, str]) -> None:
     assert effects(ask("bathing", utterance)) == expected
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("While you're wiping, press harder", "up"),
+    ("as you are scrubbing, go gentler", "down"),
+])
+def test_a_when_clause_is_not_a_complaint(utterance: str, expected: str) -> None:
+    assert effects(ask("table-wiping", utterance))["wp.force.dir"] == expected
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("As you finish up, slow down", {"wp.velocity": "21,22", "wp.velocity.dir": "down"}),
+    ("Right at the beginning, go faster", {"wp.velocity": "1,2", "wp.velocity.dir": "up"}),
+    ("Right, slower", {"velocity": "down"}),
+    ("right a bit", {"shift.left": "down"}),
+])
+def test_finish_up_and_right_at_are_not_moves(utterance: str, expected: dict[str, str]) -> None:
+    assert effects(ask("table-wiping", utterance)) == expected

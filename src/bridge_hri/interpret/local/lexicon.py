@@ -226,7 +226,9 @@ _COMPLAINT = re.compile(
     r"|(?:is|are|am|feels|feel|seems|seem|was|were|going|moving|pressing|being|getting|looks)"
     r"(?: (?:quite|very|really|pretty|kind of|kinda|a bit|a little|rather|way|sort of|awfully"
     r"|terribly|super|incredibly))?"
-    r"|(?:you are|you were|you have been|it is|it was) \w+ing(?: me| it| things| my \w+)?"
+    r"|(?<!when )(?<!while )(?<!whenever )(?<!as )(?<!if )(?<!once )(?<!before )(?<!after )"
+    r"(?<!until )(?<!since )"
+    r"(?:you are|you were|you have been|it is|it was) \w+ing(?: me| it| things| my \w+)?"
     r"(?: (?:quite|very|really|pretty|kind of|a bit|a little|rather|awfully))?)\s+$")
 
 

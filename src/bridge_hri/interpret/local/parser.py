@@ -391,7 +391,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 continue
             m = um
             if re.search(r"\b(?:turn|speed|hurry|pick|ease|slow|let|lighten|calm|give|tone|dial"
-                         r"|wind|settle|knock|cool|quiet|scale|toned|dialed|dialled)"
+                         r"|wind|settle|knock|cool|quiet|scale|toned|dialed|dialled"
+                         r"|finish\w*|wrap\w*|tidy\w*|end|ending|clean|cleaning|mop\w*)"
                          r"(?: \w+){0,2} $",
                          clause[:m.start()]) or (m.group(0) == "down" and re.search(
                     r"\b(?:press|push|bear|weigh|pressing|pushing|presses|pushes)(?: it)? $",
@@ -594,6 +595,9 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     if text[pos:].strip():
         clauses.append(text[pos:].strip())
         commas.append(False)
+    if len(clauses) > 1 and commas[0] and _has_cue(clauses[1]) and re.fullmatch(
+            r"(?:all )?right|alright|right then|okay right", clauses[0]):
+        clauses, commas = clauses[1:], commas[1:]  # "Right, slower": a discourse word, not a side
     pending_scope = ""
     groups: list[tuple[str, list[Intent]]] = []
     comma_after: list[bool] = []

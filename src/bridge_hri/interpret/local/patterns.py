@@ -59,6 +59,8 @@ SHIFT = rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|furt
            r"|(?:move|go|shift|slide|scoot|come|step|lean|more|bit|little|further|farther) "
            r"(forward|forwards|ahead)|^(?:a (?:bit|little|touch) |just |slightly )?(?:more )?"
            r"(?:to the )?(left|right|forward|forwards|ahead)"
+           r"(?! (?:at|now|away|there|here|before|after|when|as|by|in|on|under|behind|where"
+           r"|then|so|from|up to|until|round|around)\b)"
            r"|(?:toward|towards|to) (?:the |your |my )?(left|right|back|front)(?! of)"
            r"|(?:move|go|shift|slide|scoot|come|step|a bit|a little|more|further|farther|pull)"
            r"(?: it| things| everything| yourself| the \w+)? (back|backward|backwards)(?! to)"
