@@ -262,3 +262,24 @@ def test_a_when_clause_is_not_a_complaint(utterance: str, expected: str) -> None
 ])
 def test_finish_up_and_right_at_are_not_moves(utterance: str, expected: dict[str, str]) -> None:
     assert effects(ask("table-wiping", utterance)) == expected
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("Pulling away from my mouth, slower please", "8,9,15,16,22,23"),
+    ("Taking the spoon away from my mouth, be slower", "8,9,15,16,22,23"),
+    ("Leaving my mouth, go slower", "8,9,15,16,22,23"),
+    ("leaving the bowl, faster", "5,6,12,13,19,20"),
+])
+def test_a_gerund_retreat_leads_the_change(utterance: str, expected: str) -> None:
+    got = effects(ask("feeding", utterance))
+    assert set(got) == {"wp.velocity", "wp.velocity.dir"} and got["wp.velocity"] == expected
+
+
+def test_a_retreat_from_a_place_without_one_is_the_tasks_retreat() -> None:
+    got = effects(ask("bathing", "moving away from my wrist, go slower"))
+    assert got == {"wp.velocity": "5,9,13,17,18,19", "wp.velocity.dir": "down"}
+
+
+@pytest.mark.parametrize("utterance", ["move away from my mouth", "moving away from my mouth"])
+def test_moving_away_alone_is_still_a_repel(utterance: str) -> None:
+    assert effects(ask("feeding", utterance)) == {"mouth.attract": "down"}

@@ -521,6 +521,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             continue
         if stage is not None and not scope_names:
             wps = info.stages_for(stage, stage_target, toward=pt.TOWARD.search(clause) is not None)
+            if not wps and stage_target:  # no such stage around that place: the task's own
+                wps = info.stages_for(stage)
             wps = _first_or_last(clause, stage, wps)
             if wps:
                 out.append(Intent(quantity, s, k, graded, "stage", stage=stage, waypoints=wps,

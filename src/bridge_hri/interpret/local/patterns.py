@@ -91,6 +91,10 @@ STAGES = (
                    r"|on (?:the|your) way up|(?:coming|going|moving|lifting) (?:back )?up"
                    r"|(?:going|moving|heading|pulling|backing) (?:out|away|off)(?! from)"
                    r"|^(?:and |then )?(?:heading|coming|going|moving|on the way) back(?! to)"
+                   r"|^(?:and |then )?(?:pulling|moving|backing|going|getting|coming|lifting"
+                   r"|taking (?:it|the \w+)|bringing (?:it|the \w+)) (?:away|back|out|off)"
+                   r"(?= (?:from|of|out of|off) (?:me|my \w+|the \w+))"
+                   r"|^(?:and |then |when )?leaving (?:me|my \w+|the \w+)"
                    r"|on (?:the|your) way (?:back )?home"
                    r"|(?:going|heading|coming|getting) (?:back )?home"
                    r"|(?:going|heading|moving) back to (?:the start|where you started|your (?:home"
@@ -158,7 +162,8 @@ STAGE_LEAD = re.compile(r"^(?:and |but |so |then )?(?:just |right |only |even |e
                         r"(?:when|while|as|whenever|once|before|after"
                         r"|on the way|on your way|during|in between|between|at the (?:start"
                         r"|end|beginning|finish)|at first|to begin with"
-                        r"|(?:coming|heading|moving|going|getting|bringing|carrying) )\b")
+                        r"|(?:coming|heading|moving|going|getting|bringing|carrying|pulling"
+                        r"|backing|taking|lifting|leaving) )\b")
 EXTEND = rx(r"too|as well|also|likewise|same (?:for|at|with|on|near|around|goes for|there|here"
             r"|thing)|the same|that goes for|do (?:that|it|this|the same) (?:for|at|on|near|around)"
             r"|^(?:and|also|plus) (?:at|on|near|around|for|by|with)")
