@@ -283,3 +283,21 @@ def test_a_retreat_from_a_place_without_one_is_the_tasks_retreat() -> None:
 @pytest.mark.parametrize("utterance", ["move away from my mouth", "moving away from my mouth"])
 def test_moving_away_alone_is_still_a_repel(utterance: str) -> None:
     assert effects(ask("feeding", utterance)) == {"mouth.attract": "down"}
+
+
+@pytest.mark.parametrize(("utterance", "name"), [
+    ("Leave the photo alone", "photo"),
+    ("Go round the photo", "photo"),
+    ("Skip the sticky note", "sticky note"),
+    ("Miss out the calendar", "calendar"),
+    ("Don't rub out my sticky note", "sticky note"),
+    ("Don't smudge the calendar", "calendar"),
+    ("don't erase the sticky note", "sticky note"),
+])
+def test_ways_of_saying_keep_off_an_object(utterance: str, name: str) -> None:
+    assert effects(ask(WHITEBOARD, utterance)) == {f"{name}.attract": "down"}
+
+
+def test_skip_a_body_part_and_missing_someone() -> None:
+    assert effects(ask("bathing", "skip my elbow")) == {"left elbow.attract": "down"}
+    assert ask("bathing", "I miss my wife").modification.is_identity()

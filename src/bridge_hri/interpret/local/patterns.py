@@ -49,6 +49,8 @@ FAR = rx(r"(?:too|so|very|a bit too|a little too|way too) far (?:away|off|from)(
 CONTACT_VERB = rx(r"touch(?:es|ing)?|hit(?:s|ting)?|knock(?:s|ing)?(?: over| into)?"
                   r"|bump(?:s|ing)?(?: into)?|brush(?:es|ing)?(?: against)?|graz(?:e|es|ing)"
                   r"|poke|poking|run into|crash into|smack(?:ing)?|nudg(?:e|ing)"
+                  r"|smudg(?:e|es|ing)|smear(?:s|ing)?|rub(?:s|bing)? (?:out|off)|eras(?:e|es|ing)"
+                  r"|wip(?:e|es|ing) (?:off|away|out)"
                   r"|(?:ram|jam|shove|stab|jab)(?:s|med|ming|bing|bed)?(?: \w+){0,2} into")
 REPEL = rx(lx.REPEL)
 UP = rx(lx.UP_WORDS)
