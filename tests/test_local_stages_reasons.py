@@ -301,3 +301,18 @@ def test_ways_of_saying_keep_off_an_object(utterance: str, name: str) -> None:
 def test_skip_a_body_part_and_missing_someone() -> None:
     assert effects(ask("bathing", "skip my elbow")) == {"left elbow.attract": "down"}
     assert ask("bathing", "I miss my wife").modification.is_identity()
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("too much precious near the vase", {"flower vase.force": "down"}),
+    ("less precious please", {"force": "down"}),
+])
+def test_precious_is_pressure_where_a_quantity_goes(utterance: str,
+                                                    expected: dict[str, str]) -> None:
+    assert effects(ask("table-wiping", utterance)) == expected
+
+
+@pytest.mark.parametrize("utterance", ["the vase is precious to me",
+                                       "careful of the vase, it's precious"])
+def test_precious_as_itself_changes_nothing(utterance: str) -> None:
+    assert ask("table-wiping", utterance).modification.quantities() == set()

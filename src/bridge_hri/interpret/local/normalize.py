@@ -138,9 +138,14 @@ CONFUSIONS = {
     "gent ler": "gentler", "jen tler": "gentler", "gentle or": "gentler", "shoulda": "shoulder",
     "shoal der": "shoulder", "mount": "mouth", "stap": "stop", "stob": "stop",
     "lite": "light", "lyte": "light", "liter": "lighter",
-    "precious": "pressure", "preshure": "pressure", "presure": "pressure", "pressures": "pressure",
-    "fresher": "pressure",
+    "preshure": "pressure", "presure": "pressure", "pressures": "pressure",
 }
+# Real words that are damage only where a quantity noun goes ("too much precious on my elbow",
+# not "the vase is precious").
+CONTEXT_CONFUSIONS = {"precious": "pressure", "fresher": "pressure"}
+_QUANTITY_LEAD = frozenset({"much", "more", "less", "the", "some", "of", "little", "bit", "any",
+                            "no", "your", "that", "this", "lighter", "softer", "harder", "firmer",
+                            "extra", "lower", "higher", "enough"})
 _DETERMINERS = frozenset({"the", "my", "your", "this", "that", "those", "these", "near", "from",
                           "by", "around", "to", "of", "toward", "towards", "avoid"})
 # Second halves of a word the recogniser split in two ("fast or", "jen tell").
@@ -352,6 +357,11 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
                 repairs.append((tok, short))
                 i += 1
                 continue
+        if tok in CONTEXT_CONFUSIONS and i > 0 and toks[i - 1] in _QUANTITY_LEAD:
+            out.append(CONTEXT_CONFUSIONS[tok])
+            repairs.append((tok, CONTEXT_CONFUSIONS[tok]))
+            i += 1
+            continue
         if tok in COMMON_WORDS and tok not in targets and i > 0 and toks[i - 1] in _DETERMINERS:
             sound = next((w for w in scene if phonetic(w) == phonetic(tok) and w[0] == tok[0]
                           and similarity(tok, w) >= 0.5), None)
