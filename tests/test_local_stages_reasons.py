@@ -316,3 +316,26 @@ def test_precious_is_pressure_where_a_quantity_goes(utterance: str,
                                        "careful of the vase, it's precious"])
 def test_precious_as_itself_changes_nothing(utterance: str) -> None:
     assert ask("table-wiping", utterance).modification.quantities() == set()
+
+
+def test_opposite_changes_at_two_stages_stay_apart() -> None:
+    got = effects(ask("table-wiping", "Quicker coming over and slower going back"))
+    m = ask("table-wiping", "Quicker coming over and slower going back").modification
+    assert got["wp.velocity"] == "1,2,21,22"
+    assert m.waypoints[1].velocity > 1.0 > m.waypoints[21].velocity
+
+
+def test_a_bare_change_does_not_take_a_later_place_for_the_same_quantity() -> None:
+    m = ask("feeding", "Scoop slower and hurry up getting it to my mouth").modification
+    assert m.velocity < 1.0 and all(w.velocity > 1.0 for w in m.waypoints.values())
+
+
+@pytest.mark.parametrize("utterance", ["faster coming over", "Be quicker bringing it over"])
+def test_coming_over_is_the_approach(utterance: str) -> None:
+    got = effects(ask("table-wiping", utterance))
+    assert got == {"wp.velocity": "1,2", "wp.velocity.dir": "up"}
+
+
+def test_a_change_with_its_own_activity_keeps_it() -> None:
+    got = effects(ask("feeding", "Be gentler scooping and faster bringing it over"))
+    assert got["force"] == "down" and got["wp.velocity.dir"] == "up"

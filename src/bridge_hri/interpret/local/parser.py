@@ -691,7 +691,9 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                and it.where in ("landmark", "stage")]
         if len(c.split()) <= 3 and got and nxt and not comma_after[i] and all(
                 it.where == "global" and not it.explicit_global and it.quantity != "position"
-                for it in got):
+                for it in got) and not {it.quantity for it in got} & {
+                it.quantity for it in groups[i + 1][1]} \
+                and not re.search(r"\b\w{3,}ing$", c):  # "gentler scooping" says its own when
             ref = nxt[0]
             groups[i] = (c, [replace(it, where=ref.where, names=ref.names, stage=ref.stage,
                                      waypoints=ref.waypoints) for it in got])
