@@ -339,3 +339,20 @@ def test_coming_over_is_the_approach(utterance: str) -> None:
 def test_a_change_with_its_own_activity_keeps_it() -> None:
     got = effects(ask("feeding", "Be gentler scooping and faster bringing it over"))
     assert got["force"] == "down" and got["wp.velocity.dir"] == "up"
+
+
+@pytest.mark.parametrize("utterance", ["No faster than this", "no faster please",
+                                       "not any harder than now", "no more pressure",
+                                       "no slower"])
+def test_no_more_than_this_changes_nothing(utterance: str) -> None:
+    assert ask("bathing", utterance).modification.quantities() == set()
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("Neither faster nor slower, just lighter", {"force": "down"}),
+    ("No, faster", {"velocity": "up"}),
+    ("not so much pressure on my wrist", {"left wrist.force": "down"}),
+    ("not as much force near my elbow", {"left elbow.force": "down"}),
+])
+def test_neither_nor_and_not_so_much(utterance: str, expected: dict[str, str]) -> None:
+    assert effects(ask("bathing", utterance)) == expected

@@ -508,11 +508,20 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         final = noun or pt.FINAL.fullmatch(clause[a:b]) is not None
         if pt.THIRD_PARTY.match(clause) and not (final and not noun):
             continue  # "my son drives too fast", "I used to run fast" ("I can't feel it" is ours)
+        if (re.search(r"\b(?:neither|nor)\s+$", prefix) and re.search(r"\bneither\b", clause)) \
+                or (not noun and re.search(
+                    r"(?:^|\b(?:but|just|please|so|and|now) )(?:no|not any)\s+$", prefix)):
+            continue  # "neither faster nor slower", "no faster than this": keep it as it is
+        if noun and re.search(r"\b(?:no|not any|no need for|without) (?:more|extra|additional)\s+$",
+                              prefix):
+            continue  # "no more pressure": not an increase (and not said to be less)
         pol = sign if final else _polarity(prefix, suffix, sign, clause[a:b])
         if pol is None or (pt.SATISFIED.search(clause[a:b + 25]) and not re.search(
                 r"\b(?:too|not|more|less|er)\b", prefix)):
             continue
         s, k, graded = _magnitude(clause, prefix, suffix, pol, clause[a:b])
+        if noun and re.search(r"\bnot (?:so|as|that|quite so|quite as) much\b", clause):
+            k, graded = lx.DEFAULT_K, False  # "not so much pressure": less, by the usual step
         seen.add(quantity)
         amb = quantity == "force" and bool(pt.AMBIGUOUS.fullmatch(clause[a:b])) \
             and not pt.FORCE_TALK.search(clause)
