@@ -356,3 +356,12 @@ def test_no_more_than_this_changes_nothing(utterance: str) -> None:
 ])
 def test_neither_nor_and_not_so_much(utterance: str, expected: dict[str, str]) -> None:
     assert effects(ask("bathing", utterance)) == expected
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("Less time on my elbow", {"left elbow.velocity": "up"}),
+    ("a bit less time at my wrist", {"left wrist.velocity": "up"}),
+    ("don't stay so long on my elbow", {"left elbow.velocity": "up"}),
+])
+def test_less_time_at_a_place_is_faster_there(utterance: str, expected: dict[str, str]) -> None:
+    assert effects(ask("bathing", utterance)) == expected

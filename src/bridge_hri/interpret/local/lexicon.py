@@ -47,6 +47,8 @@ NEGATIONS = ("not", "never", "stop", "quit", "without", "nor")
 VELOCITY_CUES: tuple[tuple[str, int], ...] = (
     (r"speed (?:it |things |this )?up|hurry(?: up)?|rush(?:ing)?|pick up the pace"
      r"|spend (?:a bit |a little |much |a lot )?less time|do not linger|do not dwell"
+     r"|(?:a bit |a little |much |a lot )?less time(?= (?:on|at|near|around|in|by|with))"
+     r"|(?:not|do not stay|do not spend) (?:so|as|that) long"
      r"|pick (?:it|the pace|things) up|step it up|accelerate|get a move on"
      r"|dragg?(?:ing|s)?(?: on)?|taking (?:forever|too long|ages|so long)|too long"
      r"|like a (?:snail|turtle|tortoise)|snail pace", +1),
