@@ -94,7 +94,8 @@ def scale_factors(
         k = float(getattr(change, quantity))
         if k == 1.0:
             continue
-        d2 = np.sum((x - _landmark(landmarks, name)) ** 2, axis=1)
+        diff = x - _landmark(landmarks, name)
+        d2 = np.einsum("ij,ij->i", diff, diff)
         factor *= 1.0 + (k - 1.0) * np.exp(-d2 / (2.0 * params.sigma**2))
     for i, wchange in mod.waypoints.items():
         if not 1 <= i <= n:
@@ -117,7 +118,7 @@ def displacement(
         at_goal = np.zeros(x.shape[0], dtype=bool)
         for name, k in att:
             diff = _landmark(landmarks, name) - x  # (n, 3)
-            dist = np.linalg.norm(diff, axis=1)
+            dist = _norms(diff)
             at_goal |= dist < 1e-12
             w = 1.0 / np.maximum(dist, 1e-12)
             num += w[:, None] * (k * params.k_p) * diff
@@ -126,7 +127,7 @@ def displacement(
         delta += np.where(at_goal[:, None], 0.0, num / wsum[:, None])
     for name, k in rep:
         away = x - _landmark(landmarks, name)
-        rho = np.linalg.norm(away, axis=1)
+        rho = _norms(away)
         inside = (rho <= params.rho_0) & (rho > 1e-12)
         safe = np.where(inside, rho, 1.0)
         mag = (params.eta / k) * (1.0 / safe - 1.0 / params.rho_0) / safe**3
@@ -171,7 +172,7 @@ def edit(
     v = np.minimum(v, params.v_max)
     f = np.minimum(f, params.f_max)
     delta = displacement(x, landmarks, mod, params, frame)
-    norm = np.linalg.norm(delta, axis=1)
+    norm = _norms(delta)
     over = norm > params.d_max
     if over.any():
         capped.add("d_max")
@@ -192,6 +193,12 @@ def apply(
 ) -> Trajectory:
     """The edited trajectory (see :func:`edit`)."""
     return edit(trajectory, landmarks, modification, params, frame=frame).trajectory
+
+
+def _norms(v: FloatArray) -> FloatArray:
+    """Row lengths of an (n, 3) array (einsum: a few times faster than linalg.norm here)."""
+    out: FloatArray = np.sqrt(np.einsum("ij,ij->i", v, v))
+    return out
 
 
 def _landmark(landmarks: Landmarks, name: str) -> FloatArray:

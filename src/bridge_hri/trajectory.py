@@ -33,7 +33,8 @@ def segment_durations(x: FloatArray, v: FloatArray) -> FloatArray:
 
     A segment whose two speeds are both 0 gets NaN: its duration cannot be derived.
     """
-    d = np.linalg.norm(np.diff(x, axis=0), axis=1)
+    step = np.diff(x, axis=0)
+    d = np.sqrt(np.einsum("ij,ij->i", step, step))
     vs = v[:-1] + v[1:]
     with np.errstate(divide="ignore", invalid="ignore"):
         dt = np.where(vs > 0, 2.0 * d / np.where(vs > 0, vs, 1.0), np.nan)
