@@ -134,8 +134,8 @@ def displacement(
         delta += np.where(inside[:, None], mag[:, None] * away, 0.0)
     if mod.shift:
         frame = frame or Frame.default()
-        for axis, dist in mod.shift.items():
-            if dist == 0.0:
+        for axis, metres in mod.shift.items():
+            if metres == 0.0:
                 continue
             u = frame.vector(axis)
             if u is None:
@@ -143,7 +143,7 @@ def displacement(
                 raise ModificationError(
                     f"direction '{axis}' is not defined by this trajectory's frame; valid: {valid}",
                     key="global.shift")
-            delta += dist * u
+            delta += metres * u
     return delta
 
 
