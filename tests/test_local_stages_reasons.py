@@ -365,3 +365,16 @@ def test_neither_nor_and_not_so_much(utterance: str, expected: dict[str, str]) -
 ])
 def test_less_time_at_a_place_is_faster_there(utterance: str, expected: dict[str, str]) -> None:
     assert effects(ask("bathing", utterance)) == expected
+
+
+@pytest.mark.parametrize(("utterance", "key", "wps", "direction"), [
+    ("The part where you leave is too fast", "wp.velocity", "13,14", "down"),
+    ("The way back is rushed", "wp.velocity", "13,14", "down"),
+    ("the start is too slow", "wp.velocity", "1,2", "up"),
+    ("The end part is too rough", "wp.force", "13,14", "down"),
+    ("The approach is too slow, go faster", "wp.velocity", "1,2", "up"),
+    ("The bit where you come toward me is slow, speed it up", "wp.velocity", "1,2", "up"),
+])
+def test_a_stage_named_as_a_thing(utterance: str, key: str, wps: str, direction: str) -> None:
+    got = effects(ask("scratching", utterance))
+    assert got == {key: wps, f"{key}.dir": direction}

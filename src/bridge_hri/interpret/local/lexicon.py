@@ -45,7 +45,7 @@ NEGATIONS = ("not", "never", "stop", "quit", "without", "nor")
 # Quantity cues: (regex, quantity, sign). sign +1 means "more of it" (faster, harder, closer,
 # up), -1 "less of it". Complaint words ("too fast") flip the sign in the parser.
 VELOCITY_CUES: tuple[tuple[str, int], ...] = (
-    (r"speed (?:it |things |this )?up|hurry(?: up)?|rush(?:ing)?|pick up the pace"
+    (r"speed (?:it |things |this )?up|hurry(?: up)?|rush(?:ing|ed)?|pick up the pace"
      r"|spend (?:a bit |a little |much |a lot )?less time|do not linger|do not dwell"
      r"|(?:a bit |a little |much |a lot )?less time(?= (?:on|at|near|around|in|by|with))"
      r"|(?:not|do not stay|do not spend) (?:so|as|that) long"

@@ -684,8 +684,10 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         c, got = groups[i]
         prev = [it for it in groups[i - 1][1] if it.quantity != "position"
                 and it.where in ("landmark", "stage")]
+        same = bool(prev) and all(any(it.quantity == q.quantity and it.sign == q.sign
+                                          for q in prev) for it in got)
         if not got or not prev or _own_scope(c, info) or not (
-                leads[i - 1] or pt.THERE.search(c)) or not all(
+                leads[i - 1] or pt.THERE.search(c) or same) or not all(
                 it.where == "global" and not it.explicit_global and it.quantity != "position"
                 for it in got):
             continue

@@ -71,7 +71,8 @@ SHIFT = rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|furt
 BODY = re.compile(_START + r"(?:(left|right|other)\s+)?(" + body_word_pattern() + ")" + _END)
 STAGES = (
     ("retreat", rx(r"on the way back from (?:my|the|your) \w+"
-                   r"|(?:when|while|as|whenever|once|if|after) (?:you are |you have |you |it is "
+                   r"|(?:when|while|as|whenever|once|if|after|where)"
+                   r" (?:you are |you have |you |it is "
                    r"|it has |it )?(?:mov(?:e|es|ing) away|go(?:ing)? away"
                    r"|pull(?:s|ing)? (?:away|back|out)"
                    r"|leav(?:e|es|ing)|retreat(?:s|ing)?|back(?:s|ing)? (?:away|off|out)"
@@ -98,10 +99,11 @@ STAGES = (
                    r"(?= (?:from|of|out of|off) (?:me|my \w+|the \w+))"
                    r"|^(?:and |then |when )?leaving (?:me|my \w+|the \w+)"
                    r"|on (?:the|your) way (?:back )?home"
+                   r"|^(?:the|your) (?:way back|return|way out)"
                    r"|(?:going|heading|coming|getting) (?:back )?home"
                    r"|(?:going|heading|moving) back to (?:the start|where you started|your (?:home"
                    r"|starting|rest) \w+)")),
-    ("approach", rx(r"(?:when|while|as|whenever|before|if) (?:you are |you |it is |it )?"
+    ("approach", rx(r"(?:when|while|as|whenever|before|if|where) (?:you are |you |it is |it )?"
                     r"(?:first |just |then |still )?"
                     r"(?:com(?:e|es|ing)|mov(?:e|es|ing)|go(?:ing)?|head(?:s|ing)?"
                     r"|approach(?:es|ing)?|get(?:s|ting)?"
@@ -119,6 +121,7 @@ STAGES = (
                     r"|^(?:and |then |when )?(?:coming|heading|moving|going|getting|on the way)"
                     r" (?:over |in |across |up |down )?(?:to|toward|towards) (?:me|my \w+|the \w+)"
                     r"|(?:coming|heading|on the way|on your way) over(?! to| there| here)"
+                    r"|^(?:the|your) (?:way in|way over|way to me)"
                     r"|(?:getting|bringing|carrying) (?:it|that|the \w+|the food|food) over"
                     r"(?! to| there)"
                     r"|(?:getting|bringing|carrying|taking|moving|lifting) (?:it|that|the \w+"
@@ -138,11 +141,15 @@ STAGES = (
     ("start", rx(r"(?:at|in|near|towards?|for) (?:the )?(?:very )?(?:start|beginning)"
                  r"(?: of (?:it|the \w+|each \w+))?|at first|to begin with|first part|early on"
                  r"|(?:when|as|while|once) (?:you )?(?:start|begin)(?:s|ing)?(?! to)"
-                 r"|(?:on|at|during) (?:the |your )?(?:first|opening) (?:part|bit|stretch|move)")),
+                 r"|(?:on|at|during) (?:the |your )?(?:first|opening) (?:part|bit|stretch|move)"
+                 r"|^(?:the|your) (?:very )?(?:start|beginning|first (?:part|bit)|opening)")),
     ("end", rx(r"(?:at|in|near|towards?|for) (?:the )?(?:very )?end(?: of (?:it|the \w+))?"
                r"|last part|at the finish|when (?:you are )?finishing|final part"
                r"|(?:on|at|during) (?:the |your )?(?:last|final|closing)"
-               r" (?:part|bit|stretch|move)")),
+               r" (?:part|bit|stretch|move)"
+               r"|^(?:the|your) (?:very )?(?:end(?: part| bit)?|last (?:part|bit)"
+               r"|final (?:part|bit)"
+               r"|finish)")),
 )
 # a clause that opens with its place ("near my elbow go slower ...")
 LEAD_PLACE = re.compile(r"^(?:and |but |also |please |just )?(?:near|around|at|on|by|over|in|for"
