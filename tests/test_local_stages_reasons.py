@@ -378,3 +378,10 @@ def test_less_time_at_a_place_is_faster_there(utterance: str, expected: dict[str
 def test_a_stage_named_as_a_thing(utterance: str, key: str, wps: str, direction: str) -> None:
     got = effects(ask("scratching", utterance))
     assert got == {key: wps, f"{key}.dir": direction}
+
+
+@pytest.mark.parametrize("utterance", ["Skip lunch today", "Are you coming over?",
+                                       "Leaving so soon?", "The way back was lovely",
+                                       "That part was nice"])
+def test_new_stage_and_keep_off_words_alone_change_nothing(utterance: str) -> None:
+    assert ask("feeding", utterance).modification.quantities() == set()

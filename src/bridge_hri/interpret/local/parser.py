@@ -350,6 +350,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             targets = [i for i, mm in enumerate(mentions) if mm.start >= m.start()
                        and i not in position_targets] or [
                 i for i, mm in enumerate(mentions) if i not in position_targets]
+            if not targets and re.match(r"(?:skip|miss|leave)\b", m.group(0)):
+                used.remove(m.span())
+                continue  # "skip lunch today": nothing here named to keep off
             s = 1 if sign == 2 else sign
             pre = clause[:m.start()]
             if sign == 1 and (re.search(r"\b(?:not|no|never|stop|do not)\b(?: \w+){0,4}\s*$", pre)
