@@ -385,3 +385,12 @@ def test_a_stage_named_as_a_thing(utterance: str, key: str, wps: str, direction:
                                        "That part was nice"])
 def test_new_stage_and_keep_off_words_alone_change_nothing(utterance: str) -> None:
     assert ask("feeding", utterance).modification.quantities() == set()
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("Don't dust over the clock", {"clock.attract": "down"}),
+    ("dust around the books", {"books.attract": "down"}),
+    ("dust near the books", {"books.attract": "up"}),
+])
+def test_task_verbs_of_object_scenes(utterance: str, expected: dict[str, str]) -> None:
+    assert effects(ask("cases/scenes/bookshelf.yaml", utterance)) == expected

@@ -111,7 +111,8 @@ NOUN_DOWN = (r"half|halve|a third of|too much|hardly any|barely any|very little|
 ATTRACT = (r"closer|nearer|close|near|toward(?:s)?|approach|in closer|come in|move in|get in"
            r"|lean in|stay (?:on|with)|focus (?:on|more on)|concentrate on|more on|over to"
            r"|go to|move to|aim for|head (?:for|to)")
-REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean) a?round|steer clear|away"
+REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sweep|mop|scrub)"
+         r" a?round|steer clear|away"
          r"|leave (?:the|my|that|this|your) (?:\w+ ){1,2}alone|skip|miss(?: out)?(?= (?:the|my))"
          r"|pull(?:ing)? (?:\w+ ){0,2}back|short of|stop before"
          r"|further from|farther from|back off|back away|keep (?:your |some )?distance"

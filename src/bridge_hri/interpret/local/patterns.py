@@ -255,4 +255,5 @@ ME = rx(r"me|my body|my skin|you|the person|person|myself|him|her|them")
 MOVE_VERB = rx(r"go(?:es|ing)?|mov(?:e|es|ing)|stay(?:ing)?|com(?:e|ing)|get(?:ting)?"
                r"|keep(?:ing)?|scratch(?:ing)?|wip(?:e|ing)|work(?:ing)?|stick"
                r"|remain|rub(?:bing)?|wash(?:ing)?|scrub(?:bing)?|clean(?:ing)?|aim|put"
-               r"|bring|hold|press(?:ing)?|massag(?:e|ing)|spend|touch(?:ing)?|stop|avoid")
+               r"|bring|hold|press(?:ing)?|massag(?:e|ing)|spend|touch(?:ing)?|stop|avoid"
+               r"|dust(?:ing)?|polish(?:ing)?|sweep(?:ing)?|mop(?:ping)?|eras(?:e|ing)|go(?:ing)?")
