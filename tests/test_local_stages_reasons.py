@@ -394,3 +394,12 @@ def test_new_stage_and_keep_off_words_alone_change_nothing(utterance: str) -> No
 ])
 def test_task_verbs_of_object_scenes(utterance: str, expected: dict[str, str]) -> None:
     assert effects(ask("cases/scenes/bookshelf.yaml", utterance)) == expected
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("Buddy, go slower", {"velocity": "down"}),
+    ("Love, a bit gentler", {"force": "down"}),
+])
+def test_a_generic_term_of_address_is_not_someone_else(utterance: str,
+                                                      expected: dict[str, str]) -> None:
+    assert effects(ask("bathing", utterance)) == expected

@@ -69,6 +69,7 @@ hmm hmmm mm mmm ow oww ouch oops ooh oh ah ahh aah eek whoa woah hey um uh er er
 wow gosh jeez blimey crikey oi yo sorry excuse wait listen look well actually okay alright right
 yes yeah yep no nope nah please now so then also and but robot hello hi thanks cheers careful
 gosh goodness lord god heavens dear ooo aye ah ha
+mate buddy pal love darling sweetheart friend machine sir madam honey
 """.split())  # noqa: SIM905
 
 
