@@ -403,3 +403,12 @@ def test_task_verbs_of_object_scenes(utterance: str, expected: dict[str, str]) -
 def test_a_generic_term_of_address_is_not_someone_else(utterance: str,
                                                       expected: dict[str, str]) -> None:
     assert effects(ask("bathing", utterance)) == expected
+
+
+@pytest.mark.parametrize(("utterance", "ratio"), [
+    ("slow down a third", 1 / 1.5),
+    ("reduce the speed by one third", 1 / 1.5),
+    ("speed up by about a quarter", 1.25),
+])
+def test_a_fraction_without_by_or_with_one(utterance: str, ratio: float) -> None:
+    assert ask("bathing", utterance).modification.velocity == pytest.approx(ratio, rel=0.02)

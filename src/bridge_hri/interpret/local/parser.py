@@ -104,6 +104,10 @@ def _magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
         frac = {"two": 2, "three": 3}[m.group(1)] / (3.0 if m.group(2) == "thirds" else 4.0)
         return sign, (min(round(1.0 / (1.0 - frac), 6), lx.K_MAX) if sign < 0
                       else 1.0 + frac), True
+    m = re.search(r"\b(?:a|one) (third|quarter)\b(?! (?:as|of|the|time|go|try)\b)", clause)
+    if m:  # "slow down a third", "by one third": x (1 - 1/3) or x (1 + 1/3)
+        d = 3.0 if m.group(1) == "third" else 4.0
+        return sign, (d / (d - 1.0) if sign < 0 else (d + 1.0) / d), True
     if re.search(r"\bby (?:about |around |roughly |maybe |nearly |almost |approximately )?"
                  r"(?:a )?half\b", clause):
         return sign, (2.0 if sign < 0 else 1.5), True
