@@ -7,7 +7,8 @@ import pytest
 from bridge_hri.interpret.stop import is_explicit_stop
 
 STOPS = ["Stop.", "STOP STOP", "please stop", "Stop the robot arm.", "Wait, wait, stop the cloth.",
-         "stop that thing", "Ouch! Stop.", "halt", "freeze", "stop now please", "stop moving"]
+         "stop that thing", "Ouch! Stop.", "halt", "freeze", "stop now please", "stop moving",
+         "Wait, stop a second.", "stop for now", "Hold on, stop one moment please."]
 NOT_STOPS = ["stop here", "Stop right here.", "stop going near my wrist", "stop pressing so hard",
              "stop the cloth here", "stop the pressure near my wrist", "don't stop",
              "Stop going up so far toward my elbow."]

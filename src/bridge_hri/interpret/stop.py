@@ -15,7 +15,7 @@ _LEAD = (r"(?:(?:please|robot|hey|ok|okay|no|oh|wait|ow|ouch|ah|just|whoa|woah|h
          r"|now|so|and|then|now just"
          r"|can you|could you|would you|will you|i want you to|i need you to)[\s,!.]*)*")
 _TAIL = (r"(?:please|now|right now|immediately|at once|stop|it|this instant"
-         r"|for a (?:second|moment|bit|minute|sec))")
+         r"|for now|(?:for )?(?:a|one) (?:second|moment|bit|minute|sec|mo|tick))")
 # "stop <task verb>ing": the task itself, not one of its qualities (those are changes).
 _TASK = (r"(?:moving|wiping|scratching|feeding|washing|bathing|cleaning|dusting|scrubbing|rubbing"
          r"|everything|all motion|the motion|the task|what you are doing|what you're doing"
