@@ -74,7 +74,7 @@ class ScaledClock:
         sleep_until_wall(self._t0 + deadline / self.scale, self.spin_s)
 
 
-class PacedClock:
+class PacedClock(ScaledClock):
     """Simulated time that advances in exact control steps, paced ``scale`` times faster than the
     wall clock.
 
@@ -86,11 +86,7 @@ class PacedClock:
     """
 
     def __init__(self, scale: float = 1.0, spin_s: float = SPIN_S) -> None:
-        if not scale > 0:
-            raise ValueError(f"time scale must be > 0, got {scale}")
-        self.scale = float(scale)
-        self.spin_s = spin_s
-        self._t0 = time.perf_counter()
+        super().__init__(scale, spin_s)
         self._t = 0.0
         self._lock = threading.Lock()
 
