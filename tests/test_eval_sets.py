@@ -1,0 +1,160 @@
+"""Every shipped case set is consistent: a real test of the checker and of the cases.
+
+Each set's ``gold.yaml`` holds the ideal wire-format reply for every utterance; if a gold reply
+failed, either the checker or the case would be wrong. The held-back sets (``heldout*``) must also
+share no utterance with the sets written before them (compared normalised; only the count is
+printed, so a failure shows none of another set's sentences).
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from functools import cache
+from pathlib import Path
+from typing import NamedTuple
+
+import pytest
+
+from bridge_hri.evaluation.cases import Case, load_cases
+from bridge_hri.evaluation.checker import check
+from bridge_hri.evaluation.runner import run_cases
+from bridge_hri.interpret.base import Reply
+from bridge_hri.interpret.fake import FakeInterpreter
+from bridge_hri.interpret.llm import parse_for
+from bridge_hri.modification import Modification, Parsed, parse_reply
+
+CASES = Path(__file__).resolve().parents[1] / "cases"
+CATEGORIES = ("vel", "frc", "pos", "stage", "multi", "hist", "asr", "stop", "clar", "ign", "imp",
+              "obj")
+OUTCOMES = {"change", "clarify", "ignore", "no_change", "stop"}
+
+
+class Spec(NamedTuple):
+    minimum: int  # at least this many cases
+    trivial: float  # an always-ignore / ask / stop interpreter passes less than this share
+    objects: int | None = None  # at least this many object-scene cases (and every category)
+    earlier: tuple[str, ...] = ()  # sets it may share no utterance with
+
+
+SETS = {
+    "dev": Spec(120, 0.15, objects=30),
+    "heldout": Spec(120, 0.15, objects=30),
+    "dev2": Spec(100, 0.2),
+    "heldout2": Spec(120, 0.2, objects=35, earlier=("dev", "heldout")),
+    "heldout3": Spec(110, 0.2, objects=35, earlier=("dev", "dev2", "heldout", "heldout2")),
+}
+STRICT = ("heldout2", "heldout3")  # gold written to the strict parser, one per utterance
+
+
+@cache
+def cases(split: str) -> tuple[Case, ...]:
+    return tuple(load_cases(sorted((CASES / split).glob("*.yaml"))))
+
+
+@cache
+def gold(split: str) -> FakeInterpreter:
+    return FakeInterpreter.from_file(CASES / split / "gold.yaml")
+
+
+def gold_cases(split: str) -> list[tuple[Case, Parsed]]:
+    replies = gold(split).replies
+    return [(c, parse_reply(replies.get(c.utterance, ""), landmarks=c.scene.landmarks,
+                            n_waypoints=len(c.scene.trajectory))) for c in cases(split)]
+
+
+def norm(text: str) -> str:
+    return " ".join(text.lower().strip(" .!?,").split())
+
+
+@pytest.mark.parametrize("split", sorted(SETS))
+def test_gold_replies_pass_every_case(split: str) -> None:
+    assert len(cases(split)) >= SETS[split].minimum
+    report = run_cases(list(cases(split)), gold(split))
+    failures = [r.line() for r in report.results if not r.passed]
+    assert not failures, "\n".join(failures)
+
+
+@pytest.mark.parametrize("split", STRICT)
+def test_gold_map_has_exactly_the_set_utterances(split: str) -> None:
+    utterances = [c.utterance for c in cases(split)]
+    assert len(utterances) == len(set(utterances))
+    assert set(gold(split).replies) == set(utterances)
+
+
+@pytest.mark.parametrize("split", STRICT)
+def test_gold_replies_are_strict_wire_format(split: str) -> None:
+    """Every gold reply is what a model should write: the strict parser accepts it."""
+    replies = gold(split).replies
+    for case in cases(split):
+        parse_for(replies[case.utterance], case.context(), strict=True)
+
+
+@pytest.mark.parametrize("split", [s for s, spec in SETS.items() if spec.objects is not None])
+def test_covers_every_category_outcome_and_object_scenes(split: str) -> None:
+    cats = Counter(c.category for c in cases(split))
+    for cat in CATEGORIES:
+        assert cats[cat] >= 4, (split, cat)
+    assert cats["obj"] >= (SETS[split].objects or 0)
+    assert set(Counter(c.expect.outcome for c in cases(split))) == OUTCOMES
+    if split in STRICT:  # a set's own scenes are object scenes
+        own = [c for c in cases(split) if c.trajectory_ref.startswith("scenes/")]
+        assert own and all(c.category == "obj" for c in own)
+
+
+def test_heldout_shares_only_the_bare_stop_with_dev() -> None:
+    # the bare command "stop" is the one utterance both first sets must have
+    shared = ({norm(c.utterance) for c in cases("dev")}
+              & {norm(c.utterance) for c in cases("heldout")})
+    assert shared == {"stop"}
+
+
+@pytest.mark.parametrize(("split", "other"),
+                         [(s, o) for s, spec in SETS.items() for o in spec.earlier])
+def test_a_held_back_set_shares_no_utterance_with_earlier_sets(split: str, other: str) -> None:
+    mine = {norm(c.utterance) for c in cases(split)}
+    n_shared = len(mine & {norm(c.utterance) for c in cases(other)})
+    assert n_shared == 0, f"{n_shared} utterance(s) of cases/{split} shared with cases/{other}"
+
+
+def test_heldout3_body_and_stop_counts() -> None:
+    body = [c for c in cases("heldout3") if c.category != "obj"]
+    assert len(body) >= 75
+    assert sum(c.expect.outcome == "stop" for c in cases("heldout3")) >= 8
+
+
+@pytest.mark.parametrize("split", sorted(SETS))
+def test_stronger_or_milder_readings_still_pass(split: str) -> None:
+    """Any sensible strength passes an up/down case: the gold change x1.58 or x0.5 (in log)."""
+    bad = []
+    for case, parsed in gold_cases(split):
+        e = case.expect
+        qs = [q for q in (e.velocity, e.force) if q is not None]
+        if e.outcome != "change" or any(q.factor.label not in ("up", "down") for q in qs):
+            continue
+        for p in (1.58, 0.5):
+            res = check(case, Reply(parsed.modification.power(p), "Okay."))
+            if not res.passed:
+                bad.append(f"{case.id} (power {p}): {res.reason}")
+    assert not bad, "\n".join(bad)
+
+
+@pytest.mark.parametrize("split", sorted(SETS))
+def test_cases_tell_scopes_apart(split: str) -> None:
+    """Where a case names waypoints that must stay unchanged, the global change fails it."""
+    for case in cases(split):
+        for name in ("velocity", "force"):
+            q = getattr(case.expect, name)
+            if q is None or q.unchanged is None:
+                continue
+            k = 0.5 if q.factor.hi <= 1.0 else 2.0
+            mod = Modification(velocity=k) if name == "velocity" else Modification(force=k)
+            assert not check(case, Reply(mod, "Okay.")).passed, case.id
+
+
+@pytest.mark.parametrize("split", sorted(SETS))
+def test_trivial_interpreters_score_low(split: str) -> None:
+    """Always ignoring, always asking or always stopping passes few cases."""
+    for mod, sentence in ((Modification(), ""), (Modification(clarification=True), "What?"),
+                          (Modification(stop=True), "Stopping.")):
+        passed = sum(check(c, Reply(mod, sentence)).passed for c in cases(split))
+        assert passed / len(cases(split)) < SETS[split].trivial
