@@ -254,11 +254,18 @@ def run_demo(args: argparse.Namespace) -> int:
         else:
             driver.run_script(rig, lines)
     finally:
-        if not rig.executor.done:
-            rig.executor.stop("demo interrupted")
-        summary = driver.finish(rig, out_dir, title=f"{rig.scene.name}: {args.strategy}")
+        summary = _wind_up(rig, out_dir, args.strategy, "demo interrupted")
     _report(rig, summary, out_dir)
     return 0
+
+
+def _wind_up(rig: Any, out_dir: Path | None, strategy: str, why: str) -> Any:
+    """Stop the robot if it still moves (``why`` goes in the log), then write the outputs."""
+    from bridge_hri.runtime import driver
+
+    if not rig.executor.done:
+        rig.executor.stop(why)
+    return driver.finish(rig, out_dir, title=f"{rig.scene.name}: {strategy}")
 
 
 def run_live(args: argparse.Namespace) -> int:
@@ -275,8 +282,6 @@ def run_live(args: argparse.Namespace) -> int:
     try:
         driver.run_source(rig, inbox, until_done=False, at_end="stop", source=source)
     finally:
-        if not rig.executor.done:
-            rig.executor.stop("run ended")
-        summary = driver.finish(rig, out_dir, title=f"{rig.scene.name}: {args.strategy}")
+        summary = _wind_up(rig, out_dir, args.strategy, "run ended")
     _report(rig, summary, out_dir)
     return 0
