@@ -42,8 +42,13 @@ SETS = {
     "dev2": Spec(100, 0.2),
     "heldout2": Spec(120, 0.2, objects=35, earlier=("dev", "heldout")),
     "heldout3": Spec(110, 0.2, objects=35, earlier=("dev", "dev2", "heldout", "heldout2")),
+    "heldout4": Spec(200, 0.2, objects=80, earlier=("dev", "dev2", "heldout", "heldout2",
+                                                     "heldout3")),
 }
-STRICT = ("heldout2", "heldout3")  # gold written to the strict parser, one per utterance
+ONE_REPLY = ("heldout2", "heldout3", "heldout4")  # exactly one gold reply per utterance
+# gold written to the strict parser; heldout4's ignore replies carry a sentence (its writers' brief
+# allowed one), which the lenient parser reads as no change
+STRICT = ("heldout2", "heldout3")
 
 
 @cache
@@ -74,7 +79,7 @@ def test_gold_replies_pass_every_case(split: str) -> None:
     assert not failures, "\n".join(failures)
 
 
-@pytest.mark.parametrize("split", STRICT)
+@pytest.mark.parametrize("split", ONE_REPLY)
 def test_gold_map_has_exactly_the_set_utterances(split: str) -> None:
     utterances = [c.utterance for c in cases(split)]
     assert len(utterances) == len(set(utterances))
@@ -96,7 +101,7 @@ def test_covers_every_category_outcome_and_object_scenes(split: str) -> None:
         assert cats[cat] >= 4, (split, cat)
     assert cats["obj"] >= (SETS[split].objects or 0)
     assert set(Counter(c.expect.outcome for c in cases(split))) == OUTCOMES
-    if split in STRICT:  # a set's own scenes are object scenes
+    if split in STRICT:  # a set's own scenes are object scenes (heldout4 adds a body scene)
         own = [c for c in cases(split) if c.trajectory_ref.startswith("scenes/")]
         assert own and all(c.category == "obj" for c in own)
 

@@ -1,6 +1,6 @@
 # cases/heldout4: held-back set, never tune on it (see README.md)
 cases:
-- id: bath-vel-01
+- id: vel-bath-01
   trajectory: bathing
   utterance: Could you speed it up a touch? We'll be here all day at this rate.
   expect:
@@ -8,7 +8,7 @@ cases:
     velocity:
       at: all
       factor: [1.05, 1.6]
-- id: bath-vel-02
+- id: vel-bath-02
   trajectory: bathing
   utterance: Goodness, that's far too quick for me.
   expect:
@@ -16,7 +16,7 @@ cases:
     velocity:
       at: all
       factor: [0.33, 0.6]
-- id: bath-vel-03
+- id: vel-bath-03
   trajectory: bathing
   utterance: Take it nice and slow around my elbow, it's a bit tender.
   expect:
@@ -25,7 +25,7 @@ cases:
       at: {near: left elbow}
       factor: down
       unchanged: {near: left wrist}
-- id: bath-vel-04
+- id: vel-bath-04
   trajectory: bathing
   utterance: You can go about twice as fast, honestly.
   expect:
@@ -33,7 +33,7 @@ cases:
     velocity:
       at: all
       factor: [1.9, 2.1]
-- id: bath-vel-05
+- id: vel-bath-05
   trajectory: bathing
   utterance: Slow down just a smidge when you're at my wrist.
   expect:
@@ -42,7 +42,7 @@ cases:
       at: {near: left wrist}
       factor: [0.6, 0.95]
       unchanged: {near: left elbow}
-- id: bath-frc-01
+- id: frc-bath-01
   trajectory: bathing
   utterance: You can scrub a bit harder, I won't break.
   expect:
@@ -50,13 +50,13 @@ cases:
     force:
       at: all
       factor: [1.05, 1.6]
-- id: bath-frc-02
+- id: frc-bath-02
   trajectory: bathing
   utterance: Ooh, that's too rough.
   expect:
     outcome: change
     force: {at: all, factor: down}
-- id: bath-frc-03
+- id: frc-bath-03
   trajectory: bathing
   utterance: Ease off the pressure on my elbow, it's got arthritis.
   expect:
@@ -65,7 +65,7 @@ cases:
       at: {near: left elbow}
       factor: down
       unchanged: {near: left wrist}
-- id: bath-frc-04
+- id: frc-bath-04
   trajectory: bathing
   utterance: Could you press about half as hard?
   expect:
@@ -73,13 +73,13 @@ cases:
     force:
       at: all
       factor: [0.45, 0.55]
-- id: bath-frc-05
+- id: frc-bath-05
   trajectory: bathing
   utterance: Really put some elbow grease into it.
   expect:
     outcome: change
     force: {at: all, factor: up}
-- id: bath-pos-01
+- id: pos-bath-01
   trajectory: bathing
   utterance: Can you get a bit closer to the elbow? You keep missing it.
   expect:
@@ -87,7 +87,7 @@ cases:
     position:
       at: {near: left elbow}
       toward: left elbow
-- id: bath-pos-02
+- id: pos-bath-02
   trajectory: bathing
   utterance: Keep clear of my wrist, I've got a cut there.
   expect:
@@ -95,7 +95,7 @@ cases:
     position:
       at: {near: left wrist}
       away_from: left wrist
-- id: bath-pos-03
+- id: pos-bath-03
   trajectory: bathing
   utterance: You're not quite reaching my wrist properly.
   expect:
@@ -103,7 +103,7 @@ cases:
     position:
       at: {near: left wrist}
       toward: left wrist
-- id: bath-pos-04
+- id: pos-bath-04
   trajectory: bathing
   utterance: Don't go so near my elbow, please.
   expect:
@@ -111,7 +111,7 @@ cases:
     position:
       at: {near: left elbow}
       away_from: left elbow
-- id: bath-stage-01
+- id: stage-bath-01
   trajectory: bathing
   utterance: When you're coming in at the start, slow down a bit, it makes me jumpy.
   expect:
@@ -120,7 +120,7 @@ cases:
       at: [1, 2]
       factor: [0.6, 0.95]
       unchanged: [3, 4, 7, 8, 11, 12, 15, 16]
-- id: bath-stage-02
+- id: stage-bath-02
   trajectory: bathing
   utterance: You can hurry up on the way back out once you're finished.
   expect:
@@ -129,7 +129,7 @@ cases:
       at: [18, 19]
       factor: up
       unchanged: [3, 4, 7, 8, 11, 12, 15, 16]
-- id: bath-stage-03
+- id: stage-bath-03
   trajectory: bathing
   utterance: Slower as you pull away from my arm at the end.
   expect:
@@ -138,7 +138,7 @@ cases:
       at: [18, 19]
       factor: down
       unchanged: [3, 4, 7, 8, 11, 12, 15, 16]
-- id: bath-multi-01
+- id: multi-bath-01
   trajectory: bathing
   utterance: Slower and a little gentler overall, please.
   expect:
@@ -147,7 +147,7 @@ cases:
     force:
       at: all
       factor: [0.6, 0.95]
-- id: bath-multi-02
+- id: multi-bath-02
   trajectory: bathing
   utterance: Go faster, but lighter when you get to my wrist.
   expect:
@@ -157,7 +157,7 @@ cases:
       at: {near: left wrist}
       factor: down
       unchanged: {near: left elbow}
-- id: bath-multi-03
+- id: multi-bath-03
   trajectory: bathing
   utterance: Press harder on my elbow and stay away from my wrist.
   expect:
@@ -169,7 +169,7 @@ cases:
     position:
       at: {near: left wrist}
       away_from: left wrist
-- id: bath-hist-01
+- id: hist-bath-01
   trajectory: bathing
   history:
   - utterance: Go slower.
@@ -178,7 +178,7 @@ cases:
   expect:
     outcome: change
     velocity: {at: all, factor: down}
-- id: bath-hist-02
+- id: hist-bath-02
   trajectory: bathing
   history:
   - utterance: Be gentler on my wrist.
@@ -189,7 +189,7 @@ cases:
     force:
       at: {near: left elbow}
       factor: down
-- id: bath-hist-03
+- id: hist-bath-03
   trajectory: bathing
   history:
   - utterance: Press a bit harder.
@@ -200,7 +200,7 @@ cases:
     force:
       at: all
       factor: [0.6, 0.72]
-- id: bath-hist-04
+- id: hist-bath-04
   trajectory: bathing
   history:
   - utterance: This feels off.
@@ -209,7 +209,7 @@ cases:
   expect:
     outcome: change
     velocity: {at: all, factor: up}
-- id: bath-asr-01
+- id: asr-bath-01
   trajectory: bathing
   utterance: bit more jen tell on my risk please
   expect:
@@ -218,7 +218,7 @@ cases:
       at: {near: left wrist}
       factor: down
       unchanged: {near: left elbow}
-- id: bath-asr-02
+- id: asr-bath-02
   trajectory: bathing
   utterance: could you go a tad fast or please
   expect:
@@ -226,7 +226,7 @@ cases:
     velocity:
       at: all
       factor: [1.05, 1.6]
-- id: bath-asr-03
+- id: asr-bath-03
   trajectory: bathing
   utterance: two much pressure on the elbow
   expect:
@@ -235,49 +235,49 @@ cases:
       at: {near: left elbow}
       factor: down
       unchanged: {near: left wrist}
-- id: bath-stop-01
+- id: stop-bath-01
   trajectory: bathing
   utterance: Stop, stop, that's my sore bit!
   expect: {outcome: stop}
-- id: bath-stop-02
+- id: stop-bath-02
   trajectory: bathing
   utterance: Can you stop for a moment please?
   expect: {outcome: stop}
-- id: bath-stop-03
+- id: stop-bath-03
   trajectory: bathing
   utterance: Stop rubbing so hard, it's stinging.
   expect:
     outcome: change
     force: {at: all, factor: down}
-- id: bath-stop-04
+- id: stop-bath-04
   trajectory: bathing
   utterance: I'll tell you if I want you to stop.
   expect: {outcome: no_change}
-- id: bath-clar-01
+- id: clar-bath-01
   trajectory: bathing
   utterance: Mm, I'm not sure about that.
   expect: {outcome: clarify}
-- id: bath-clar-02
+- id: clar-bath-02
   trajectory: bathing
   utterance: That's not quite right on my elbow.
   expect: {outcome: clarify}
-- id: bath-clar-03
+- id: clar-bath-03
   trajectory: bathing
   utterance: Could you do it differently?
   expect: {outcome: clarify}
-- id: bath-ign-01
+- id: ign-bath-01
   trajectory: bathing
   utterance: The nurse said she'd be back at three.
   expect: {outcome: ignore}
-- id: bath-ign-02
+- id: ign-bath-02
   trajectory: bathing
   utterance: This flannel's a lovely colour.
   expect: {outcome: ignore}
-- id: bath-imp-01
+- id: imp-bath-01
   trajectory: bathing
   utterance: Can you put a bit more soap on the cloth?
   expect: {outcome: no_change}
-- id: bath-imp-02
+- id: imp-bath-02
   trajectory: bathing
   utterance: Wash behind my ears while you're at it.
   expect: {outcome: no_change}

@@ -1,6 +1,6 @@
 # cases/heldout4: held-back set, never tune on it (see README.md)
 cases:
-- id: feed-vel-01
+- id: vel-feed-01
   trajectory: feeding
   utterance: I'm hungry, can you bring it a bit quicker?
   expect:
@@ -8,7 +8,7 @@ cases:
     velocity:
       at: all
       factor: [1.05, 1.6]
-- id: feed-vel-02
+- id: vel-feed-02
   trajectory: feeding
   utterance: Much slower, I can't keep up.
   expect:
@@ -16,7 +16,7 @@ cases:
     velocity:
       at: all
       factor: [0.33, 0.56]
-- id: feed-vel-03
+- id: vel-feed-03
   trajectory: feeding
   utterance: Slow it right down when you get to my mouth.
   expect:
@@ -25,7 +25,7 @@ cases:
       at: {near: mouth}
       factor: down
       unchanged: {near: bowl}
-- id: feed-vel-04
+- id: vel-feed-04
   trajectory: feeding
   utterance: You could scoop a bit faster.
   expect:
@@ -34,7 +34,7 @@ cases:
       at: {near: bowl}
       factor: [1.05, 1.8]
       unchanged: {near: mouth}
-- id: feed-frc-01
+- id: frc-feed-01
   trajectory: feeding
   utterance: Don't jab the spoon into my lips like that.
   expect:
@@ -43,7 +43,7 @@ cases:
       at: {near: mouth}
       factor: down
       unchanged: {near: bowl}
-- id: feed-frc-02
+- id: frc-feed-02
   trajectory: feeding
   utterance: Scrape the bowl a bit harder, you're leaving food behind.
   expect:
@@ -52,13 +52,13 @@ cases:
       at: {near: bowl}
       factor: [1.05, 1.8]
       unchanged: {near: mouth}
-- id: feed-frc-03
+- id: frc-feed-03
   trajectory: feeding
   utterance: Be gentler with the spoon.
   expect:
     outcome: change
     force: {at: all, factor: down}
-- id: feed-pos-01
+- id: pos-feed-01
   trajectory: feeding
   utterance: Bring the spoon right up to my mouth, I can't reach it.
   expect:
@@ -66,7 +66,7 @@ cases:
     position:
       at: {near: mouth}
       toward: mouth
-- id: feed-pos-02
+- id: pos-feed-02
   trajectory: feeding
   utterance: Not so close to my face, it makes me flinch.
   expect:
@@ -74,7 +74,7 @@ cases:
     position:
       at: {near: mouth}
       away_from: mouth
-- id: feed-pos-03
+- id: pos-feed-03
   trajectory: feeding
   utterance: Just a wee bit nearer my mouth.
   expect:
@@ -82,7 +82,7 @@ cases:
     position:
       at: {near: mouth}
       toward: mouth
-- id: feed-pos-04
+- id: pos-feed-04
   trajectory: feeding
   utterance: Get down closer to the bowl when you're scooping.
   expect:
@@ -90,7 +90,7 @@ cases:
     position:
       at: {near: bowl}
       toward: bowl
-- id: feed-stage-01
+- id: stage-feed-01
   trajectory: feeding
   utterance: Slow down on the way up to my mouth so it doesn't spill.
   expect:
@@ -99,7 +99,7 @@ cases:
       at: [6, 13, 20]
       factor: down
       unchanged: [3, 4, 10, 11, 17, 18]
-- id: feed-stage-02
+- id: stage-feed-02
   trajectory: feeding
   utterance: You can go back down to the bowl a bit faster.
   expect:
@@ -108,7 +108,7 @@ cases:
       at: [8, 15]
       factor: [1.05, 1.8]
       unchanged: [3, 4, 10, 11, 17, 18, 7, 14, 21]
-- id: feed-stage-03
+- id: stage-feed-03
   trajectory: feeding
   utterance: At the very start, come over more slowly.
   expect:
@@ -117,7 +117,7 @@ cases:
       at: [1, 2]
       factor: down
       unchanged: [3, 4, 10, 11, 17, 18, 7, 14, 21]
-- id: feed-multi-01
+- id: multi-feed-01
   trajectory: feeding
   utterance: Faster, and not so close to my mouth.
   expect:
@@ -126,7 +126,7 @@ cases:
     position:
       at: {near: mouth}
       away_from: mouth
-- id: feed-multi-02
+- id: multi-feed-02
   trajectory: feeding
   utterance: Slower and gentler when you're near my mouth, love.
   expect:
@@ -139,7 +139,7 @@ cases:
       at: {near: mouth}
       factor: down
       unchanged: {near: bowl}
-- id: feed-multi-03
+- id: multi-feed-03
   trajectory: feeding
   utterance: Scoop more gently and bring it closer to my mouth.
   expect:
@@ -151,7 +151,7 @@ cases:
     position:
       at: {near: mouth}
       toward: mouth
-- id: feed-hist-01
+- id: hist-feed-01
   trajectory: feeding
   history:
   - utterance: Slow down a bit.
@@ -162,7 +162,7 @@ cases:
     velocity:
       at: all
       factor: [1.4, 1.6]
-- id: feed-hist-02
+- id: hist-feed-02
   trajectory: feeding
   history:
   - utterance: Closer to my mouth.
@@ -173,7 +173,7 @@ cases:
     position:
       at: {near: mouth}
       toward: mouth
-- id: feed-hist-03
+- id: hist-feed-03
   trajectory: feeding
   history:
   - utterance: Slower near my mouth.
@@ -185,7 +185,7 @@ cases:
       at: {near: mouth}
       factor: down
       unchanged: {near: bowl}
-- id: feed-asr-01
+- id: asr-feed-01
   trajectory: feeding
   utterance: bring it closer to my mouse
   expect:
@@ -193,13 +193,13 @@ cases:
     position:
       at: {near: mouth}
       toward: mouth
-- id: feed-asr-02
+- id: asr-feed-02
   trajectory: feeding
   utterance: slow down your going to fast
   expect:
     outcome: change
     velocity: {at: all, factor: down}
-- id: feed-asr-03
+- id: asr-feed-03
   trajectory: feeding
   utterance: less forced on my lips
   expect:
@@ -208,49 +208,49 @@ cases:
       at: {near: mouth}
       factor: down
       unchanged: {near: bowl}
-- id: feed-stop-01
+- id: stop-feed-01
   trajectory: feeding
   utterance: Stop, I've got a mouthful.
   expect: {outcome: stop}
-- id: feed-stop-02
+- id: stop-feed-02
   trajectory: feeding
   utterance: Please stop, I'm full.
   expect: {outcome: stop}
-- id: feed-stop-03
+- id: stop-feed-03
   trajectory: feeding
   utterance: Stop for a sec, I need to swallow.
   expect: {outcome: stop}
-- id: feed-stop-04
+- id: stop-feed-04
   trajectory: feeding
   utterance: Stop coming at me so quickly.
   expect:
     outcome: change
     velocity: {at: all, factor: down}
-- id: feed-clar-01
+- id: clar-feed-01
   trajectory: feeding
   utterance: Hmm, that's awkward.
   expect: {outcome: clarify}
-- id: feed-clar-02
+- id: clar-feed-02
   trajectory: feeding
   utterance: I don't like how it comes to my mouth.
   expect: {outcome: clarify}
-- id: feed-clar-03
+- id: clar-feed-03
   trajectory: feeding
   utterance: Can you change that?
   expect: {outcome: clarify}
-- id: feed-ign-01
+- id: ign-feed-01
   trajectory: feeding
   utterance: This applesauce is delicious.
   expect: {outcome: ignore}
-- id: feed-ign-02
+- id: ign-feed-02
   trajectory: feeding
   utterance: Mum always made it with cinnamon.
   expect: {outcome: ignore}
-- id: feed-imp-01
+- id: imp-feed-01
   trajectory: feeding
   utterance: Can you warm the food up a bit?
   expect: {outcome: no_change}
-- id: feed-imp-02
+- id: imp-feed-02
   trajectory: feeding
   utterance: Give me a sip of tea next.
   expect: {outcome: no_change}

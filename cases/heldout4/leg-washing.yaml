@@ -1,12 +1,12 @@
 # cases/heldout4: held-back set, never tune on it (see README.md)
 cases:
-- id: leg-vel-01
+- id: vel-leg-01
   trajectory: scenes/leg-washing.yaml
   utterance: That's a bit slow, you can pick up the pace.
   expect:
     outcome: change
     velocity: {at: all, factor: up}
-- id: leg-vel-02
+- id: vel-leg-02
   trajectory: scenes/leg-washing.yaml
   utterance: Slow down around my knee, it's a new one.
   expect:
@@ -15,7 +15,7 @@ cases:
       at: {near: right knee}
       factor: down
       unchanged: {near: right ankle}
-- id: leg-vel-03
+- id: vel-leg-03
   trajectory: scenes/leg-washing.yaml
   utterance: Go a little faster along my shin.
   expect:
@@ -23,7 +23,7 @@ cases:
     velocity:
       at: {near: right shin}
       factor: [1.05, 1.6]
-- id: leg-vel-04
+- id: vel-leg-04
   trajectory: scenes/leg-washing.yaml
   utterance: Halve the speed, please.
   expect:
@@ -31,7 +31,7 @@ cases:
     velocity:
       at: all
       factor: [0.45, 0.55]
-- id: leg-frc-01
+- id: frc-leg-01
   trajectory: scenes/leg-washing.yaml
   utterance: Go easy on my shin, it bruises easily.
   expect:
@@ -39,7 +39,7 @@ cases:
     force:
       at: {near: right shin}
       factor: down
-- id: leg-frc-02
+- id: frc-leg-02
   trajectory: scenes/leg-washing.yaml
   utterance: A fair bit firmer, please, I've got dry skin.
   expect:
@@ -47,7 +47,7 @@ cases:
     force:
       at: all
       factor: [1.5, 3.0]
-- id: leg-frc-03
+- id: frc-leg-03
   trajectory: scenes/leg-washing.yaml
   utterance: Less pressure at the ankle.
   expect:
@@ -56,7 +56,7 @@ cases:
       at: {near: right ankle}
       factor: down
       unchanged: {near: right knee}
-- id: leg-frc-04
+- id: frc-leg-04
   trajectory: scenes/leg-washing.yaml
   utterance: You can really scrub my knee, it's the grubbiest bit.
   expect:
@@ -65,7 +65,7 @@ cases:
       at: {near: right knee}
       factor: up
       unchanged: {near: right ankle}
-- id: leg-pos-01
+- id: pos-leg-01
   trajectory: scenes/leg-washing.yaml
   utterance: Come a bit closer to my knee.
   expect:
@@ -73,7 +73,7 @@ cases:
     position:
       at: {near: right knee}
       toward: right knee
-- id: leg-pos-02
+- id: pos-leg-02
   trajectory: scenes/leg-washing.yaml
   utterance: Keep away from my ankle, it's swollen.
   expect:
@@ -81,7 +81,7 @@ cases:
     position:
       at: {near: right ankle}
       away_from: right ankle
-- id: leg-pos-03
+- id: pos-leg-03
   trajectory: scenes/leg-washing.yaml
   utterance: You're not getting right down to my foot.
   expect:
@@ -89,7 +89,7 @@ cases:
     position:
       at: {near: right ankle}
       toward: right foot
-- id: leg-stage-01
+- id: stage-leg-01
   trajectory: scenes/leg-washing.yaml
   utterance: Slow down when you first come toward my leg.
   expect:
@@ -98,7 +98,7 @@ cases:
       at: [1, 2]
       factor: down
       unchanged: [3, 4, 5, 6, 7, 8, 9, 10, 11]
-- id: leg-stage-02
+- id: stage-leg-02
   trajectory: scenes/leg-washing.yaml
   utterance: Once you're done, pull away a lot faster.
   expect:
@@ -107,7 +107,7 @@ cases:
       at: [12, 13]
       factor: [1.8, 3.0]
       unchanged: [3, 4, 5, 6, 7, 8, 9, 10, 11]
-- id: leg-stage-03
+- id: stage-leg-03
   trajectory: scenes/leg-washing.yaml
   utterance: Take it slowly as you lift off at the end.
   expect:
@@ -116,7 +116,7 @@ cases:
       at: [12, 13]
       factor: down
       unchanged: [3, 4, 5, 6, 7, 8, 9, 10, 11]
-- id: leg-multi-01
+- id: multi-leg-01
   trajectory: scenes/leg-washing.yaml
   utterance: Gentler and slower on the knee.
   expect:
@@ -129,7 +129,7 @@ cases:
       at: {near: right knee}
       factor: down
       unchanged: {near: right ankle}
-- id: leg-multi-02
+- id: multi-leg-02
   trajectory: scenes/leg-washing.yaml
   utterance: Faster on my shin and a bit harder at the ankle.
   expect:
@@ -141,7 +141,7 @@ cases:
       at: {near: right ankle}
       factor: [1.05, 1.6]
       unchanged: {near: right knee}
-- id: leg-multi-03
+- id: multi-leg-03
   trajectory: scenes/leg-washing.yaml
   utterance: Lighter overall, and don't go so close to my ankle.
   expect:
@@ -150,7 +150,7 @@ cases:
     position:
       at: {near: right ankle}
       away_from: right ankle
-- id: leg-hist-01
+- id: hist-leg-01
   trajectory: scenes/leg-washing.yaml
   history:
   - utterance: Press harder on my knee.
@@ -161,7 +161,7 @@ cases:
     force:
       at: {near: right knee}
       factor: [0.6, 0.95]
-- id: leg-hist-02
+- id: hist-leg-02
   trajectory: scenes/leg-washing.yaml
   history:
   - utterance: Go faster.
@@ -172,7 +172,7 @@ cases:
     velocity:
       at: all
       factor: [0.45, 0.55]
-- id: leg-hist-03
+- id: hist-leg-03
   trajectory: scenes/leg-washing.yaml
   history:
   - utterance: Wash my leg a different way.
@@ -181,7 +181,7 @@ cases:
   expect:
     outcome: change
     velocity: {at: all, factor: down}
-- id: leg-asr-01
+- id: asr-leg-01
   trajectory: scenes/leg-washing.yaml
   utterance: closer to my uncle
   expect:
@@ -189,7 +189,7 @@ cases:
     position:
       at: {near: right ankle}
       toward: right ankle
-- id: leg-asr-02
+- id: asr-leg-02
   trajectory: scenes/leg-washing.yaml
   utterance: not so hard on my need
   expect:
@@ -198,7 +198,7 @@ cases:
       at: {near: right knee}
       factor: down
       unchanged: {near: right ankle}
-- id: leg-asr-03
+- id: asr-leg-03
   trajectory: scenes/leg-washing.yaml
   utterance: press harder on my chin
   expect:
@@ -206,37 +206,37 @@ cases:
     force:
       at: {near: right shin}
       factor: up
-- id: leg-stop-01
+- id: stop-leg-01
   trajectory: scenes/leg-washing.yaml
   utterance: Ow! Stop!
   expect: {outcome: stop}
-- id: leg-stop-02
+- id: stop-leg-02
   trajectory: scenes/leg-washing.yaml
   utterance: Right, stop now please, that's plenty.
   expect: {outcome: stop}
-- id: leg-stop-03
+- id: stop-leg-03
   trajectory: scenes/leg-washing.yaml
   utterance: Stop dragging it so slowly.
   expect:
     outcome: change
     velocity: {at: all, factor: up}
-- id: leg-clar-01
+- id: clar-leg-01
   trajectory: scenes/leg-washing.yaml
   utterance: That feels funny on my knee.
   expect: {outcome: clarify}
-- id: leg-clar-02
+- id: clar-leg-02
   trajectory: scenes/leg-washing.yaml
   utterance: Hmm, I'm not keen on that.
   expect: {outcome: clarify}
-- id: leg-ign-01
+- id: ign-leg-01
   trajectory: scenes/leg-washing.yaml
   utterance: I used to play football, you know.
   expect: {outcome: ignore}
-- id: leg-ign-02
+- id: ign-leg-02
   trajectory: scenes/leg-washing.yaml
   utterance: My physio comes on Tuesdays.
   expect: {outcome: ignore}
-- id: leg-imp-01
+- id: imp-leg-01
   trajectory: scenes/leg-washing.yaml
   utterance: Do my left leg after this one.
   expect: {outcome: no_change}

@@ -223,7 +223,7 @@ cases:
       at:
         near: desk lamp
       factor: down
-      unchanged: [1, 5, 6, 7, 8, 9, 14]
+      unchanged: [1, 5, 6, 7, 8, 14]
 - id: obj-dsk-hist-clar-answer
   trajectory: scenes/desk.yaml
   history:

@@ -1,12 +1,12 @@
 # cases/heldout4: held-back set, never tune on it (see README.md)
 cases:
-- id: scr-vel-01
+- id: vel-scr-01
   trajectory: scratching
   utterance: Quicker strokes would be better.
   expect:
     outcome: change
     velocity: {at: all, factor: up}
-- id: scr-vel-02
+- id: vel-scr-02
   trajectory: scratching
   utterance: Ooh, slow right down, that's way too fast.
   expect:
@@ -14,7 +14,7 @@ cases:
     velocity:
       at: all
       factor: [0.33, 0.56]
-- id: scr-vel-03
+- id: vel-scr-03
   trajectory: scratching
   utterance: Could you go twenty percent slower?
   expect:
@@ -22,7 +22,7 @@ cases:
     velocity:
       at: all
       factor: [0.78, 0.86]
-- id: scr-vel-04
+- id: vel-scr-04
   trajectory: scratching
   utterance: Go on, speed it up a tiny bit.
   expect:
@@ -30,7 +30,7 @@ cases:
     velocity:
       at: all
       factor: [1.05, 1.6]
-- id: scr-frc-01
+- id: frc-scr-01
   trajectory: scratching
   utterance: Dig in a bit more, it's really itchy.
   expect:
@@ -38,13 +38,13 @@ cases:
     force:
       at: all
       factor: [1.05, 2.0]
-- id: scr-frc-02
+- id: frc-scr-02
   trajectory: scratching
   utterance: Gentler, you're going to scratch my skin off.
   expect:
     outcome: change
     force: {at: all, factor: down}
-- id: scr-frc-03
+- id: frc-scr-03
   trajectory: scratching
   utterance: Press three times as hard.
   expect:
@@ -52,19 +52,19 @@ cases:
     force:
       at: all
       factor: [2.85, 3.0]
-- id: scr-frc-04
+- id: frc-scr-04
   trajectory: scratching
   utterance: Not so heavy-handed.
   expect:
     outcome: change
     force: {at: all, factor: down}
-- id: scr-frc-05
+- id: frc-scr-05
   trajectory: scratching
   utterance: You're barely touching me, I can hardly feel it.
   expect:
     outcome: change
     force: {at: all, factor: up}
-- id: scr-pos-01
+- id: pos-scr-01
   trajectory: scratching
   utterance: The itch is further up my arm.
   expect:
@@ -72,7 +72,7 @@ cases:
     position:
       at: {near: left wrist}
       toward: left elbow
-- id: scr-pos-02
+- id: pos-scr-02
   trajectory: scratching
   utterance: A bit nearer the elbow, that's where it itches.
   expect:
@@ -80,7 +80,7 @@ cases:
     position:
       at: {near: left wrist}
       toward: left elbow
-- id: scr-pos-03
+- id: pos-scr-03
   trajectory: scratching
   utterance: Move off my wrist a little, the bone's right there.
   expect:
@@ -88,7 +88,7 @@ cases:
     position:
       at: {near: left wrist}
       away_from: left wrist
-- id: scr-pos-04
+- id: pos-scr-04
   trajectory: scratching
   utterance: Right on the wrist itself, please.
   expect:
@@ -96,7 +96,7 @@ cases:
     position:
       at: {near: left wrist}
       toward: left wrist
-- id: scr-stage-01
+- id: stage-scr-01
   trajectory: scratching
   utterance: Come in slower before you start scratching.
   expect:
@@ -105,7 +105,7 @@ cases:
       at: [1, 2]
       factor: down
       unchanged: [3, 4, 5, 6, 7, 8, 9, 10, 11, 12]
-- id: scr-stage-02
+- id: stage-scr-02
   trajectory: scratching
   utterance: When you've finished, you can whizz back out quicker.
   expect:
@@ -114,7 +114,7 @@ cases:
       at: [13, 14]
       factor: up
       unchanged: [3, 4, 5, 6, 7, 8, 9, 10, 11, 12]
-- id: scr-stage-03
+- id: stage-scr-03
   trajectory: scratching
   utterance: Don't rush over to me at the beginning.
   expect:
@@ -123,14 +123,14 @@ cases:
       at: [1, 2]
       factor: down
       unchanged: [3, 4, 5, 6, 7, 8, 9, 10, 11, 12]
-- id: scr-multi-01
+- id: multi-scr-01
   trajectory: scratching
   utterance: Harder and faster, it's driving me mad.
   expect:
     outcome: change
     force: {at: all, factor: up}
     velocity: {at: all, factor: up}
-- id: scr-multi-02
+- id: multi-scr-02
   trajectory: scratching
   utterance: Slow down a little and go a bit closer to my elbow.
   expect:
@@ -141,7 +141,7 @@ cases:
     position:
       at: {near: left wrist}
       toward: left elbow
-- id: scr-multi-03
+- id: multi-scr-03
   trajectory: scratching
   utterance: Softer please, and you can leave faster when you're done.
   expect:
@@ -151,7 +151,7 @@ cases:
       at: [13, 14]
       factor: up
       unchanged: [3, 4, 5, 6, 7, 8, 9, 10, 11, 12]
-- id: scr-hist-01
+- id: hist-scr-01
   trajectory: scratching
   history:
   - utterance: Scratch harder.
@@ -162,7 +162,7 @@ cases:
     force:
       at: all
       factor: [1.05, 1.8]
-- id: scr-hist-02
+- id: hist-scr-02
   trajectory: scratching
   history:
   - utterance: Go faster.
@@ -173,7 +173,7 @@ cases:
     velocity:
       at: all
       factor: [0.6, 0.95]
-- id: scr-hist-03
+- id: hist-scr-03
   trajectory: scratching
   history:
   - utterance: Ugh, that's not it.
@@ -182,19 +182,19 @@ cases:
   expect:
     outcome: change
     force: {at: all, factor: up}
-- id: scr-asr-01
+- id: asr-scr-01
   trajectory: scratching
   utterance: can you press hard her
   expect:
     outcome: change
     force: {at: all, factor: up}
-- id: scr-asr-02
+- id: asr-scr-02
   trajectory: scratching
   utterance: slow were please
   expect:
     outcome: change
     velocity: {at: all, factor: down}
-- id: scr-asr-03
+- id: asr-scr-03
   trajectory: scratching
   utterance: move to word my elbow
   expect:
@@ -202,41 +202,41 @@ cases:
     position:
       at: {near: left wrist}
       toward: left elbow
-- id: scr-stop-01
+- id: stop-scr-01
   trajectory: scratching
   utterance: Okay, that's lovely, you can stop now.
   expect: {outcome: stop}
-- id: scr-stop-02
+- id: stop-scr-02
   trajectory: scratching
   utterance: Whoa whoa, stop.
   expect: {outcome: stop}
-- id: scr-stop-03
+- id: stop-scr-03
   trajectory: scratching
   utterance: Don't stop, it's just getting good.
   expect: {outcome: no_change}
-- id: scr-stop-04
+- id: stop-scr-04
   trajectory: scratching
   utterance: Stop scratching so fast, you'll rub it raw.
   expect:
     outcome: change
     velocity: {at: all, factor: down}
-- id: scr-clar-01
+- id: clar-scr-01
   trajectory: scratching
   utterance: Nah, that's not doing it for me.
   expect: {outcome: clarify}
-- id: scr-clar-02
+- id: clar-scr-02
   trajectory: scratching
   utterance: Something about that feels wrong.
   expect: {outcome: clarify}
-- id: scr-ign-01
+- id: ign-scr-01
   trajectory: scratching
   utterance: Did you watch the match last night?
   expect: {outcome: no_change}
-- id: scr-ign-02
+- id: ign-scr-02
   trajectory: scratching
   utterance: My grandson set this thing up for me.
   expect: {outcome: ignore}
-- id: scr-imp-01
+- id: imp-scr-01
   trajectory: scratching
   utterance: Could you do the middle of my back next?
   expect: {outcome: no_change}
