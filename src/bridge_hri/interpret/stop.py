@@ -28,7 +28,8 @@ _TASK = (r"(?:moving|wiping|scratching|feeding|washing|bathing|cleaning|dusting|
          r"|(?:the|that|this|your)(?: (?!here\b|there\b)[a-z]+){1,2})")
 _EXPLICIT = re.compile(
     rf"^{_LEAD}"
-    rf"(?:(?:stop|halt|freeze|pause)(?:[\s,!.]+(?:stop|halt|freeze|pause))*(?: {_TASK})?"
+    rf"(?:(?:stop|halt|freeze|pause|cease)(?:[\s,!.]+(?:stop|halt|freeze|pause|cease))*"
+    rf"(?: {_TASK})?"
     rf"|stopp?ed|stops"
     rf"|quit it|enough|emergency stop|e-?stop|cut it out"
     rf"|(?:please )?(?:stop|halt)(?: please)?|hold it|don't move|do not move)"

@@ -45,7 +45,9 @@ NEGATIONS = ("not", "never", "stop", "quit", "without", "nor")
 # Quantity cues: (regex, quantity, sign). sign +1 means "more of it" (faster, harder, closer,
 # up), -1 "less of it". Complaint words ("too fast") flip the sign in the parser.
 VELOCITY_CUES: tuple[tuple[str, int], ...] = (
-    (r"speed (?:it |things |this )?up|hurry(?: up)?|rush(?:ing|ed)?|pick up the pace"
+    (r"(?:there is |there are |there will be )?(?:in )?no (?:rush|hurry|need to (?:rush|hurry))",
+     -1),
+    (r"speed (?:it |things |this )?(?:up|along)|hurry(?: up)?|rush(?:ing|ed)?|pick up the pace"
      r"|spend (?:a bit |a little |much |a lot )?less time|do not linger|do not dwell"
      r"|(?:a bit |a little |much |a lot )?less time(?= (?:on|at|near|around|in|by|with))"
      r"|(?:not|do not stay|do not spend) (?:so|as|that) long"
@@ -71,18 +73,23 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
     (r"(?:press|push)(?:ing|es)? (?:a lot|that much|really hard|very hard)", +1),
     (r"press(?:ing)? (?:down )?(?:harder|more(?! \w+ly| gentl| soft| light| careful)|firmer|in)"
      r"|push(?:ing)? (?:harder|more(?! \w+ly| gentl| soft| light)|in)"
-     r"|dig in|bear down|put (?:some )?(?:more )?(?:weight|muscle|effort) (?:into|in)", +1),
-    (r"ease (?:up|off)|go easy|easy on|back off (?:the )?(?:pressure|force)|lighten up"
+     r"|dig(?:ging)? in|b(?:ear|ears|earing|ore) down"
+     r"|put (?:some )?(?:more )?(?:weight|muscle|effort) (?:into|in)", +1),
+    (r"ease (?:up|off)|go easy|easy (?:on|with)|back off (?:the )?(?:pressure|force)|lighten up"
      r"|let up|take (?:it|things) easy", -1),
     (r"hard(?:er)?|firm(?:er|ly)?|strong(?:er|ly)?|deep(?:er|ly)?|heav(?:ier|y|ily)"
      r"|rough(?:er|ly)?|intense|vigorous(?:ly)?|tight(?:er|ly)?|forceful(?:ly)?|brutal", +1),
     (r"gentl(?:e|er|y)|soft(?:er|ly)?|light(?:er|ly)?|weak(?:er)?|tender(?:ly)?|eas(?:ier|ily)"
      r"|delicate(?:ly)?|feather(?:y)?|softl?i?er|smoother", -1),
+    (r"(?:barely|hardly|scarcely|not really|not even) touch(?:ing|es)?(?: me| it| my \w+)?", +1),
     (r"(?:can ?not|barely|hardly|scarcely|do not|can only just) feel (?:it|that|anything|you"
      r"|a thing|much|(?:the|your|this|that) \w+)", +1),
 )
 # Cues that already are complaints: their sign is final (no "too" / "is" flip).
-FINAL_CUES = (r"dragg?(?:ing|s)?(?: on)?|taking (?:forever|too long|ages|so long)|too long"
+FINAL_CUES = (r"(?:there is |there are |there will be )?(?:in )?no (?:rush|hurry"
+              r"|need to (?:rush|hurry))|(?:barely|hardly|scarcely|not really|not even) touch"
+              r"(?:ing|es)?(?: me| it| my \w+)?|dragg?(?:ing|s)?(?: on)?"
+              r"|taking (?:forever|too long|ages|so long)|too long"
               r"|(?:press|push)(?:ing|es)? (?:too much|so much|too hard|so hard|way too much)"
               r"|like a (?:snail|turtle|tortoise)|snail pace"
               r"|(?:can ?not|barely|hardly|scarcely|do not|can only just) feel"
@@ -91,7 +98,7 @@ FINAL_CUES = (r"dragg?(?:ing|s)?(?: on)?|taking (?:forever|too long|ages|so long
 QUANTITY_NOUNS: Mapping[str, str] = {
     "speed": "velocity", "pace": "velocity", "velocity": "velocity", "tempo": "velocity",
     "pressure": "force", "force": "force", "strength": "force", "intensity": "force",
-    "weight": "force",
+    "weight": "force", "vigour": "force", "vigor": "force", "effort": "force",
 }
 NOUN_UP = (r"twice|too little|too (?:low|weak|small|light|soft|gentle|slow)|not enough"
            r"|(?:is|are|seems|feels) (?:\w+ ){0,2}(?:low|weak)|(?:could|can) (?:not|barely) feel"
@@ -115,8 +122,11 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sw
          r" a?round|steer clear|away"
          r"|leave (?:the|my|that|this|your) (?:\w+ ){1,2}alone|skip|miss(?: out)?(?= (?:the|my))"
          r"|pull(?:ing)? (?:\w+ ){0,2}back|short of|stop before"
-         r"|further from|farther from|back off|back away|keep (?:your |some )?distance"
+         r"|further from|farther from|(?:long|good|fair|safe|decent) way (?:away )?from"
+         r"|back off|back away|keep (?:your |some )?distance"
          r"|give me (?:some |more )?(?:space|room)|avoid|stay off|keep off|keep clear|clear of"
+         r"|(?:hitting|bumping|knocking|banging|bashing|poking|jabbing|prodding|catching"
+         r"|clipping|scraping|brushing against)(?= (?:my|the|your|into|against) )"
          r"|too close|so close|off (?:of )?my|distance|further away|farther away|not near"
          r"|(?:too|so) near|not (?:so|too|that) (?:close|near)"
          r"|(?:so|too|that|as) (?:far|deep)(?: in| into| inside)"
@@ -208,8 +218,14 @@ LESS = (r"less|a bit less|a little less|turn it down|not as much|fewer"
         r"|them)(?! down| up)|(?:reduce|decrease|lessen|cut back|scale back|scale down)(?= |$)")
 
 # An utterance with these and no cue is an unclear request about the motion (ask, never act).
-UNCLEAR = (r"feel(?:s|ing)? (?:weird|strange|odd|off|wrong|bad|funny|not right|uncomfortable)"
-           r"|(?:does not|do not|not) feel (?:good|right|great|nice|okay|ok)|uncomfortable"
+UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:weird|strange|odd|off|wrong|bad|funny"
+           r"|not right|uncomfortable|iffy|dodgy)"
+           r"|(?:does not|do not|not|did not) (?:feel|look|seem|sound)"
+           r" (?:so |very |quite |at all )?"
+           r"(?:good|right|great|nice|okay|ok|correct)|uncomfortable"
+           r"|(?:do not|not) know about (?:this|that|it)|not (?:so |too |really |entirely )?sure"
+           r" (?:about|of) (?:this|that|it)|unsure|uncertain|not convinced|iffy|dodgy"
+           r"|(?:have|got) (?:my |some )?doubts|steady on|whoa+|woah+|easy (?:now|there)"
            r"|not (?:right|good|great|quite right|comfortable|nice|ideal|working)"
            r"|weird|strange|odd|something is off|off somehow|i do not like|do not like"
            r"|(?:can|could|would) you (?:change|adjust|fix|do something|tweak)"

@@ -203,6 +203,27 @@ _YOUR_RE = re.compile(r"\byour (?!(?:thing|things|ring|morning|evening|wedding|b
                       r"(?=(?:\w+ing|too|so|very|being|really|a bit|kind of|not)\b)")
 
 
+# Idioms -> the plain cue they mean ("put some elbow grease into it" = press harder). The
+# replacement keeps the words around it, so grades and negations still apply ("less oomph").
+_IDIOMS = tuple((re.compile(a), b) for a, b in (
+    (r"\bput (?:your|some|a bit of|a little|more|real) (?:back|muscle|weight|effort)"
+     r"(?: into it| in it| into this)?", "harder"),
+    # a noun idiom for force is the noun "pressure"; bare or with "some" it asks for more
+    (r"\b(?:(?:some|a bit of|a little|a little bit of|a lot of|real|proper|bit of) )?"
+     r"(?=(?:elbow grease|oomph|umph|welly)\b)(?<!more )(?<!less )(?<!much )(?<!enough )",
+     "more "),
+    (r"\b(?:elbow grease|oomph|umph|welly)\b", "pressure"),
+    (r"\bkeep (?:it|that) up\b(?! (?:my|the|your|toward|towards|near|to|higher|further))",
+     "that is good"),
+    (r"\bkid gloves\b", "gently"),
+    (r"\b(slow|speed|calm|ease|settle|turn) (?:her|him|them) (down|up|off)\b", r"\1 it \2"),
+    (r"\b(?:step on it|put your foot down|chop chop|get cracking|shake a leg|look lively)\b",
+     "faster"),
+    (r"\b(?:mover|moove|moover|mov) (?=a?way\b)", "move "),
+    (r"(?<!\ba )(?<!\bthe )(?<!\blong )(?<!\bsome )(?<!\bbit )(?<!\bfar )(?<!\ball )"
+     r"(?<!\bany )(?<!\bno )(?<!\bone )(?<!\bthis )(?<!\bthat )(?<!\bwhich )\bway from\b",
+     "away from"),  # heard "mover way from", "move way from"
+))
 _ROUGHLY_RE = re.compile(r"\broughly (?=(?:a|an|one|two|three|four|half|twice|double|triple"
                          r"|the same|as|by|\d+)\b)")
 
@@ -219,6 +240,8 @@ def basic(text: str) -> str:
     t = t.replace("'", " ").replace("-", " ")
     t = re.sub(r"\b(?:back and forth|to and fro|forth and back)\b", " ", t)  # the motion itself
     t = _TOO_RE.sub("too", t)  # heard "to fast" / "two hard"
+    for rx, rep in _IDIOMS:
+        t = rx.sub(rep, t)
     t = _ROUGHLY_RE.sub("about ", t)  # "roughly a third faster": a hedge, not rough handling
     t = _YOUR_RE.sub("you are ", t)  # heard "your pressing too hard"
     t = " ".join(t.split())
@@ -311,8 +334,11 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
                 joined = tok + toks[i + 1]
                 cand = _best(joined, words, keys, scene, i > 0 and (
                     toks[i - 1] in _DETERMINERS or toks[i - 1] in scene))
+                long_half = len(toks[i + 1]) > 4 and toks[i + 1] not in _FRAGMENTS
                 if cand is not None and (tok not in protected or toks[i + 1] in _FRAGMENTS) \
-                        and cand != tok:
+                        and cand != tok and not (long_half and cand not in scene):
+                    # a split word's second half is short ("fast or", "jen tell", "tool box");
+                    # two whole words ("soup hotter") are not one damaged word
                     fixed = cand
             if fixed is not None:
                 out.append(fixed)

@@ -70,7 +70,7 @@ def grade(text: str, at: int | None = None, cue_len: int = 0) -> tuple[float, bo
         for m in rx.finditer(text):
             if at is None:
                 return k, True
-            if text[m.end():].startswith(" feel"):
+            if text[m.end():].startswith((" feel", " touch")):
                 continue  # "I can barely feel it" asks for more, not for a little more
             d = min(abs(m.end() - at), abs(m.start() - at))
             if best is None or d < best[0]:
@@ -140,8 +140,13 @@ end start beginning way top bottom middle moment time same rest edge side corner
 front left right back first last whole other start finish next part table counter shelf motion
 lower upper top bottom middle second third big small little far near same
 trajectory path task speed pressure force pace job thing one cloth washcloth rag towel sponge
-spoon fork brush tool scratcher tray food robot gripper skin it way surface
+spoon fork brush tool scratcher tray food robot gripper skin it way surface account behalf own
+mind word life turn fault goodness heart
 """.split())  # noqa: SIM905
+
+
+_HEAD_VERB = re.compile(r" (?:back|off|over|home|out|away|for|to|toward|towards|in|on|straight"
+                        r"|across|along)\b")
 
 
 def _find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[_Mention]:
@@ -162,6 +167,9 @@ def _find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[_Mention]
         side, word = m.group(1), m.group(2)
         if word in ("back", "skin"):
             continue  # "back" is a direction; the skin is the whole person, not a place
+        if word == "head" and not side and _HEAD_VERB.match(clause, m.end()) and not \
+                re.search(r"\b(?:my|your|the|his|her|their|of)\s+$", clause[:m.start()]):
+            continue  # "head back quicker": the verb, not the head
         if any(a <= m.start(2) < b for a, b in taken):
             continue
         base = lx.BODY_WORDS[word]
@@ -568,6 +576,8 @@ _FIRST = re.compile(r"\b(?:at|in) the (?:very )?(?:start|beginning)\b|\bat first
                     r"|\b(?:you )?first (?:come|go|move|head|get|approach|bring|reach)\b"
                     r"|\bthe first time\b")
 _LAST = re.compile(r"\bat the (?:very )?end\b|\bthe (?:last|final) time\b"
+                   r"|\b(?:the )?(?:last|final) (?:bite|spoonful|mouthful|wipe|stroke|pass"
+                   r"|scratch|row|one|round|go)\b"
                    r"|\b(?:you )?(?:finally|last) (?:leave|go|move|head|come|pull)\b")
 
 
@@ -595,7 +605,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     p = Parse()
     if not text:
         return p
-    if pt.ACK.match(text):
+    if pt.ACK.match(text.replace(",", "")):  # "okay, that is better"
         p.ack = True
         return p
     raw_question = question or bool(pt.QUESTION_START.match(text))
@@ -759,6 +769,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             and not re.search(r"\b(?:not|never|no|but)\b", text):
         p.ack = True
         return p
+    if not p.intents and p.reference is None and pt.LIFE.search(text) and not p.mentioned:
+        return p  # how the person has been lately: small talk, nothing to ask about
     if not p.intents and p.reference is None:
         short = len(text.split()) <= 4 and not pt.SMALLTALK.search(text)
         p.unclear = bool(((p.mentioned or p.missing) and short) or pt.UNCLEAR.search(text)

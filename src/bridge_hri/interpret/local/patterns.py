@@ -87,7 +87,10 @@ STAGES = (
                    r"|on your way (?:back|out)"
                    r"|after (?:the |each |every |your )?(?:touching|feeding|wiping"
                    r"|scratching|washing|scrubbing|cleaning|rubbing|dusting|polishing)"
-                   r"|after (?:each|every|the) (?:wipe|stroke|bite|pass|scratch|spoonful|touch)"
+                   r"|after (?:each|every|the)(?: (?:last|final))? (?:wipe|stroke|bite|pass"
+                   r"|scratch|spoonful|mouthful|touch|row|one)"
+                   r"|^(?:and |then |now |please )?(?:head|come) back(?= (?:a (?:bit|little|lot) "
+                   r"|much |more |less )?(?:\w+er|\w+ly|more|less)\b)"
                    r"|after (?:i |you )?(?:take|have|get|finish|eat|swallow)\w* (?:a |the |each "
                    r"|my |every )?(?:bite|spoonful|mouthful|taste)"
                    r"|after (?:i|you) (?:eat|chew|swallow|have eaten|finish eating)\w*"
@@ -228,6 +231,13 @@ ELEWHEN_TIME = (r"yesterday|last (?:week|night|month|year|weekend|christmas|summ
                 r"|back in the day|a (?:week|month|year) ago")
 ELSEWHEN = re.compile(r"^(?!.*\b(?:you|your|it|this|robot|today|now|again|still)\b).*\b(?:"
                       + ELEWHEN_TIME + r")\b")
+# how the person has been, over days ("I have been feeling much better this week"): small talk
+LIFE = re.compile(r"^(?:oh |well |you know,? |actually,? )*(?:i|we) (?:have been|am|was|feel|have"
+                  r"|had|have had|got) (?!.*\b(?:you|your|it|this(?! (?:week|month|year|morning"
+                  r"|afternoon|weekend))|that|robot|arm|pressure|speed)\b).*\b(?:this (?:week"
+                  r"|month|year|morning|afternoon|weekend)|lately|recently"
+                  r"|these days|all week|since (?:the|my|last|monday|tuesday|wednesday|thursday"
+                  r"|friday|saturday|sunday|then)|for (?:days|weeks|months|ages|a while))\b")
 CONTENT = rx(r"(?:speed|pace|pressure|force|it|this|that|everything) (?:is|feels|seems) "
              r"(?:fine|good|perfect|great|right|nice|okay|just right|comfortable|lovely|ideal)"
              r"|i like (?:the|this|that|it|how)|(?:fast|slow|gentle|soft|firm|hard) enough"

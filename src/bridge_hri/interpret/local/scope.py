@@ -173,12 +173,32 @@ _SURFACE_HEADS = ("board", "table", "top", "desk", "shelf", "counter", "screen",
                   "wall", "floor", "door", "mirror", "glass")
 
 
+# words of a scene description that name nothing one could work at
+_DESCRIPTION_STOP = frozenset("""
+the a an of and or but with without on in at to from into onto over under past by for around
+near between along across through up down off out away back then twice three four two five six
+times rows row passes pass strokes stroke lengthwise crosswise side sides top bottom left right
+front first last each every its their his her my your our this that these those is are be while
+when after before clamped placed standing sitting lying held using start end middle one
+""".split())  # noqa: SIM905
+
+
 def surface_words(scene: Scene) -> frozenset[str]:
-    """Words for the surface the task works on (the scene's name, the description's object)."""
+    """Words for what the task works on and with, that are not landmarks.
+
+    The scene's name, the description's object ("wipe the table"), and every other content word
+    of the description ("sand a shelf board clamped on a workbench"): the person may talk about
+    them ("slower on the board"), and they are not objects missing from the scene.
+    """
     out = set(re.findall(r"[a-z]+", (scene.name or "").lower()))
-    m = _TASK_OBJECT.match((scene.description or "").lower())
+    desc = (scene.description or "").lower()
+    m = _TASK_OBJECT.match(desc)
     if m:
         out.update(m.group(1).split())
+    named = {t for n in scene.landmarks.names for t in re.findall(r"[a-z0-9]+", n.lower())}
+    named |= {f for t in list(named) for f in _plurals(t)}
+    out.update(w for w in re.findall(r"[a-z]+", desc)[1:]
+               if w not in _DESCRIPTION_STOP and w not in named and w not in BODY_WORDS)
     for w in list(out):  # "whiteboard" is also "the board", "tabletop" "the table"
         for head in _SURFACE_HEADS:
             if w.endswith(head) and len(w) > len(head) + 2:
