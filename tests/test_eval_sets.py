@@ -42,6 +42,7 @@ SETS = {
     "dev2": Spec(100, 0.2),
     "heldout2": Spec(120, 0.2, objects=35, earlier=("dev", "heldout")),
     "heldout3": Spec(110, 0.2, objects=35, earlier=("dev", "dev2", "heldout", "heldout2")),
+    "dev3": Spec(30, 0.3),
     "heldout4": Spec(200, 0.2, objects=80, earlier=("dev", "dev2", "heldout", "heldout2",
                                                      "heldout3")),
 }

@@ -1,0 +1,41 @@
+# gold replies for cases/dev3 (utterance -> raw reply, paper wire format)
+Put some elbow grease into it.: "global:\n    force: 2.0\nSure, I'll press harder."
+Less oomph please.: "global:\n    force: 1/2.0\nGot it, I'll press more lightly."
+Not so much welly, please.: "global:\n    force: 1/2.0\nSure, I'll be gentler."
+Put your back into it.: "global:\n    force: 2.0\nI'll press harder."
+Use kid gloves on my wrist.: "left wrist:\n    force: 1/2.0\nOkay, I'll be gentler around your wrist."
+You're barely touching me.: "global:\n    force: 2.0\nI'll press harder."
+Have a bit more vigour.: "global:\n    force: 1.4\nGot it, I'll press a little harder."
+Easy with the spoon.: "global:\n    force: 1/2.0\nOkay, I'll press more lightly."
+Quicker and with more oomph.: "global:\n    force: 2.0\n    velocity: 2.0\nSure, I'll go faster and press\
+  \ harder."
+There's no rush.: "global:\n    velocity: 1/2.0\nGot it, I'll slow down."
+Don't rush on my account.: "global:\n    velocity: 1/2.0\nSure, I'll go slower."
+Speed it along a bit.: "global:\n    velocity: 1.4\nI'll go a little faster."
+Slow her down.: "global:\n    velocity: 1/2.0\nOkay, I'll go slower."
+Head back slower.: "waypoint 8:\n    velocity: 1/2.0\nwaypoint 9:\n    velocity: 1/2.0\nwaypoint 15:\n\
+  \    velocity: 1/2.0\nwaypoint 16:\n    velocity: 1/2.0\nwaypoint 22:\n    velocity: 1/2.0\nwaypoint\
+  \ 23:\n    velocity: 1/2.0\nI'll take it more slowly on the way back."
+After the final spoonful, come back faster.: "waypoint 22:\n    velocity: 2.0\nwaypoint 23:\n    velocity:\
+  \ 2.0\nSure, I'll move more quickly on the way back."
+That doesn't look right to me.: "global:\n    clarification: true\nWhat would you like me to change?"
+I don't know about this.: "global:\n    clarification: true\nWhat should I do differently?"
+Eh, I'm not sure about that.: "global:\n    clarification: true\nHow can I make this better for you?"
+Whoa, steady on.: "global:\n    clarification: true\nWhat should I do differently?"
+I've been feeling much better this week.: ''
+I have been waiting for this all week.: ''
+Okay, that's better.: ''
+Keep it up.: ''
+Can you make the soup hotter?: ''
+That's hitting my chin.: "mouth:\n    attract: 1/2.0\nGot it, I'll give your chin more room."
+Stay a long way from my elbow.: "left elbow:\n    attract: 1/2.0\nOkay, I'll give your elbow more room."
+Cease.: "global:\n    stop: true\nStopping now."
+Take the board a touch slower.: "global:\n    velocity: 1/1.2\nI'll go just a touch slower."
+Press harder on the shelf.: "global:\n    force: 2.0\nOkay, I'll press more firmly."
+Be gentle near the printer.: "global:\n    clarification: true\nI can't find the printer on this path.\
+  \ What would you like me to do?"
+Keep off the tool box.: "toolbox:\n    attract: 1/2.0\nOkay, I'll give the toolbox more room."
+Quit bearing down near the vise.: "vise:\n    force: 1/2.0\nOkay, I'll be gentler around the vise."
+You're knocking the vase.: "flower vase:\n    attract: 1/2.0\nSure, I'll keep further away from the flower\
+  \ vase."
+Make the tea hotter.: ''
