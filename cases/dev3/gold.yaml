@@ -39,3 +39,21 @@ Quit bearing down near the vise.: "vise:\n    force: 1/2.0\nOkay, I'll be gentle
 You're knocking the vase.: "flower vase:\n    attract: 1/2.0\nSure, I'll keep further away from the flower\
   \ vase."
 Make the tea hotter.: ''
+Go further up my leg.: "left knee:\n    attract: 2.0\nOkay, I'll move further up toward your knee."
+Gentler on my calf.: "left calf:\n    force: 1/2.0\nI'll press more lightly around your calf."
+You're too close to my kneecap.: "left knee:\n    attract: 1/2.0\nOkay, I'll give your kneecap more room."
+Slower on my calves.: "left calf:\n    velocity: 1/2.0\nGot it, I'll take it more slowly around your calves."
+Lower down, please.: "left foot:\n    attract: 2.0\nGot it, I'll move further down toward your foot."
+Stop polishing.: "global:\n    stop: true\nStopping now."
+Stop rushing.: "global:\n    velocity: 1/2.0\nSure, I'll take it more slowly."
+Watch out for the switch!: "global:\n    clarification: true\nWhat would you like me to change about the\
+  \ light switch?"
+Nice and shiny.: ''
+Push into the mirror a bit more.: "global:\n    force: 1.4\nSure, I'll press a little more firmly."
+Slower when you come off the mirror.: "waypoint 12:\n    velocity: 1/2.0\nwaypoint 13:\n    velocity:\
+  \ 1/2.0\nOkay, I'll take it more slowly on the way back."
+Go a bit higher.: "global:\n    shift:\n        up: 0.01\nGot it, I'll move up a little."
+Move over to the left a bit.: "global:\n    shift:\n        left: 0.01\nSure, I'll move to the left a\
+  \ little."
+Not so close to the soap pump.: "soap dispenser:\n    attract: 1/2.0\nI'll keep further away from the\
+  \ soap dispenser."

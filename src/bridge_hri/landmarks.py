@@ -22,7 +22,7 @@ SIDES = ("left", "right")
 # Distal -> proximal ("up" walks right); torso/head lower -> upper.
 CHAINS: tuple[tuple[str, ...], ...] = (
     ("fingers", "hand", "wrist", "forearm", "elbow", "upper arm", "shoulder"),
-    ("toes", "foot", "ankle", "shin", "knee", "thigh", "hip"),
+    ("toes", "foot", "ankle", "shin", "calf", "knee", "thigh", "hip"),  # shin, calf: one level
     ("hip", "waist", "stomach", "chest", "neck", "chin", "mouth", "nose", "eyes", "forehead",
      "head"),
 )
@@ -34,8 +34,8 @@ GROUPS: Mapping[str, tuple[str, ...]] = {
     "lower arm": ("wrist", "forearm", "elbow"),
     "upper arm": ("elbow", "upper arm", "shoulder"),
     "hand": ("hand", "fingers", "wrist"),
-    "leg": ("foot", "ankle", "shin", "knee", "thigh", "hip"),
-    "lower leg": ("ankle", "shin", "knee"),
+    "leg": ("foot", "ankle", "shin", "calf", "knee", "thigh", "hip"),
+    "lower leg": ("ankle", "shin", "calf", "knee"),
     "shin": ("ankle", "shin", "knee"),
     "thigh": ("knee", "thigh", "hip"),
     "foot": ("toes", "foot", "ankle"),

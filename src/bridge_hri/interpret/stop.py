@@ -22,6 +22,11 @@ _TASK = (r"(?:moving|wiping|scratching|feeding|washing|bathing|cleaning|dusting|
          r"|working|going|it|that|this|now|the robot|right now|immediately|pressing|pushing"
          r"|touching me|doing that|doing this|doing it"
          r"|the arm|your arm"
+         # any other "stop <verb>ing" said on its own is the task ("stop polishing"), except the
+         # verbs of a quality or a contact, which are changes ("stop rushing", "stop poking me")
+         r"|(?!(?:rush|hurry|dawdl|dragg|drag|linger|dwell|speed|slow|pok|jabb|bump|hitt|knock"
+         r"|bang|scrap|tickl|digg|drift|wander|creep|going|touch|press|push|grind|squeez"
+         r"|rubb)ing\b)[a-z]{2,}ing(?: (?:it|that|this|now|please))?"
          # "stop the spoon / the robot arm": the tool or the robot, a name of one or two words.
          # A false stop is safe and a missed one is not, so any "stop the <word>" said on its
          # own is a stop ("stop the spoon here" is not: "here" makes it positional).

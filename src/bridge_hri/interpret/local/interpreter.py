@@ -106,14 +106,18 @@ def _clamp(k: float) -> float:
     return min(max(k, lx.K_MIN), lx.K_MAX)
 
 
-def _display(names: tuple[str, ...], p: Parse, info: SceneInfo) -> str:
-    """"your wrist" / "your arm" / "the coffee mug" for landmark names, as the person said it."""
+def _display(names: tuple[str, ...], p: Parse, info: SceneInfo, *, own: bool = False) -> str:
+    """"your wrist" / "your arm" / "the coffee mug" for landmark names, as the person said it.
+
+    ``own``: name the landmark itself unless the person said its word ("up my leg" goes toward
+    the knee, and the sentence says so).
+    """
     word = None
     for w in p.mentioned:
         if any(w.split()[-1] in n.lower() for n in names):
             word = w
             break
-    if word is None and p.mentioned:  # "your face" for the mouth: the person's word
+    if word is None and p.mentioned and not own:  # "your face" for the mouth: the person's word
         word = p.mentioned[0]
     if word is None:
         word = names[0] if names else "that"
@@ -167,8 +171,8 @@ def _said_intents(intents: list[Intent], p: Parse, info: SceneInfo) -> list[Said
             if it.mode == "shift":
                 out.append(Said("shift", it.k, direction=it.direction or "", weight=w))
             elif it.mode == "step":
-                out.append(Said(it.direction or "up", it.k, target=_display(it.names, p, info),
-                                weight=w))
+                out.append(Said(it.direction or "up", it.k,
+                                target=_display(it.names, p, info, own=True), weight=w))
             else:
                 out.append(Said("attract" if it.sign > 0 else "repel", it.k,
                                 target=_display(it.names, p, info), weight=w))

@@ -73,7 +73,7 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
     (r"(?:press|push)(?:ing|es)? (?:a lot|that much|really hard|very hard)", +1),
     (r"press(?:ing)? (?:down )?(?:harder|more(?! \w+ly| gentl| soft| light| careful)|firmer|in)"
      r"|push(?:ing)? (?:harder|more(?! \w+ly| gentl| soft| light)|in)"
-     r"|dig(?:ging)? in|b(?:ear|ears|earing|ore) down"
+     r"|dig(?:ging)? in|b(?:ear|ears|earing|ore) down|(?:press|push)(?:ing)? into"
      r"|put (?:some )?(?:more )?(?:weight|muscle|effort) (?:into|in)", +1),
     (r"ease (?:up|off)|go easy|easy (?:on|with)|back off (?:the )?(?:pressure|force)|lighten up"
      r"|let up|take (?:it|things) easy", -1),
@@ -158,9 +158,17 @@ BODY_WORDS: Mapping[str, str] = {
     "legs": "leg", "thigh": "thigh", "knee": "knee", "knees": "knee", "shin": "shin",
     "ankle": "ankle", "ankles": "ankle", "foot": "foot", "feet": "foot", "toes": "toes",
     "lower leg": "lower leg", "torso": "torso", "skin": "skin",
+    "calf": "calf", "calves": "calf", "kneecap": "knee", "kneecaps": "knee", "knee cap": "knee",
+    "heel": "foot", "heels": "foot", "sole": "foot", "instep": "foot", "toe": "toes",
+    "big toe": "toes", "shins": "shin", "shinbone": "shin", "thighs": "thigh",
+    "thumb": "fingers", "thumbs": "fingers", "knuckles": "hand", "knuckle": "hand",
+    "palms": "hand", "armpit": "shoulder", "collarbone": "shoulder", "temple": "forehead",
+    "brow": "forehead", "eyebrows": "eyes", "nostrils": "nose", "chins": "chin",
+    "lower lip": "mouth", "upper lip": "mouth", "tongue": "mouth", "gums": "mouth",
 }
 LIMB_BASES = frozenset({"fingers", "hand", "wrist", "forearm", "elbow", "upper arm", "shoulder",
-                        "toes", "foot", "ankle", "shin", "knee", "thigh", "hip", "arm", "leg",
+                        "toes", "foot", "ankle", "shin", "calf", "knee", "thigh", "hip", "arm",
+                        "leg",
                         "lower leg"})
 
 # Common object synonyms (scene landmarks are free text).
@@ -225,7 +233,8 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:weird|strange|odd|off|wrong|b
            r"(?:good|right|great|nice|okay|ok|correct)|uncomfortable"
            r"|(?:do not|not) know about (?:this|that|it)|not (?:so |too |really |entirely )?sure"
            r" (?:about|of) (?:this|that|it)|unsure|uncertain|not convinced|iffy|dodgy"
-           r"|(?:have|got) (?:my |some )?doubts|steady on|whoa+|woah+|easy (?:now|there)"
+           r"|(?:have|got) (?:my |some )?doubts|watch out|look out|watch it|mind (?:the|my|your)"
+           r"|careful (?:of|with|around|near|by)|steady on|whoa+|woah+|easy (?:now|there)"
            r"|not (?:right|good|great|quite right|comfortable|nice|ideal|working)"
            r"|weird|strange|odd|something is off|off somehow|i do not like|do not like"
            r"|(?:can|could|would) you (?:change|adjust|fix|do something|tweak)"

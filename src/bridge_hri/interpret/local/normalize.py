@@ -406,6 +406,9 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
             continue
         named = i > 0 and (toks[i - 1] in _DETERMINERS or toks[i - 1] in scene)
         fixed = CONFUSIONS.get(tok) or _best(tok, words, keys, scene, named)
+        if fixed in _BODY and tok not in CONFUSIONS and not named \
+                and similarity(tok, fixed) < 0.75:
+            fixed = None  # a body word where no "my" / "the" asks for one: "nice and shiny"
         if fixed is not None and fixed != tok:
             out.append(fixed)
             repairs.append((tok, fixed))

@@ -434,7 +434,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             _, k, graded = _magnitude(clause, pre, clause[m.end():], 1, m.group(0))
             limb_words = [mm for mm in mentions if mm.names and any(
                 w in mm.word for w in ("arm", "leg", "wrist", "elbow", "hand", "shoulder",
-                                       "forearm", "knee", "ankle", "foot", "thigh"))]
+                                       "forearm", "knee", "ankle", "foot", "thigh", "calf",
+                                       "shin"))]
             anchor = info.anchor(sign)
             targeted = [mm for mm in mentions if mm.names and mm.start > m.start()
                         and not any(w in mm.word for w in ("arm", "leg"))
@@ -448,8 +449,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                                   mode="attract"))
                 break
             if (limb_words or info.anchor_is_limb()) and anchor is not None:
-                # past the end of the chain ("down" from the wrist, no hand): toward the anchor
-                target = info.landmarks.step(anchor, sign) or (anchor if sign < 0 else None)
+                # past the end of the chain ("down" from the wrist, no hand; "up" from the knee,
+                # no thigh): toward the anchor, the visited landmark furthest that way
+                target = info.landmarks.step(anchor, sign) or anchor
                 if target is not None:
                     pos.append(Intent("position", 1, k, graded, "landmark", (target,),
                                       mode="step", direction="up" if sign > 0 else "down"))
