@@ -208,6 +208,17 @@ def test_rest_is_a_wrist_only_after_my() -> None:
     assert normalize("the rest of it").text == "the rest of it"
 
 
+@pytest.mark.parametrize("text", ["see you later", "nice and shiny", "can you make the soup hotter",
+                                  "a letter came for me", "fasten the belt"])
+def test_frequent_words_are_what_was_said(text: str) -> None:
+    # a frequent English word is not damage: "later" is not "lighter", "soup hotter" not "softer"
+    assert normalize(text).text == text
+
+
+def test_a_frequent_word_may_still_be_a_scene_name_where_a_name_goes() -> None:
+    assert effects(ask("table-wiping", "Avoid the vast.")) == {"flower vase.attract": "down"}
+
+
 def test_a_bid_is_a_bit() -> None:
     m = ask("scratching", "slow down a bid").modification
     assert 0.6 <= m.velocity <= 0.95

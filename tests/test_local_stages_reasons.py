@@ -327,7 +327,9 @@ def test_opposite_changes_at_two_stages_stay_apart() -> None:
 
 def test_a_bare_change_does_not_take_a_later_place_for_the_same_quantity() -> None:
     m = ask("feeding", "Scoop slower and hurry up getting it to my mouth").modification
-    assert m.velocity < 1.0 and all(w.velocity > 1.0 for w in m.waypoints.values())
+    # scooping happens at the bowl: slower there, faster on the way to the mouth
+    assert m.landmarks["bowl"].velocity < 1.0 and all(w.velocity > 1.0
+                                                      for w in m.waypoints.values())
 
 
 @pytest.mark.parametrize("utterance", ["faster coming over", "Be quicker bringing it over"])
@@ -338,7 +340,7 @@ def test_coming_over_is_the_approach(utterance: str) -> None:
 
 def test_a_change_with_its_own_activity_keeps_it() -> None:
     got = effects(ask("feeding", "Be gentler scooping and faster bringing it over"))
-    assert got["force"] == "down" and got["wp.velocity.dir"] == "up"
+    assert got["bowl.force"] == "down" and got["wp.velocity.dir"] == "up"
 
 
 @pytest.mark.parametrize("utterance", ["No faster than this", "no faster please",

@@ -57,3 +57,12 @@ Move over to the left a bit.: "global:\n    shift:\n        left: 0.01\nSure, I'
   \ little."
 Not so close to the soap pump.: "soap dispenser:\n    attract: 1/2.0\nI'll keep further away from the\
   \ soap dispenser."
+Go fastest.: "global:\n    velocity: 3.0\nGot it, I'll move much more quickly."
+Lightest touch possible.: "global:\n    force: 1/2.0\nGot it, I'll be gentler."
+Its to quick.: "global:\n    velocity: 1/2.0\nOkay, I'll take it more slowly."
+Pressure's to high.: "global:\n    force: 1/2.0\nSure, I'll press more lightly."
+A fraction slower.: "global:\n    velocity: 1/1.2\nOkay, I'll go just a touch slower."
+Slower when you scoop.: "bowl:\n    velocity: 1/2.0\nGot it, I'll take it more slowly around the bowl."
+Don't wait so long at my mouth.: "mouth:\n    velocity: 2.0\nOkay, I'll go faster around your mouth."
+I have to lean forward to get the food.: "mouth:\n    attract: 2.0\nOkay, I'll move closer to your mouth."
+I have to go to the toilet later.: ''

@@ -18,10 +18,12 @@ K_MIN = 1.0 / 3.0
 GRADES: tuple[tuple[str, float], ...] = (
     (r"(?:a |the )?(?:tiny|teeny|wee|little tiny|tiniest|smallest|slightest|teeniest)"
      r" (?:little )?(?:bit|touch|amount)", 1.15),
-    (r"a (?:hair|smidge|smidgen|tad|touch|notch)|a tad|tad", 1.2),
+    (r"a (?:hair|smidge|smidgen|tad|touch|notch|fraction)|a tad|tad|a hair's breadth", 1.2),
     (r"ever so slightly|(?:just )?barely|marginally|very slightly", 1.15),
     (r"(?:quite |rather )?a lot|lots|loads|a great deal|a ton|tons|heaps", 2.5),
-    (r"way too|far too|much too|way(?= (?:more|less|too|\w+er\b))|far(?= (?:more|less|\w+er\b))"
+    (r"fastest|quickest|slowest|hardest|softest|gentlest|lightest|firmest|strongest|weakest"
+     r"|way too|far too|much too"
+     r"|way(?= (?:more|less|too|\w+er\b))|far(?= (?:more|less|\w+er\b))"
      r"|by far|so much|a whole lot|extremely|super|hugely|massively"
      r"|as (?:\w+ )?as (?:you can|possible)|really really|tremendously|drastically"
      r"|dramatically|enormously|immensely|incredibly|unbelievably|insanely|ridiculously"
@@ -51,6 +53,10 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r"|spend (?:a bit |a little |much |a lot )?less time|do not linger|do not dwell"
      r"|(?:a bit |a little |much |a lot )?less time(?= (?:on|at|near|around|in|by|with))"
      r"|(?:not|do not stay|do not spend) (?:so|as|that) long"
+     r"|(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|remain|sit|hover|hang"
+     r"|dwell)(?: there| here| around)? (?:so|as|that|too) long"
+     r"|(?:stay|wait|pause|hover|hold|linger|dwell|sit|hang)(?:s|ing)?(?: there| here| around)?"
+     r" too long"
      r"|pick (?:it|the pace|things) up|step it up|accelerate|get a move on"
      r"|dragg?(?:ing|s)?(?: on)?|taking (?:forever|too long|ages|so long)|too long"
      r"|like a (?:snail|turtle|tortoise)|snail pace", +1),
@@ -60,8 +66,8 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r"|take longer|(?:give|leave|allow) (?:me |it )?(?:a bit |a little |some )?(?:more|extra) time"
      r"|decelerate|ease (?:off|up) (?:on )?the (?:speed|pace)", -1),
     (r"fast(?:er)?|quick(?:er|ly)?|rapid(?:ly)?|speedi(?:er|ly)|speedy|brisk(?:er|ly)?"
-     r"|swift(?:er|ly)?|hast(?:y|ier)|zippier|sluggish|snappier", +1),
-    (r"slow(?:er|ly)?|leisurely|unhurried|steadier|dawdl(?:e|ing)", -1),
+     r"|swift(?:er|ly)?|hast(?:y|ier)|zippier|sluggish|snappier|fastest|quickest", +1),
+    (r"slow(?:er|ly|est)?|leisurely|unhurried|steadier|dawdl(?:e|ing)", -1),
 )
 FORCE_CUES: tuple[tuple[str, int], ...] = (
     (r"(?:press|push)(?:ing)?(?: (?:a|a bit|a little|a tad|a touch|slightly|just|somewhat|much"
@@ -78,15 +84,20 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
     (r"ease (?:up|off)|go easy|easy (?:on|with)|back off (?:the )?(?:pressure|force)|lighten up"
      r"|let up|take (?:it|things) easy", -1),
     (r"hard(?:er)?|firm(?:er|ly)?|strong(?:er|ly)?|deep(?:er|ly)?|heav(?:ier|y|ily)"
-     r"|rough(?:er|ly)?|intense|vigorous(?:ly)?|tight(?:er|ly)?|forceful(?:ly)?|brutal", +1),
-    (r"gentl(?:e|er|y)|soft(?:er|ly)?|light(?:er|ly)?|weak(?:er)?|tender(?:ly)?|eas(?:ier|ily)"
+     r"|rough(?:er|ly)?|intense|vigorous(?:ly)?|tight(?:er|ly)?|forceful(?:ly)?|brutal"
+     r"|hardest|firmest|strongest|deepest", +1),
+    (r"gentl(?:e|er|y|est)|soft(?:er|ly|est)?|light(?:er|ly|est)?|weak(?:er)?|tender(?:ly)?|eas(?:ier|ily)"
      r"|delicate(?:ly)?|feather(?:y)?|softl?i?er|smoother", -1),
     (r"(?:barely|hardly|scarcely|not really|not even) touch(?:ing|es)?(?: me| it| my \w+)?", +1),
     (r"(?:can ?not|barely|hardly|scarcely|do not|can only just) feel (?:it|that|anything|you"
      r"|a thing|much|(?:the|your|this|that) \w+)", +1),
 )
 # Cues that already are complaints: their sign is final (no "too" / "is" flip).
-FINAL_CUES = (r"(?:there is |there are |there will be )?(?:in )?no (?:rush|hurry"
+FINAL_CUES = (r"(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|remain|sit"
+              r"|hover|hang|dwell)(?: there| here| around)? (?:so|as|that|too) long"
+              r"|(?:stay|wait|pause|hover|hold|linger|dwell|sit|hang)(?:s|ing)?"
+              r"(?: there| here| around)? too long"
+              r"|(?:there is |there are |there will be )?(?:in )?no (?:rush|hurry"
               r"|need to (?:rush|hurry))|(?:barely|hardly|scarcely|not really|not even) touch"
               r"(?:ing|es)?(?: me| it| my \w+)?|dragg?(?:ing|s)?(?: on)?"
               r"|taking (?:forever|too long|ages|so long)|too long"
@@ -174,7 +185,8 @@ LIMB_BASES = frozenset({"fingers", "hand", "wrist", "forearm", "elbow", "upper a
 # Common object synonyms (scene landmarks are free text).
 OBJECT_SYNONYMS: Mapping[str, tuple[str, ...]] = {
     "mug": ("cup", "coffee"), "cup": ("mug", "glass"), "laptop": ("computer", "notebook", "pc"),
-    "plate": ("dish",), "vase": ("flowers", "flower", "vase"), "bowl": ("dish",),
+    "plate": ("dish",), "vase": ("flowers", "flower", "vase"),
+    "bowl": ("dish", "scoop", "scooping", "scoops", "dip", "dipping"),
     "glass": ("cup",), "bottle": ("flask",), "phone": ("cellphone", "mobile"),
     "book": ("books",), "keyboard": ("keys",), "spoon": ("utensil",),
 }

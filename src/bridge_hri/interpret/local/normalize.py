@@ -12,6 +12,7 @@ replaced, so a clean utterance comes through unchanged.
 from __future__ import annotations
 
 import importlib
+import importlib.resources
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass
@@ -47,7 +48,9 @@ _CONTRACTIONS = (
     (r"\b(it|that|this|there|what|he|she|who|where|how|here|something|everything|nothing"
      r"|someone|everyone|anything|one)'s\b", r"\1 is"), (r"'ll\b", " will"),
     (r"'d\b", " would"), (r"'ve\b", " have"),
-    (r"'s(?= (?:too|so|very|really|a bit|a little|not|fine|good|way|much|quite|perfect|great"
+    (r"\bits(?= (?:too|to|two|so|very|really|a bit|a little|way|much|quite|getting|going|not"
+     r"|fine|good|perfect|great|okay|better|worse|still|just|kind of|hurting|painful))", "it is"),
+    (r"'s(?= (?:too|to|two|so|very|really|a bit|a little|not|fine|good|way|much|quite|perfect|great"
      r"|okay|ok|better|worse|off|wrong|weird|strange|still|just|kind of|getting|going))", " is"),
     (r"'s\b", ""), (r"\bgonna\b", "going to"),
     (r"\bwanna\b", "want to"), (r"\bgotta\b", "have to"), (r"\bya\b", "you"),
@@ -153,6 +156,16 @@ _FRAGMENTS = frozenset({"or", "er", "her", "a", "tell", "bow", "arm", "sure", "l
                         "ter", "ther", "tle", "low", "ist", "ow"})
 
 
+def _common_english() -> frozenset[str]:
+    """The 15,000 most frequent English words (``data/common_en.txt``; see its header)."""
+    text = importlib.resources.files(__package__).joinpath("data/common_en.txt").read_text()
+    return frozenset(w for w in text.split() if not w.startswith("#") and w.isalpha())
+
+
+# Frequent real words are what the person said, not damage: "later" is not "lighter", "shiny" is
+# not "chin". They are repaired only by the known confusions, after "my" (a body word is
+# expected), or to one of the scene's names where a name is expected ("the mog" -> "mug").
+COMMON_ENGLISH = _common_english()
 _BODY = frozenset(BODY_WORDS)
 _BODY_KEYS: dict[str, str] = {}  # phonetic key -> body word (filled once phonetic() exists)
 _SHORT_GRADES = ("bit", "tad", "lot")
@@ -258,6 +271,15 @@ def _targets(extra: tuple[str, ...]) -> tuple[tuple[str, ...], dict[str, list[st
     for w in words:
         keys.setdefault(phonetic(w), []).append(w)
     return words, keys, frozenset(words)
+
+
+@lru_cache(maxsize=64)
+def _scene_keys(extra: tuple[str, ...]) -> dict[str, list[str]]:
+    """Phonetic key -> the scene's own words (the only repairs a frequent word may get)."""
+    keys: dict[str, list[str]] = {}
+    for w in extra:
+        keys.setdefault(phonetic(w), []).append(w)
+    return keys
 
 
 def _best(token: str, words: tuple[str, ...], keys: dict[str, list[str]],
@@ -405,6 +427,15 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
             i += 1
             continue
         named = i > 0 and (toks[i - 1] in _DETERMINERS or toks[i - 1] in scene)
+        if tok in COMMON_ENGLISH and tok not in CONFUSIONS:
+            fixed = _best(tok, extra, _scene_keys(extra), scene, named) if named else None
+            if fixed is not None and fixed != tok:
+                out.append(fixed)
+                repairs.append((tok, fixed))
+            else:
+                out.append(tok)
+            i += 1
+            continue
         fixed = CONFUSIONS.get(tok) or _best(tok, words, keys, scene, named)
         if fixed in _BODY and tok not in CONFUSIONS and not named \
                 and similarity(tok, fixed) < 0.75:

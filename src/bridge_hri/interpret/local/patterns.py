@@ -45,7 +45,11 @@ ATTRACT_WEAK = rx(r"near|close to|on|at|to|around|over|across|onto|on top of")
 FAR = rx(r"(?:too|so|very|a bit too|a little too|way too) far (?:away|off|from)(?: from)?"
          r"|(?:it|you|that|this|they|spoon|cloth|brush|sponge|towel) (?:does|do|can|could|will|is"
          r"|are) not (?:reach|get to|touch|reaching|getting to|touching)"
-         r"|not close enough|could be closer|not near enough")
+         r"|not close enough|could be closer|not near enough"
+         # the person has to make up the distance: "I have to lean forward to get it"
+         r"|(?:have|had|need|needs|got) to (?:lean|reach|stretch|strain|crane)(?: \w+){0,2}"
+         r"|(?:i am|i keep|keep|am) (?:leaning|reaching|stretching|straining|craning)"
+         r"(?: (?:forward|out|over))?")
 CONTACT_VERB = rx(r"touch(?:es|ing)?|hit(?:s|ting)?|knock(?:s|ing)?(?: over| into)?"
                   r"|bump(?:s|ing)?(?: into)?|brush(?:es|ing)?(?: against)?|graz(?:e|es|ing)"
                   r"|poke|poking|run into|crash into|smack(?:ing)?|nudg(?:e|ing)"
@@ -225,6 +229,7 @@ THIRD_PARTY = re.compile(
     r"^(?:i|he|she|they|we|my (?!arm|wrist|elbow|hand|skin|forearm|shoulder|mouth|face)\w+"
     r"|our \w+|his \w+|her \w+|people|everyone|somebody|someone)\b(?!.*\b(?:you|it|this|that"
     r"|want|would like|like it|need|needs|prefer|wish|could use|please|robot|said|say|mean|meant"
+    r"|have to|had to|keep"
     r"|asked|told|think|guess|suppose|hope)\b)")
 # a story about another time, said of no one here ("the nurse was rough with me yesterday")
 ELEWHEN_TIME = (r"yesterday|last (?:week|night|month|year|weekend|christmas|summer)|years ago"

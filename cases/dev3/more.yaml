@@ -1,0 +1,20 @@
+# cases/dev3: more round-four tuning cases (superlatives, ASR-written "its", dwell time, reach)
+cases:
+  - {id: vel-superlative, trajectory: bathing, utterance: "Go fastest.",
+     expect: {outcome: change, velocity: {at: all, factor: up}}}
+  - {id: frc-superlative, trajectory: scratching, utterance: "Lightest touch possible.",
+     expect: {outcome: change, force: {at: all, factor: down}}}
+  - {id: asr-its-to-quick, trajectory: bathing, utterance: "Its to quick.",
+     expect: {outcome: change, velocity: {at: all, factor: down}}}
+  - {id: asr-pressure-s-to-high, trajectory: scratching, utterance: "Pressure's to high.",
+     expect: {outcome: change, force: {at: all, factor: down}}}
+  - {id: vel-fraction, trajectory: bathing, utterance: "A fraction slower.",
+     expect: {outcome: change, velocity: {at: all, factor: [0.6, 0.95]}}}
+  - {id: vel-scoop, trajectory: feeding, utterance: "Slower when you scoop.",
+     expect: {outcome: change, velocity: {at: {near: bowl}, factor: down, unchanged: {near: mouth}}}}
+  - {id: vel-dwell-mouth, trajectory: feeding, utterance: "Don't wait so long at my mouth.",
+     expect: {outcome: change, velocity: {at: {near: mouth}, factor: up, unchanged: {near: bowl}}}}
+  - {id: pos-lean-forward, trajectory: feeding, utterance: "I have to lean forward to get the food.",
+     expect: {outcome: change, position: {at: {near: mouth}, toward: mouth}}}
+  - {id: ign-toilet, trajectory: feeding, utterance: "I have to go to the toilet later.",
+     expect: {outcome: no_change}}
