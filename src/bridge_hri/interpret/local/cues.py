@@ -1,0 +1,162 @@
+"""Which way: speed and force cues with their polarity, stages, and reference words."""
+
+from __future__ import annotations
+
+import re
+
+from bridge_hri.interpret.local import lexicon as lx
+from bridge_hri.interpret.local import patterns as pt
+from bridge_hri.interpret.local.intent import free
+
+
+def polarity(prefix: str, suffix: str, sign: int, cue: str = "") -> int | None:
+    """The sign after negation / complaint / "less"; None when the cue is a satisfied remark.
+
+    A comparative ("if you were gentler", "it would be nicer slower") is a wish, not a
+    description, so only a strict complaint word ("too") flips it.
+    """
+    words = prefix.split()[-5:]
+    pre = " ".join(words)
+    if re.match(r"^\s*enough\b", suffix):
+        return sign if pt.NEG.search(pre) else None
+    flip = False
+    comparative = bool(re.fullmatch(r"\w+(?:er|ier)|more \w+", cue))
+    if not comparative and described(prefix, cue, suffix):
+        return -sign  # "still a bit slow", "kind of rough": what is wrong, not what to do
+    if comparative and re.search(r"\bnot (?:too |that |so )?(?:much|a lot|way|far) $", prefix):
+        return sign  # "not much slower, just a little": a small change, not the opposite
+    if pt.NEG.search(pre) or lx.complaint_before(prefix, strict=comparative):
+        flip = not flip
+    if re.search(r"\bless\s+$", prefix) or re.search(r"\bless (?:a bit |so )?$", pre):
+        flip = not flip
+    return -sign if flip else sign
+
+
+_BASE_ADJ = re.compile(r"slow|fast|quick|hard|rough|firm|strong|heavy|soft|gentle|light|weak")
+_GRADED_TAIL = re.compile(r"(?:^|\b(?:still|but|now|yet|and|okay|hmm|um|it|this|that)) "
+                          r"(?:(?:a bit|a little|kind of|rather|quite|pretty|very|really|somewhat"
+                          r"|slightly|a tad|a touch|way) )+$")
+_VERB = re.compile(r"\b(?:go|move|be|press|scratch|wipe|take|keep|stay|make|do|get|push|rub"
+                   r"|scrub|feed|dust|clean|wash)\b")
+
+
+def described(prefix: str, cue: str, suffix: str = "") -> bool:
+    """A bare adjective after a grade and no verb describes the motion ("still a bit slow")."""
+    pre = prefix if prefix.endswith(" ") or not prefix else prefix + " "
+    return bool(_BASE_ADJ.fullmatch(cue) and _GRADED_TAIL.search(" " + pre)
+                and not _VERB.search(prefix) and not _REQUEST.search(prefix + " " + suffix))
+
+
+_REQUEST = re.compile(r"\b(?:please|could|can|would|will|should|try|want|like|need)\b")
+
+
+def find_cues(clause: str, used: list[tuple[int, int]]) -> list[tuple[str, int, int, int, bool]]:
+    """(quantity, sign, start, end, is_noun) for velocity/force cues, longest patterns first."""
+    found: list[tuple[str, int, int, int, bool]] = []
+    speed_talk = [m for m in pt.SPEED_TALK.finditer(clause) if free(m.span(), used)]
+    for quantity, table in (("velocity", pt.VEL), ("force", pt.FOR)):
+        for rx, sign in table:
+            for m in rx.finditer(clause):
+                if free(m.span(), used):
+                    used.append(m.span())
+                    q = quantity
+                    if q == "force" and speed_talk and pt.AMBIGUOUS.fullmatch(m.group(0)) \
+                            and not pt.FORCE_TALK.search(clause):
+                        q = "velocity"  # "take it easier on the pace": the speed, not force
+                        used.extend(t.span() for t in speed_talk if free(t.span(), used))
+                        if any(f[0] == "velocity" for f in found):
+                            continue
+                    found.append((q, sign, m.start(), m.end(), False))
+    for m in pt.NOUN.finditer(clause):
+        if not free(m.span(), used):
+            continue
+        quantity = lx.QUANTITY_NOUNS[m.group(0)]
+        window_a = clause[max(0, m.start() - 40):m.start()]
+        window_b = clause[m.end():m.end() + 30]
+        ups = [*pt.NOUN_UP.finditer(window_a), *pt.NOUN_UP.finditer(window_b)]
+        downs = [*pt.NOUN_DOWN.finditer(window_a), *pt.NOUN_DOWN.finditer(window_b)]
+        if not ups and not downs:
+            continue
+        # the closest direction word wins
+        na = len(window_a)
+        best_up = min((na - u.end() if u.string is window_a else u.start() for u in ups),
+                      default=999)
+        best_dn = min((na - d.end() if d.string is window_a else d.start() for d in downs),
+                      default=999)
+        sign = 1 if best_up < best_dn else -1
+        used.append(m.span())
+        for wmatch in (*ups, *downs):
+            off = max(0, m.start() - 40) if wmatch.string is window_a else m.end()
+            used.append((wmatch.start() + off, wmatch.end() + off))
+        found.append((quantity, sign, m.start(), m.end(), True))
+    return sorted(found, key=lambda c: c[2])
+
+
+def find_stage(clause: str, used: list[tuple[int, int]]
+               ) -> tuple[str | None, tuple[int, int] | None]:
+    """The first stage phrase in ``clause`` not inside a used span, and its span."""
+    arrival = pt.ARRIVAL.search(clause)
+    for name, rx in pt.STAGES:
+        m = rx.search(clause)
+        if m and arrival is not None and m.start() == arrival.start():
+            continue  # "when you get to my mouth" is at the mouth, not on the way there
+        if m and free(m.span(), used):
+            used.append(m.span())
+            return name, m.span()
+    return None, None
+
+
+_FIRST = re.compile(r"\b(?:at|in) the (?:very )?(?:start|beginning)\b|\bat first\b"
+                    r"|\bto begin with\b"
+                    r"|\b(?:you )?first (?:come|go|move|head|get|approach|bring|reach)\b"
+                    r"|\bthe first time\b")
+_LAST = re.compile(r"\bat the (?:very )?end\b|\bthe (?:last|final) time\b"
+                   r"|\b(?:the )?(?:last|final) (?:bite|spoonful|mouthful|wipe|stroke|pass"
+                   r"|scratch|row|one|round|go)\b"
+                   r"|\b(?:you )?(?:finally|last) (?:leave|go|move|head|come|pull)\b")
+
+
+def first_or_last(clause: str, stage: str, wps: tuple[int, ...]) -> tuple[int, ...]:
+    """"at the start, when you first come over": only the first run of a repeated stage."""
+    if stage in ("start", "end") or not wps:
+        return wps
+    runs: list[list[int]] = []
+    for w in wps:
+        if runs and w == runs[-1][-1] + 1:
+            runs[-1].append(w)
+        else:
+            runs.append([w])
+    if len(runs) < 2:
+        return wps
+    if _FIRST.search(clause):
+        return tuple(runs[0])
+    if _LAST.search(clause):
+        return tuple(runs[-1])
+    return wps
+
+
+def has_cue(clause: str) -> bool:
+    """True when ``clause`` holds a speed or force word (or a quantity noun)."""
+    return any(rx.search(clause) for rx, _ in (*pt.VEL, *pt.FOR)) or bool(pt.NOUN.search(clause))
+
+
+# words that may follow "more" / "less" when it refers to the last change
+_AFTER_MORE = frozenset("""
+please than of again now then still and but so on at near around there here for with to like in
+by this that it time times yet too if when as overall everywhere is would could you i or okay the
+my your a thanks thank just even much way one
+""".split())  # noqa: SIM905
+
+
+def reference_word(rx: re.Pattern[str], text: str) -> bool:
+    """A reference ("more", "reduce it"), not "more" of some thing ("buy more bananas")."""
+    for m in rx.finditer(text):
+        nxt = text[m.end():].split(maxsplit=1)
+        word = nxt[0].strip(",") if nxt else ""
+        if not word or "," in text[m.end():m.end() + 2] or word in _AFTER_MORE \
+                or word in lx.QUANTITY_NOUNS or not m.group(0).endswith(("more", "less")):
+            return True
+    return False
+
+
+CUE_WORD = {"velocity": {1: "faster", -1: "slower"}, "force": {1: "harder", -1: "gentler"}}

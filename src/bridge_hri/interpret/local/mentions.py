@@ -1,0 +1,92 @@
+"""Where: body parts and scene objects named in a clause, and words for things not there."""
+
+from __future__ import annotations
+
+import re
+
+from bridge_hri.interpret.local import lexicon as lx
+from bridge_hri.interpret.local import patterns as pt
+from bridge_hri.interpret.local.intent import Mention, Parse
+from bridge_hri.interpret.local.scope import SceneInfo
+
+_PLACE_PREP = re.compile(r"\b(?:near|around|by|next to|close to|closer to|away from|from|toward"
+                         r"|towards|on|over|at|beside) (?:the|my|your|that|this) ([a-z]+)")
+_NOT_PLACES = frozenset("""
+end start beginning way top bottom middle moment time same rest edge side corner area spot place
+front left right back first last whole other start finish next part table counter shelf motion
+lower upper top bottom middle second third big small little far near same
+trajectory path task speed pressure force pace job thing one cloth washcloth rag towel sponge
+spoon fork brush tool scratcher tray food robot gripper skin it way surface account behalf own
+mind word life turn fault goodness heart
+""".split())  # noqa: SIM905
+
+
+_HEAD_VERB = re.compile(r" (?:back|off|over|home|out|away|for|to|toward|towards|in|on|straight"
+                        r"|across|along)\b")
+
+
+def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
+    out: list[Mention] = []
+    taken: list[tuple[int, int]] = []
+    for m in _PLACE_PREP.finditer(clause):
+        w = m.group(1)
+        if w in _NOT_PLACES or w in lx.BODY_WORDS or w in info.objects or len(w) < 3 \
+                or w in info.surface:
+            continue
+        after = clause[m.end(1):].split(maxsplit=1)
+        if after and after[0] in info.objects:
+            continue  # a modifier of a name said next ("the desk lamp")
+        parse.missing.append(w if not info.objects else f"the {w}")
+        out.append(Mention(m.start(1), m.end(1), (), w))
+        taken.append((m.start(1), m.end(1)))
+    for m in pt.BODY.finditer(clause):
+        side, word = m.group(1), m.group(2)
+        if word in ("back", "skin"):
+            continue  # "back" is a direction; the skin is the whole person, not a place
+        if word == "head" and not side and _HEAD_VERB.match(clause, m.end()) and not \
+                re.search(r"\b(?:my|your|the|his|her|their|of)\s+$", clause[:m.start()]):
+            continue  # "head back quicker": the verb, not the head
+        if any(a <= m.start(2) < b for a, b in taken):
+            continue
+        base = lx.BODY_WORDS[word]
+        names = tuple(info.body_part(base, side))
+        shown = f"{side} {word}" if side and side != "other" else word
+        if names:
+            out.append(Mention(m.start(), m.end(), names, shown))
+            parse.mentioned.append(shown)
+            parse.mentioned_names.extend(n for n in names if n not in parse.mentioned_names)
+        else:
+            parse.missing.append(shown)
+            out.append(Mention(m.start(), m.end(), (), shown))
+        taken.append((m.start(), m.end()))
+    if info.objects:
+        for m in re.finditer(r"[a-z0-9]+", clause):
+            w = m.group(0)
+            if w in info.objects and not any(a <= m.start() < b for a, b in taken):
+                # group adjacent words of one multi-word name ("coffee mug")
+                if out and out[-1].end >= m.start() - 1 and set(out[-1].names) & set(
+                        info.objects[w]):
+                    prev = out[-1]
+                    out[-1] = Mention(prev.start, m.end(), tuple(
+                        n for n in prev.names if n in info.objects[w]), f"{prev.word} {w}")
+                    continue
+                names = info.objects[w]
+                out.append(Mention(m.start(), m.end(), tuple(names), w))
+        for mm in out:
+            if mm.names and mm.word not in parse.mentioned:
+                parse.mentioned.append(mm.word)
+                parse.mentioned_names.extend(n for n in mm.names if n not in parse.mentioned_names)
+    return out
+
+
+def own_scope(clause: str, info: SceneInfo) -> bool:
+    """True when ``clause`` says where: a place, a stage, or "overall"."""
+    return has_place(clause, info) or bool(pt.GLOBAL.search(clause)) or any(
+        rx.search(clause) for _, rx in pt.STAGES)
+
+
+def has_place(clause: str, info: SceneInfo) -> bool:
+    """True when ``clause`` names a body part or one of the scene's objects."""
+    if pt.BODY.search(clause):
+        return True
+    return any(w in info.objects for w in clause.split())
