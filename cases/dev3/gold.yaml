@@ -66,3 +66,6 @@ Slower when you scoop.: "bowl:\n    velocity: 1/2.0\nGot it, I'll take it more s
 Don't wait so long at my mouth.: "mouth:\n    velocity: 2.0\nOkay, I'll go faster around your mouth."
 I have to lean forward to get the food.: "mouth:\n    attract: 2.0\nOkay, I'll move closer to your mouth."
 I have to go to the toilet later.: ''
+Keep away from the hob.: "stove:\n    attract: 1/2.0\nI'll keep further away from the stove."
+You've missed a spot near the sink.: "sink:\n    attract: 2.0\nI'll stay closer to the sink."
+You missed a bit.: "global:\n    clarification: true\nWhat would you like me to change?"

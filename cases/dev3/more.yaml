@@ -18,3 +18,10 @@ cases:
      expect: {outcome: change, position: {at: {near: mouth}, toward: mouth}}}
   - {id: ign-toilet, trajectory: feeding, utterance: "I have to go to the toilet later.",
      expect: {outcome: no_change}}
+  - {id: obj-ctr2-hob, trajectory: ../scenes/kitchen-counter.yaml, utterance: "Keep away from the hob.",
+     expect: {outcome: change, position: {at: {near: stove}, away_from: stove}}}
+  - {id: obj-ctr2-missed-by, trajectory: ../scenes/kitchen-counter.yaml,
+     utterance: "You've missed a spot near the sink.",
+     expect: {outcome: change, position: {at: {near: sink}, toward: sink}}}
+  - {id: obj-ctr2-missed, trajectory: ../scenes/kitchen-counter.yaml, utterance: "You missed a bit.",
+     expect: {outcome: clarify}}

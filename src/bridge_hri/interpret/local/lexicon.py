@@ -184,11 +184,36 @@ LIMB_BASES = frozenset({"fingers", "hand", "wrist", "forearm", "elbow", "upper a
 
 # Common object synonyms (scene landmarks are free text).
 OBJECT_SYNONYMS: Mapping[str, tuple[str, ...]] = {
-    "mug": ("cup", "coffee"), "cup": ("mug", "glass"), "laptop": ("computer", "notebook", "pc"),
-    "plate": ("dish",), "vase": ("flowers", "flower", "vase"),
+    # keyed by a landmark name's last word; what else people call it
+    "mug": ("cup", "coffee", "tea"), "cup": ("mug", "glass", "coffee", "tea"),
+    "glass": ("cup", "tumbler", "drink"), "tumbler": ("glass", "cup"), "bottle": ("flask",),
+    "laptop": ("computer", "notebook", "pc"), "computer": ("pc", "laptop"),
+    "monitor": ("screen", "display", "computer"), "screen": ("monitor", "display"),
+    "display": ("screen", "monitor"), "television": ("tv", "telly", "screen"),
+    "tv": ("telly", "television", "screen"), "keyboard": ("keys",), "phone": ("cellphone",
+                                                                             "mobile"),
+    "lamp": ("light",), "light": ("lamp",), "plate": ("dish",), "vase": ("flowers", "flower"),
     "bowl": ("dish", "scoop", "scooping", "scoops", "dip", "dipping"),
-    "glass": ("cup",), "bottle": ("flask",), "phone": ("cellphone", "mobile"),
-    "book": ("books",), "keyboard": ("keys",), "spoon": ("utensil",),
+    "plant": ("pot", "plants", "flowers", "greenery"), "flowerpot": ("plant", "pot"),
+    "book": ("books", "novel"), "books": ("book",), "spoon": ("utensil",),
+    "stove": ("hob", "cooker", "oven", "range", "burner"), "hob": ("stove", "cooker"),
+    "oven": ("stove", "cooker"), "cooker": ("stove", "hob", "oven"),
+    "sink": ("basin", "washbasin"), "basin": ("sink",), "tap": ("faucet",), "faucet": ("tap",),
+    "fridge": ("refrigerator",), "refrigerator": ("fridge",), "kettle": ("jug",),
+    "latch": ("catch", "handle", "lock"), "handle": ("knob",), "knob": ("handle",),
+    "rail": ("rod", "pole", "bar"), "rod": ("rail", "pole"), "pole": ("rail", "rod"),
+    "curtain": ("curtains", "drapes"), "curtains": ("curtain", "drapes"),
+    "sofa": ("couch", "settee"), "couch": ("sofa", "settee"), "chair": ("seat",),
+    "seat": ("chair",), "pillow": ("cushion",), "cushion": ("pillow",),
+    "remote": ("controller", "clicker"), "picture": ("photo", "painting", "frame"),
+    "photo": ("picture", "photograph"), "painting": ("picture",),
+    "hook": ("peg", "hanger"), "switch": ("button",), "button": ("switch",),
+    "dispenser": ("pump",), "bin": ("trash", "rubbish", "garbage"), "trash": ("bin",),
+    "box": ("container", "crate"), "container": ("box", "tub"), "tin": ("can",), "can": ("tin",),
+    "jar": ("pot",), "sticker": ("decal", "label"), "label": ("sticker",),
+    "vise": ("vice", "clamp"), "vice": ("vise", "clamp"), "clamp": ("vise", "vice"),
+    "wheel": ("steering",), "dashboard": ("dash",), "vent": ("grille", "grill"),
+    "mirror": ("looking glass",), "toolbox": ("tools",), "clock": ("timer",),
 }
 
 # Conversation references.
@@ -261,7 +286,7 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:weird|strange|odd|off|wrong|b
            r"|expected|had in mind|like|want)|not (?:happy|pleased|satisfied)|unhappy|dissatisfied"
            r"|(?:not|never) (?:quite |really |exactly )?(?:what|how) (?:i|it should)"
            r"|not (?:clean|done) (?:yet|enough)|still (?:dirty|wet|itchy|itches)"
-           r"|missed (?:a |some )?spots?|(?:more|less) (?:comfortable|pleasant)|nicer")
+           r"|missed (?:a |some )?spots?|(?:missed|missing|skipped) (?:a bit|some|bits|a patch)|(?:more|less) (?:comfortable|pleasant)|nicer")
 
 _COMPLAINT = re.compile(
     r"\b(?:too|overly|way too|far too|so|excessively"

@@ -40,7 +40,9 @@ ATTRACT_STRONG = rx(r"closer|nearer|toward(?:s)?|approach|in closer|more on|more
                     r"|focus(?: more)? on"
                     r"|concentrate (?:more )?(?:on|near|around|at)"
                     r"|focus (?:more )?(?:near|around|at)"
-                    r"|over to|aim for|head (?:for|to)|lean in|come in|move in")
+                    r"|over to|aim for|head (?:for|to)|lean in|come in|move in"
+                    r"|(?:missed|missing|skipped|left) (?:a bit|a spot|some|a patch|a streak|bits"
+                    r"|spots)(?= (?:by|near|around|next to|at|over by|beside|in front of) )")
 ATTRACT_WEAK = rx(r"near|close to|on|at|to|around|over|across|onto|on top of")
 FAR = rx(r"(?:too|so|very|a bit too|a little too|way too) far (?:away|off|from)(?: from)?"
          r"|(?:it|you|that|this|they|spoon|cloth|brush|sponge|towel) (?:does|do|can|could|will|is"
