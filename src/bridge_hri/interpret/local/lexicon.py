@@ -286,7 +286,8 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:weird|strange|odd|off|wrong|b
            r"|expected|had in mind|like|want)|not (?:happy|pleased|satisfied)|unhappy|dissatisfied"
            r"|(?:not|never) (?:quite |really |exactly )?(?:what|how) (?:i|it should)"
            r"|not (?:clean|done) (?:yet|enough)|still (?:dirty|wet|itchy|itches)"
-           r"|missed (?:a |some )?spots?|(?:missed|missing|skipped) (?:a bit|some|bits|a patch)|(?:more|less) (?:comfortable|pleasant)|nicer")
+           r"|missed (?:a |some )?spots?|(?:missed|missing|skipped) (?:a bit|some|bits|a patch)"
+           r"|(?:more|less) (?:comfortable|pleasant)|nicer")
 
 _COMPLAINT = re.compile(
     r"\b(?:too|overly|way too|far too|so|excessively"
