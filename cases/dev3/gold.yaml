@@ -69,3 +69,9 @@ I have to go to the toilet later.: ''
 Keep away from the hob.: "stove:\n    attract: 1/2.0\nI'll keep further away from the stove."
 You've missed a spot near the sink.: "sink:\n    attract: 2.0\nI'll stay closer to the sink."
 You missed a bit.: "global:\n    clarification: true\nWhat would you like me to change?"
+No, I meant slower.: "global:\n    velocity: 1/3.0\nGot it, I'll slow down."
+Not my wrist, my elbow.: "left wrist:\n    velocity: 1/2.0\nleft elbow:\n    velocity: 2.0\nOkay, I'll\
+  \ go faster around your elbow."
+Sorry, I meant the wrist.: "left elbow:\n    force: 2.0\nleft wrist:\n    force: 1/2.0\nOkay, I'll press\
+  \ more lightly around your wrist."
+Back off a bit.: "left elbow:\n    attract: 1/1.4\nSure, I'll keep a little further away from your elbow."

@@ -25,3 +25,27 @@ cases:
      expect: {outcome: change, position: {at: {near: sink}, toward: sink}}}
   - {id: obj-ctr2-missed, trajectory: ../scenes/kitchen-counter.yaml, utterance: "You missed a bit.",
      expect: {outcome: clarify}}
+  - id: hist-correct-direction
+    trajectory: bathing
+    history:
+      - {utterance: "Faster.", reply: "global:\n    velocity: 2.0\nI'm going faster."}
+    utterance: "No, I meant slower."
+    expect: {outcome: change, velocity: {at: all, factor: down}}
+  - id: hist-correct-place
+    trajectory: bathing
+    history:
+      - {utterance: "Faster at my wrist.", reply: "left wrist:\n    velocity: 2.0\nI'll go faster at your wrist."}
+    utterance: "Not my wrist, my elbow."
+    expect: {outcome: change, velocity: {at: {near: left elbow}, factor: up}}  # the wrist goes back
+  - id: hist-correct-place-sorry
+    trajectory: bathing
+    history:
+      - {utterance: "Gentler near the elbow.", reply: "left elbow:\n    force: 1/2.0\nI'll be gentler near your elbow."}
+    utterance: "Sorry, I meant the wrist."
+    expect: {outcome: change, force: {at: {near: left wrist}, factor: down}}  # the elbow goes back
+  - id: hist-implicit-away
+    trajectory: bathing
+    history:
+      - {utterance: "Closer to my elbow.", reply: "left elbow:\n    attract: 2.0\nI'll move closer to your elbow."}
+    utterance: "Back off a bit."
+    expect: {outcome: change, position: {at: {near: left elbow}, away_from: left elbow}}

@@ -88,3 +88,35 @@ def extend(last: Modification, names: tuple[str, ...], waypoints: tuple[int, ...
     if not factors or not names:
         return None
     return Modification(landmarks={n: LandmarkChange(**factors) for n in names})
+
+
+def _direction(mod: Modification, quantity: str) -> int:
+    """+1 / -1 / 0: which way ``mod`` changes ``quantity`` ("attract" for position)."""
+    logs = [math.log(c.attract) for c in mod.landmarks.values()] if quantity == "attract" else [
+        math.log(getattr(mod, quantity)),
+        *(math.log(getattr(c, quantity)) for c in mod.landmarks.values()),
+        *(math.log(getattr(w, quantity)) for w in mod.waypoints.values())]
+    total = sum(logs)
+    return 0 if abs(total) < 1e-9 else (1 if total > 0 else -1)
+
+
+def correct(last: Modification, new: Modification) -> Modification | None:
+    """"No, I meant slower" after "faster": take the last change back, then make the new one.
+
+    Only when ``new`` changes a quantity the last change moved the other way; otherwise the
+    new change simply adds to it (None).
+    """
+    for q in ("velocity", "force", "attract"):
+        a, b = _direction(last, q), _direction(new, q)
+        if a and b and a != b:
+            return last.inverse().then(new)
+    return None
+
+
+def move_to(last: Modification, names: tuple[str, ...]) -> Modification | None:
+    """"No, my elbow" after "faster at my wrist": the last change taken back and made at
+    ``names`` instead."""
+    at = extend(last, names)
+    if at is None:
+        return None
+    return last.inverse().then(at)

@@ -16,7 +16,14 @@ from bridge_hri.editing import DEFAULT, EditParams
 from bridge_hri.errors import ConfigError
 from bridge_hri.interpret.base import Context, Reply
 from bridge_hri.interpret.local import lexicon as lx
-from bridge_hri.interpret.local.history import extend, last_change, reference_change, rescope
+from bridge_hri.interpret.local.history import (
+    correct,
+    extend,
+    last_change,
+    move_to,
+    reference_change,
+    rescope,
+)
 from bridge_hri.interpret.local.normalize import (
     COMMON_WORDS,
     DOMAIN_WORDS,
@@ -62,6 +69,11 @@ _NO = re.compile(rf"^{_NO_WORD}(?:,? {_NO_WORD})*$")
 _RESUME = re.compile(r"^(?:okay |ok |alright |please |you can )*(?:keep going|continue|go on|"
                      r"carry on|resume|start again|go ahead|proceed|you can go)(?: now| please)*$")
 _EVEN = re.compile(r"\b(?:even|still|again)\b")
+# a correction of the last turn: "no, I meant slower", "no, my elbow", "not there, my elbow"
+_CORRECTION = re.compile(r"^(?:oh )?(?:(?:no|nope|nah|wrong|oops|sorry|not that|not there)\b"
+                         r"|not (?:my|the|your) \w+(?: \w+)?,)"
+                         r"|\bi (?:meant|said|wanted|asked for|was talking about)\b"
+                         r"|\b(?:wrong|other) (?:place|spot|one|side)\b")
 # "Jenny, could you ...": a name said first, then a comma, speaks to someone else in the room
 _VOCATIVE = re.compile(r"^\s*(?:(?:hey|oh|um|er|so|and|okay|ok) )?([A-Z][a-z]{2,})\s*,")
 _NOT_NAMES = frozenset("""
@@ -287,11 +299,23 @@ class LocalInterpreter:
             intents = p.intents
             if question_names:
                 intents = [self._rescoped(it, question_names) for it in intents]
+            elif any(it.implicit for it in intents):
+                last = last_change(context)
+                moved = tuple(n for n, c in last.landmarks.items() if c.attract != 1.0) \
+                    if last is not None else ()
+                if moved:  # "further away" after "closer to my elbow": from the elbow
+                    intents = [replace(it, names=moved) if it.implicit else it
+                               for it in intents]
             intents = [it for it in intents if it.names or it.quantity != "position"
                        or it.mode == "shift"]  # a move away from nothing named
             if not intents:
                 return self._ask(seed, conf=0.5)
             mod = build(intents)
+            last = last_change(context) if _CORRECTION.search(text) else None
+            fixed = correct(last, mod) if last is not None else None
+            if fixed is not None:  # "no, I meant slower": the last change back, then this one
+                return (fixed.clamped(lx.K_MIN, lx.K_MAX),
+                        assurance(_said_intents(intents, p, info), seed, self.verbosity), conf)
             even = bool(_EVEN.search(text))
             last = last_change(context) if even else None
             if last is not None and len(intents) == 1 and intents[0].where == "global" \
@@ -328,6 +352,16 @@ class LocalInterpreter:
             said = _said_mod(mod, info)
             return mod, assurance(said, seed, self.verbosity, even=even and not undo,
                                   undo=p.reference == "undo"), min(conf, 0.9)
+        last = last_change(context) if _CORRECTION.search(text) and p.mentioned_names \
+            and not p.missing else None
+        if last is not None:
+            named = tuple(n for n in p.mentioned_names if n not in last.landmarks) \
+                or tuple(p.mentioned_names)
+            there = move_to(last, named)
+            if there is not None:  # "no, my elbow": the last change, made there instead
+                return (there.clamped(lx.K_MIN, lx.K_MAX),
+                        assurance(_said_mod(extend(last, named) or there, info), seed,
+                                  self.verbosity), min(conf, 0.85))
         if p.stop_here:
             return self._ask(seed, kind="here", conf=0.6)
         if p.ack:
