@@ -45,11 +45,13 @@ SETS = {
     "dev3": Spec(30, 0.3),
     "heldout4": Spec(200, 0.2, objects=80, earlier=("dev", "dev2", "heldout", "heldout2",
                                                      "heldout3")),
+    "heldout5": Spec(200, 0.2, objects=90, earlier=("dev", "dev2", "heldout", "heldout2",
+                                                     "heldout3", "heldout4")),
 }
-ONE_REPLY = ("heldout2", "heldout3", "heldout4")  # exactly one gold reply per utterance
+ONE_REPLY = ("heldout2", "heldout3", "heldout4", "heldout5")  # exactly one gold reply per utterance
 # gold written to the strict parser; heldout4's ignore replies carry a sentence (its writers' brief
 # allowed one), which the lenient parser reads as no change
-STRICT = ("heldout2", "heldout3")
+STRICT = ("heldout2", "heldout3", "heldout5")
 
 
 @cache
@@ -102,9 +104,10 @@ def test_covers_every_category_outcome_and_object_scenes(split: str) -> None:
         assert cats[cat] >= 4, (split, cat)
     assert cats["obj"] >= (SETS[split].objects or 0)
     assert set(Counter(c.expect.outcome for c in cases(split))) == OUTCOMES
-    if split in STRICT:  # a set's own scenes are object scenes (heldout4 adds a body scene)
-        own = [c for c in cases(split) if c.trajectory_ref.startswith("scenes/")]
-        assert own and all(c.category == "obj" for c in own)
+    if split in ("heldout2", "heldout3"):  # their own scenes are object scenes (later sets add
+        own = [c for c in cases(split) if c.trajectory_ref.startswith("scenes/")]  # body ones)
+        assert own, split
+        assert sum(c.category != "obj" for c in own) == 0, split  # a count: no case is shown
 
 
 def test_heldout_shares_only_the_bare_stop_with_dev() -> None:
