@@ -376,3 +376,13 @@ def test_feeding_contact_complaints(utterance: str, expected: dict[str, str]) ->
 def test_one_move_said_twice_counts_once() -> None:
     m = ask("scratching", "Please scratch higher, toward the elbow.").modification
     assert m.landmarks["left elbow"].attract == pytest.approx(2.0)
+
+
+@pytest.mark.parametrize(("utterance", "metres"), [
+    ("Move 3 centimetres to the left.", 0.03), ("Move 2 mm left.", 0.002),
+    ("An inch to the right.", 0.0254), ("Half a centimetre lower.", 0.005),
+    ("Move 20 cm right.", 0.05),  # one utterance moves at most 5 cm (the editor's d_max)
+])
+def test_a_said_distance_is_the_shift(utterance: str, metres: float) -> None:
+    shift = ask("table-wiping", utterance).modification.shift
+    assert len(shift) == 1 and abs(abs(next(iter(shift.values()))) - metres) < 1e-9

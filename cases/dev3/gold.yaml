@@ -75,3 +75,6 @@ Not my wrist, my elbow.: "left wrist:\n    velocity: 1/2.0\nleft elbow:\n    vel
 Sorry, I meant the wrist.: "left elbow:\n    force: 2.0\nleft wrist:\n    force: 1/2.0\nOkay, I'll press\
   \ more lightly around your wrist."
 Back off a bit.: "left elbow:\n    attract: 1/1.4\nSure, I'll keep a little further away from your elbow."
+Move 3 centimetres to the left.: "global:\n    shift:\n        left: 0.03\nGot it, I'll move to the left."
+Move 2 mm left.: "global:\n    shift:\n        left: 0.002\nGot it, I'll move to the left."
+Quarter speed.: "global:\n    velocity: 1/3.0\nGot it, I'll go much slower."

@@ -49,3 +49,9 @@ cases:
       - {utterance: "Closer to my elbow.", reply: "left elbow:\n    attract: 2.0\nI'll move closer to your elbow."}
     utterance: "Back off a bit."
     expect: {outcome: change, position: {at: {near: left elbow}, away_from: left elbow}}
+  - {id: obj-tbl3-cm-left, trajectory: table-wiping, utterance: "Move 3 centimetres to the left.",
+     expect: {outcome: change, position: {at: all, direction: left}}}
+  - {id: obj-tbl3-mm, trajectory: table-wiping, utterance: "Move 2 mm left.",
+     expect: {outcome: change, position: {at: all, direction: left}}}
+  - {id: obj-tbl3-quarter-speed, trajectory: bathing, utterance: "Quarter speed.",
+     expect: {outcome: change, velocity: {at: all, factor: [0.3, 0.5]}}}

@@ -25,6 +25,7 @@ class Intent:
     explicit_global: bool = False
     implicit: bool = False  # the target was not named ("closer", "away from it")
     ambiguous: bool = False  # "take it easier": force unless the utterance talks about speed
+    distance: float | None = None  # a directional move's length when said ("3 cm") [m]
 
 
 @dataclass

@@ -49,6 +49,7 @@ from bridge_hri.modification import (
 )
 
 SHIFT_STEP = 0.02  # [m] default directional move ("move left")
+MAX_SHIFT = 0.05  # [m] the longest move one utterance asks for ("10 cm left" moves 5 cm)
 _KNOWN = frozenset(
     w for pat in (*(p for p, _ in lx.VELOCITY_CUES), *(p for p, _ in lx.FORCE_CUES), lx.UNDO,
                   lx.OTHER_WAY, lx.PARTIAL_UNDO, lx.MORE, lx.LESS, lx.UNCLEAR, lx.NOUN_UP,
@@ -151,7 +152,8 @@ def build(intents: list[Intent]) -> Modification:
         f = _clamp(it.k ** it.sign)
         if it.quantity == "position":
             if it.mode == "shift" and it.direction:
-                for axis, d in shift_from_direction(it.direction, shift_distance(it.k)).items():
+                step = min(it.distance, MAX_SHIFT) if it.distance else shift_distance(it.k)
+                for axis, d in shift_from_direction(it.direction, step).items():
                     shift[axis] = shift.get(axis, 0.0) + d
             else:
                 for n in it.names:

@@ -117,7 +117,8 @@ NOUN_UP = (r"twice|too little|too (?:low|weak|small|light|soft|gentle|slow)|not 
            r"|raise"
            r"|more|higher|boost|up|add|bump|crank|extra|greater"
            r"|double|triple|turn up|bring up|pump")
-NOUN_DOWN = (r"half|halve|a third of|too much|hardly any|barely any|very little|almost no"
+NOUN_DOWN = (r"half|halve|a third of|third|quarter"
+             r"|too much|hardly any|barely any|very little|almost no"
              r"|not (?:so|as|that|quite so|quite as) much|not (?:so|as|that) (?:strong|hard|firm)"
              r"|minimal|too (?:strong|high|big|intense|hard|heavy|fast|quick)"
              r"|excessive|decrease|(?:is|are|seems|feels|got) (?:\w+ ){0,2}(?:high|strong|intense)"

@@ -25,11 +25,33 @@ def grade(text: str, at: int | None = None, cue_len: int = 0) -> tuple[float, bo
     return lx.DEFAULT_K, False
 
 
+_UNITS = {"mm": 0.001, "millimetre": 0.001, "millimeter": 0.001, "cm": 0.01, "centimetre": 0.01,
+          "centimeter": 0.01, "inch": 0.0254, "inches": 0.0254}
+_AMOUNT = {"a": 1.0, "an": 1.0, "one": 1.0, "two": 2.0, "three": 3.0, "four": 4.0, "five": 5.0,
+           "half a": 0.5, "half an": 0.5, "a couple of": 2.0, "a few": 3.0}
+DISTANCE = re.compile(r"\b(\d+(?:\.\d+)?|half an?|a couple of|a few|an?|one|two|three|four|five)"
+                       r"\s*(mm|millimet(?:re|er)s?|cm|centimet(?:re|er)s?|inch(?:es)?)\b")
+
+
+def distance(clause: str) -> float | None:
+    """Metres named in ``clause`` ("3 cm", "an inch", "half a centimetre"), or None."""
+    m = DISTANCE.search(clause)
+    if m is None:
+        return None
+    amount = _AMOUNT.get(m.group(1)) or float(m.group(1))
+    unit = m.group(2)
+    per = _UNITS.get(unit) or _UNITS.get(unit.rstrip("s")) or _UNITS["cm"]
+    return amount * per
+
+
 def magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
                ) -> tuple[int, float, bool]:
     """(sign, k, graded) from numbers, then graded words near the cue."""
     if re.search(r"\bhalf (?:as|the|of the|speed|pace|pressure|force)\b", clause):
         return -1, 2.0, True
+    m = re.search(r"\b(third|quarter)(?: of the| the)? (?:speed|pace|pressure|force)\b", clause)
+    if m:  # "quarter speed": a quarter of it (within the bound of one change)
+        return -1, min(3.0 if m.group(1) == "third" else 4.0, lx.K_MAX), True
     m = re.search(r"(\d+(?:\.\d+)?)\s*percent", clause)
     if m:
         p = float(m.group(1)) / 100.0

@@ -22,7 +22,13 @@ from bridge_hri.interpret.local.cues import (
     reference_word,
 )
 from bridge_hri.interpret.local.intent import Intent, Parse, free, log_power, merge
-from bridge_hri.interpret.local.magnitude import GRADE_ONLY, grade, magnitude
+from bridge_hri.interpret.local.magnitude import (
+    DISTANCE,
+    GRADE_ONLY,
+    distance,
+    grade,
+    magnitude,
+)
 from bridge_hri.interpret.local.mentions import find_mentions, has_place, own_scope
 from bridge_hri.interpret.local.scope import SceneInfo
 
@@ -30,6 +36,9 @@ __all__ = ["GRADE_ONLY", "Intent", "Parse", "grade", "log_power", "parse"]
 
 
 def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> list[Intent]:
+    measured = distance(clause)  # "move 2 cm left": the length, then the words without it
+    if measured is not None:
+        clause = " ".join(DISTANCE.sub(" ", clause).split())
     used: list[tuple[int, int]] = []
     stage, stage_span = find_stage(clause, used)
     mentions = find_mentions(clause, info, parse)
@@ -110,7 +119,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                     if pt.ME.search(clause[m.end():]) and "back" in info.frame_dirs:
                         # the frame is the speaker's: toward me = back, away from me = forward
                         pos.append(Intent("position", 1, k, graded, "global", mode="shift",
-                                          direction="back" if s > 0 else "forward"))
+                                          direction="back" if s > 0 else "forward",
+                                          distance=measured))
                     elif pt.ME.search(clause[m.end():]):
                         parse.blocked.append("position")
                     elif s < 0:  # "keep your distance": from the place asked about, if any
@@ -184,7 +194,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                     break
             d = "up" if sign > 0 else "down"
             if d in info.frame_dirs:
-                pos.append(Intent("position", 1, k, graded, "global", mode="shift", direction=d))
+                pos.append(Intent("position", 1, k, graded, "global", mode="shift", direction=d,
+                                  distance=measured))
             else:
                 parse.blocked.append(d)
             break
@@ -226,7 +237,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 _, k, graded = magnitude(clause, clause[:m.end()], clause[m.end():], 1)
                 if d in info.frame_dirs:
                     pos.append(Intent("position", 1, k, graded, "global", mode="shift",
-                                      direction=d))
+                                      direction=d, distance=measured))
                 else:
                     parse.blocked.append(d)
     # velocity / force
