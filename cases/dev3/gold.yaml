@@ -78,3 +78,36 @@ Back off a bit.: "left elbow:\n    attract: 1/1.4\nSure, I'll keep a little furt
 Move 3 centimetres to the left.: "global:\n    shift:\n        left: 0.03\nGot it, I'll move to the left."
 Move 2 mm left.: "global:\n    shift:\n        left: 0.002\nGot it, I'll move to the left."
 Quarter speed.: "global:\n    velocity: 1/3.0\nGot it, I'll go much slower."
+Thanks, you may stop now.: "global:\n    stop: true\nStopping now."
+Right, time to stop.: "global:\n    stop: true\nStopping now."
+You can stop rushing.: "global:\n    velocity: 1/2.0\nOkay, I'll take it more slowly."
+It isn't getting all the way up to my elbow.: "left elbow:\n    attract: 2.0\nI'll stay closer to your\
+  \ elbow."
+You haven't reached my wrist yet.: "left wrist:\n    attract: 2.0\nOkay, I'll move closer to your wrist."
+Slow down a lot, I can't keep up with you.: "global:\n    velocity: 1/2.5\nI'll go much slower."
+Can you heat my soup up?: ''
+My son set the robot up for me.: ''
+Slower, and not so close to my elbow.: "global:\n    velocity: 1/2.0\nleft elbow:\n    attract: 1/2.0\n\
+  Got it, I'll slow down and keep further away from your elbow."
+Less forced on my mouth.: "mouth:\n    force: 1/2.0\nI'll be gentler around your mouth."
+Properly scrub my knee.: "left knee:\n    force: 2.0\nOkay, I'll press harder around your knee."
+Go easy on my need.: "left knee:\n    force: 1/2.0\nOkay, I'll press more lightly around your knee."
+Get right in under the laptop, it's dusty.: "laptop:\n    attract: 2.0\nOkay, I'll move closer to the\
+  \ laptop."
+Work closer to my end.: "global:\n    shift:\n        back: 0.02\nOkay, I'll move back."
+Hmm, I'm not too fond of that.: "global:\n    clarification: true\nHow can I make this better for you?"
+That isn't working for me.: "global:\n    clarification: true\nHow can I make this better for you?"
+Something's slightly wrong near the plate.: "global:\n    clarification: true\nHow can I make this better\
+  \ for the plate?"
+Go steady near my wrist.: "left wrist:\n    velocity: 1/2.0\nSure, I'll go slower around your wrist."
+The postman is late again.: ''
+There's a spider on the ceiling.: ''
+Directly on my wrist.: "left wrist:\n    attract: 2.0\nSure, I'll stay closer to your wrist."
+It's not quite right at my wrist.: "global:\n    clarification: true\nWhat should I do differently with\
+  \ your wrist?"
+Don't hurry toward me.: "waypoint 1:\n    velocity: 1/2.0\nwaypoint 2:\n    velocity: 1/2.0\nGot it, I'll\
+  \ slow down on the way to you."
+Head back up to my mouth more slowly.: "waypoint 5:\n    velocity: 1/2.0\nwaypoint 6:\n    velocity: 1/2.0\n\
+  waypoint 12:\n    velocity: 1/2.0\nwaypoint 13:\n    velocity: 1/2.0\nwaypoint 19:\n    velocity: 1/2.0\n\
+  waypoint 20:\n    velocity: 1/2.0\nSure, I'll take it more slowly on the way to you."
+Slower all along it.: "global:\n    velocity: 1/2.0\nGot it, I'll take it more slowly."

@@ -13,7 +13,9 @@ import re
 
 _LEAD = (r"(?:(?:please|robot|hey|ok|okay|no|oh|wait|ow|ouch|ah|just|whoa|woah|hold on|i said"
          r"|now|so|and|then|now just"
-         r"|can you|could you|would you|will you|i want you to|i need you to)[\s,!.]*)*")
+         r"|can you|could you|would you|will you|i want you to|i need you to"
+         r"|you can|you may|you could|you should|you can just|you can go ahead and|time to"
+         r"|let us|lets|let's|i think you can|i would like you to|go ahead and)[\s,!.]*)*")
 _TAIL = (r"(?:please|now|right now|immediately|at once|stop|it|this instant"
          r"|for now|(?:for )?(?:a|one) (?:second|moment|bit|minute|sec|mo|tick))")
 # "stop <task verb>ing": the task itself, not one of its qualities (those are changes).

@@ -151,6 +151,10 @@ my your a thanks thank just even much way one
 def reference_word(rx: re.Pattern[str], text: str) -> bool:
     """A reference ("more", "reduce it"), not "more" of some thing ("buy more bananas")."""
     for m in rx.finditer(text):
+        before = text[:m.start()]
+        if m.group(0) == "again" and len(before.split()) > 3 and not re.search(
+                r"\b(?:do|did|it|that|this|same|more|go|once|yes|please|and|then)\W*$", before):
+            continue  # "there's a robin on the fence again": news, not "do it again"
         nxt = text[m.end():].split(maxsplit=1)
         word = nxt[0].strip(",") if nxt else ""
         if not word or "," in text[m.end():m.end() + 2] or word in _AFTER_MORE \

@@ -16,6 +16,7 @@ from bridge_hri.editing import DEFAULT, EditParams
 from bridge_hri.errors import ConfigError
 from bridge_hri.interpret.base import Context, Reply
 from bridge_hri.interpret.local import lexicon as lx
+from bridge_hri.interpret.local.cues import has_cue
 from bridge_hri.interpret.local.history import (
     correct,
     extend,
@@ -70,6 +71,9 @@ _NO = re.compile(rf"^{_NO_WORD}(?:,? {_NO_WORD})*$")
 _RESUME = re.compile(r"^(?:okay |ok |alright |please |you can )*(?:keep going|continue|go on|"
                      r"carry on|resume|start again|go ahead|proceed|you can go)(?: now| please)*$")
 _EVEN = re.compile(r"\b(?:even|still|again)\b")
+# a statement of what is somewhere, with no request in it
+_NEWS = re.compile(r"^(?:oh |look,? |hey,? )?(?:there is|there are|there was|there were|i see|i saw"
+                   r"|i can see|someone is|somebody is|the \w+ is|my \w+ is|it is raining)\b")
 # a correction of the last turn: "no, I meant slower", "no, my elbow", "not there, my elbow"
 _CORRECTION = re.compile(r"^(?:oh )?(?:(?:no|nope|nah|wrong|oops|sorry|not that|not there)\b"
                          r"|not (?:my|the|your) \w+(?: \w+)?,)"
@@ -299,7 +303,9 @@ class LocalInterpreter:
             p.reference, p.intents = p.alt_reference, []
         if p.intents:
             intents = p.intents
-            if question_names:
+            whole = set(info.person) or set(info.visited)
+            if question_names and not (whole and whole <= set(question_names)):
+                # (a question about the whole limb being worked on leaves the answer global)
                 intents = [self._rescoped(it, question_names) for it in intents]
             elif any(it.implicit for it in intents):
                 last = last_change(context)
@@ -368,7 +374,9 @@ class LocalInterpreter:
             return self._ask(seed, kind="here", conf=0.6)
         if p.ack:
             return Modification(), "", 0.9
-        if p.missing:
+        news = not has_cue(text) and not p.unclear and not any(
+            w.split()[-1] in lx.BODY_WORDS for w in p.missing) and _NEWS.search(text)
+        if p.missing and not news:  # ("there's a robin on the fence": news, not a request)
             miss = p.missing[0]
             return self._ask(seed, miss if miss.startswith("the ") else f"your {miss}",
                              kind="cannot", conf=0.6)

@@ -60,7 +60,8 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r"|pick (?:it|the pace|things) up|step it up|accelerate|get a move on"
      r"|dragg?(?:ing|s)?(?: on)?|taking (?:forever|too long|ages|so long)|too long"
      r"|like a (?:snail|turtle|tortoise)|snail pace", +1),
-    (r"slow(?:ed|s|ing)? (?:it |things |this |yourself )?down|take (?:your|its|it|more|the) time"
+    (r"(?:go|going|take it|nice and|keep it|more) stead(?:y|ily|ier)"
+     r"|slow(?:ed|s|ing)? (?:it |things |this |yourself )?down|take (?:your|its|it|more|the) time"
      r"|spend (?:a bit |a little |much |a lot |some )?(?:more|extra|longer) time|linger(?:ing)?"
      r"|dwell(?:ing)?|(?:stay|wait|pause|hold|remain) (?:a bit |a little |much |a lot )?longer"
      r"|take longer|(?:give|leave|allow) (?:me |it )?(?:a bit |a little |some )?(?:more|extra) time"
@@ -80,6 +81,7 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
     (r"press(?:ing)? (?:down )?(?:harder|more(?! \w+ly| gentl| soft| light| careful)|firmer|in)"
      r"|push(?:ing)? (?:harder|more(?! \w+ly| gentl| soft| light)|in)"
      r"|dig(?:ging)? in|b(?:ear|ears|earing|ore) down|(?:press|push)(?:ing)? into"
+     r"|(?:really|properly|thoroughly|vigorously) (?:scrub|rub|scour|work at|go at|get into)"
      r"|put (?:some )?(?:more )?(?:weight|muscle|effort) (?:into|in)", +1),
     (r"ease (?:up|off)|go easy|easy (?:on|with)|back off (?:the )?(?:pressure|force)|lighten up"
      r"|let up|take (?:it|things) easy", -1),
@@ -271,7 +273,12 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:weird|strange|odd|off|wrong|b
            r"(?:good|right|great|nice|okay|ok|correct)|uncomfortable"
            r"|(?:do not|not) know about (?:this|that|it)|not (?:so |too |really |entirely )?sure"
            r" (?:about|of) (?:this|that|it)|unsure|uncertain|not convinced|iffy|dodgy"
-           r"|(?:have|got) (?:my |some )?doubts|watch out|look out|watch it|mind (?:the|my|your)"
+           r"|(?:have|got) (?:my |some )?doubts|not (?:so |too |that |very |really )?(?:keen|fond)"
+           r"|not (?:a |much of a |really a )?fan|not (?:doing it|working|cutting it) for me"
+           r"|(?:does|do) nothing for me|not my (?:thing|cup of tea)"
+           r"|something (?:is |feels |seems |looks )?"
+           r"(?:a bit |a little |slightly |just |not quite )?(?:off|wrong|not right|weird|funny"
+           r"|strange)|watch out|look out|watch it|mind (?:the|my|your)"
            r"|careful (?:of|with|around|near|by)|steady on|whoa+|woah+|easy (?:now|there)"
            r"|not (?:right|good|great|quite right|comfortable|nice|ideal|working)"
            r"|weird|strange|odd|something is off|off somehow|i do not like|do not like"

@@ -7,7 +7,9 @@ import re
 from bridge_hri.interpret.local import lexicon as lx
 from bridge_hri.interpret.local import patterns as pt
 from bridge_hri.interpret.local.intent import Mention, Parse
+from bridge_hri.interpret.local.normalize import phonetic, similarity
 from bridge_hri.interpret.local.scope import SceneInfo
+from bridge_hri.landmarks import split_side
 
 _PLACE_PREP = re.compile(r"\b(?:near|around|by|next to|close to|closer to|away from|from|toward"
                          r"|towards|on|over|at|beside) (?:the|my|your|that|this) ([a-z]+)")
@@ -25,6 +27,21 @@ _HEAD_VERB = re.compile(r" (?:back|off|over|home|out|away|for|to|toward|towards|
                         r"|across|along)\b")
 
 
+def _sounds_like(word: str, info: SceneInfo) -> tuple[str, ...]:
+    """The scene's body landmarks a word not in the scene was probably heard for ("press harder
+    on my chin" washing a shin, "not so hard on my need" at the knee), or ()."""
+    key = phonetic(word)
+    best: tuple[float, tuple[str, ...]] = (0.0, ())
+    for name in info.person:
+        base = split_side(name)[1]
+        k = phonetic(base)
+        sim = similarity(word, base)
+        if (k == key or ((key.startswith(k) or k.startswith(key)) and sim >= 0.5)) \
+                and sim > best[0] and word[0] in (base[0], "c", "k", "s", "n"):
+            best = (sim, tuple(n for n in info.person if split_side(n)[1] == base))
+    return best[1]
+
+
 def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
     out: list[Mention] = []
     taken: list[tuple[int, int]] = []
@@ -36,8 +53,14 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
         after = clause[m.end(1):].split(maxsplit=1)
         if after and after[0] in info.objects:
             continue  # a modifier of a name said next ("the desk lamp")
-        parse.missing.append(w if not info.objects else f"the {w}")
-        out.append(Mention(m.start(1), m.end(1), (), w))
+        heard = _sounds_like(w, info) if not info.objects else ()
+        if heard:
+            out.append(Mention(m.start(1), m.end(1), heard, w))
+            parse.mentioned.append(split_side(heard[0])[1])
+            parse.mentioned_names.extend(n for n in heard if n not in parse.mentioned_names)
+        else:
+            parse.missing.append(w if not info.objects else f"the {w}")
+            out.append(Mention(m.start(1), m.end(1), (), w))
         taken.append((m.start(1), m.end(1)))
     for m in pt.BODY.finditer(clause):
         side, word = m.group(1), m.group(2)
@@ -55,6 +78,10 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
             out.append(Mention(m.start(), m.end(), names, shown))
             parse.mentioned.append(shown)
             parse.mentioned_names.extend(n for n in names if n not in parse.mentioned_names)
+        elif heard := _sounds_like(word, info):
+            out.append(Mention(m.start(), m.end(), heard, split_side(heard[0])[1]))
+            parse.mentioned.append(split_side(heard[0])[1])
+            parse.mentioned_names.extend(n for n in heard if n not in parse.mentioned_names)
         else:
             parse.missing.append(shown)
             out.append(Mention(m.start(), m.end(), (), shown))

@@ -145,7 +145,8 @@ CONFUSIONS = {
 }
 # Real words that are damage only where a quantity noun goes ("too much precious on my elbow",
 # not "the vase is precious").
-CONTEXT_CONFUSIONS = {"precious": "pressure", "fresher": "pressure"}
+CONTEXT_CONFUSIONS = {"precious": "pressure", "fresher": "pressure", "forced": "force",
+                      "forces": "force", "speeds": "speed", "paced": "pace"}
 _QUANTITY_LEAD = frozenset({"much", "more", "less", "the", "some", "of", "little", "bit", "any",
                             "no", "your", "that", "this", "lighter", "softer", "harder", "firmer",
                             "extra", "lower", "higher", "enough"})

@@ -93,6 +93,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             if stage is not None and cues and not mentions and re.fullmatch(
                     r"toward|towards", m.group(0)) and re.match(r" me\b", clause[m.end():]):
                 continue  # "coming in toward me, slow down": where, not a move
+            if sign == 1 and cues and re.match(r" me\b", clause[m.end():]) and re.search(
+                    r"\b(?:rush|hurry|race|dash|zoom|speed|charge|fly|whizz|zip|shoot|creep"
+                    r"|crawl|dawdle)\w*(?: \w+)? $", clause[:m.start()]):
+                continue  # "don't rush over to me": how fast it comes, not a move
             used.append(m.span())
             targets = [i for i, mm in enumerate(mentions) if mm.start >= m.start()
                        and i not in position_targets] or [
@@ -142,7 +146,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 continue
             m = um
             if re.search(r"\b(?:turn|speed|hurry|pick|ease|slow|let|lighten|calm|give|tone|dial"
-                         r"|wind|settle|knock|cool|quiet|scale|toned|dialed|dialled"
+                         r"|wind|settle|knock|cool|quiet|scale|toned|dialed|dialled|keep|catch"
+                         r"|set|warm|heat|cheer|wake|fill|mess|eat|drink|use|sit|heal|dry|buck"
+                         r"|sum|add|break|shut|hang|wash|clear|lock|pack|open|write|look"
                          r"|finish\w*|wrap\w*|tidy\w*|end|ending|clean|cleaning|mop\w*)"
                          r"(?: \w+){0,2} $",
                          clause[:m.start()]) or (m.group(0) == "down" and re.search(
@@ -155,7 +161,13 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                         clause[m.end():]) and re.search(
                     r"\b(?:when|while|once|whenever|as|if)(?: \w+){1,3} $", clause[:m.start()]):
                 continue  # "when you're down by my wrist": where it is, not a move
-            if re.search(r"\b(?:turn|put|bring|keep)(?: \w+){1,2} $", clause[:m.start()]) \
+            if re.match(r" against\b", clause[m.end():]) or (re.search(
+                    r"\bright $", clause[:m.start()]) and re.match(r" (?:against|next to|by)\b",
+                                                                   clause[m.end():])):
+                continue  # "the leaves are right up against the window": where, not a move
+            if re.search(r"\b(?:turn|put|bring|keep|set|warm|heat|cool|clean|tidy|fill|wash|dry"
+                         r"|give|eat|drink|use|hang|lock|open|look)(?: \w+){1,2} $",
+                         clause[:m.start()]) \
                     and not re.search(r"\b(?:it|that|this|yourself|the (?:cloth|brush|spoon"
                                       r"|sponge|arm|tool|towel|scratcher|washcloth))(?: \w+)? $",
                                       clause[:m.start()]):
@@ -341,7 +353,9 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     comma_after: list[bool] = []
     leads: list[bool] = []  # the group's scope was said first ("near my elbow, go slower")
     for i, c in enumerate(clauses):
-        if groups and pt.EXCEPT_LEAD.match(c) and not has_cue(c) and has_place(c, info):
+        if groups and pt.EXCEPT_LEAD.match(c) and not has_cue(c) and has_place(c, info) \
+                and not re.search(r"\bnot (?:so|too|that|as) (?:close|near)|\b(?:away|distance"
+                                  r"|room|space|clear of)\b", c):  # "not so close to X": a move
             probe = Parse()
             find_mentions(c, info, probe)
             glob = [it for it in groups[-1][1] if it.quantity != "position"

@@ -41,12 +41,23 @@ ATTRACT_STRONG = rx(r"closer|nearer|toward(?:s)?|approach|in closer|more on|more
                     r"|concentrate (?:more )?(?:on|near|around|at)"
                     r"|focus (?:more )?(?:near|around|at)"
                     r"|over to|aim for|head (?:for|to)|lean in|come in|move in"
+                    r"|(?:get|go|reach|work|wipe|clean|scrub|dust) (?:right )?(?:in )?"
+                    r"(?:under|underneath|beneath|behind|in behind|into|round the back of)"
+                    r"(?= (?:the|my|your|that|this) )"
+                    r"|(?:(?<!quite )(?<!not )(?<!is )(?<!all )(?<!feels )(?<!looks )(?<!seems )"
+                    r"(?<!feel )(?<!look )(?<!seem )(?<!just )(?<!that )(?<!it )right|directly"
+                    r"|exactly|squarely|bang|smack) (?:on|over|at|onto)"
+                    r"(?= (?:the|my|your|that|this) )"
                     r"|(?:missed|missing|skipped|left) (?:a bit|a spot|some|a patch|a streak|bits"
                     r"|spots)(?= (?:by|near|around|next to|at|over by|beside|in front of) )")
 ATTRACT_WEAK = rx(r"near|close to|on|at|to|around|over|across|onto|on top of")
 FAR = rx(r"(?:too|so|very|a bit too|a little too|way too) far (?:away|off|from)(?: from)?"
          r"|(?:it|you|that|this|they|spoon|cloth|brush|sponge|towel) (?:does|do|can|could|will|is"
-         r"|are) not (?:reach|get to|touch|reaching|getting to|touching)"
+         r"|are|have|has) not (?:quite |really |properly |fully |even |actually |yet )?"
+         r"(?:reach(?:ing|ed)?|get(?:ting)? (?:right |all the way |quite )?(?:down |up |over "
+         r"|across |in |out )?(?:to|as far as)|got (?:right )?(?:down |up |over )?to"
+         r"|touch(?:ing|ed)?|mak(?:e|ing) it (?:down |up |over )?to|go(?:ing)? (?:far enough|all"
+         r" the way) (?:to|down to|up to))"
          r"|not close enough|could be closer|not near enough"
          # the person has to make up the distance: "I have to lean forward to get it"
          r"|(?:have|had|need|needs|got) to (?:lean|reach|stretch|strain|crane)(?: \w+){0,2}"
@@ -128,6 +139,8 @@ STAGES = (
                     r"|coming (?:toward|towards|to|at) me|before (?:you )?(?:touch|reach)\w*"
                     r"|com(?:e|ing) in|mov(?:e|ing) in"
                     r"|on (?:the|your) way (?:back )?to (?:my|the|your) \w+"
+                    r"|(?:go|going|head|heading|come|coming|move|moving|get|getting) back"
+                    r" (?:down |up |over )?to (?:my|the|your) \w+"
                     r"|^(?:and |then |when )?(?:coming|heading|moving|going|getting|on the way)"
                     r" (?:over |in |across |up |down )?(?:to|toward|towards) (?:me|my \w+|the \w+)"
                     r"|(?:coming|heading|on the way|on your way) over(?! to| there| here)"
@@ -269,7 +282,8 @@ SATISFIED = rx(r"(?:is|are|feels|seems) (?:fine|good|okay|great|perfect|right|ju
 STOP_HERE = rx(r"stop (?:right )?(?:here|there)|stay (?:right )?(?:here|there)|right there"
                r"|that (?:spot|place) is (?:good|right)"
                r"|(?:keep|stay) (?:at |on )?this (?:spot|place)")
-ME = rx(r"me|my body|my skin|you|the person|person|myself|him|her|them")
+ME = rx(r"me|my body|my skin|you|the person|person|myself|him|her|them"
+        r"|my (?:side|end|edge|bit)(?: of (?:the|it|this)(?: \w+)?)?")
 MOVE_VERB = rx(r"go(?:es|ing)?|mov(?:e|es|ing)|stay(?:ing)?|com(?:e|ing)|get(?:ting)?"
                r"|keep(?:ing)?|scratch(?:ing)?|wip(?:e|ing)|work(?:ing)?|stick"
                r"|remain|rub(?:bing)?|wash(?:ing)?|scrub(?:bing)?|clean(?:ing)?|aim|put"
