@@ -15,15 +15,18 @@ _LEAD = (r"(?:(?:please|robot|hey|ok|okay|no|oh|wait|ow|ouch|ah|just|whoa|woah|h
          r"|now|so|and|then|now just"
          r"|can you|could you|would you|will you|i want you to|i need you to"
          r"|you can|you may|you could|you should|you can just|you can go ahead and|time to"
-         r"|let us|lets|let's|i think you can|i would like you to|go ahead and)[\s,!.]*)*")
-_TAIL = (r"(?:please|now|right now|immediately|at once|stop|it|this instant"
+         r"|let us|lets|let's|i think you can|i would like you to|go ahead and"
+         r"|can we|could we|shall we|should we|i want to|i would like to|i need to|i want it to"
+         r"|i need it to|make it|please make it|i'd like you to|i'd like to)[\s,!.]*)*")
+_TAIL = (r"(?:please|now|right now|immediately|at once|stop|it|this instant|thanks|thank you"
+         r"|right there"  # the idiom for halting ("stop here" / "stop right here" are places)
          r"|for now|(?:for )?(?:a|one) (?:second|moment|bit|minute|sec|mo|tick))")
 # "stop <task verb>ing": the task itself, not one of its qualities (those are changes).
 _TASK = (r"(?:moving|wiping|scratching|feeding|washing|bathing|cleaning|dusting|scrubbing|rubbing"
          r"|everything|all motion|the motion|the task|what you are doing|what you're doing"
          r"|working|going|it|that|this|now|the robot|right now|immediately|pressing|pushing"
          r"|touching me|doing that|doing this|doing it"
-         r"|the arm|your arm"
+         r"|the arm|your arm|moving (?:the|your) arm"
          # any other "stop <verb>ing" said on its own is the task ("stop polishing"), except the
          # verbs of a quality or a contact, which are changes ("stop rushing", "stop poking me")
          r"|(?!(?:rush|hurry|dawdl|dragg|drag|linger|dwell|speed|slow|pok|jabb|bump|hitt|knock"
@@ -45,6 +48,11 @@ _EXPLICIT = re.compile(
 )
 
 
+# "we can stop here", "let's stop there": ending the session, not a place ("stop here" alone is)
+_ENDING = re.compile(r"^(?:(?:okay|ok|right|alright|so|well|i think|and)[\s,]+)*(?:we can|we could"
+                     r"|we should|let us|lets|let's|you can|time to|shall we|can we)[\s,]+stop"
+                     r"(?:[\s,]+(?:here|there|now|for (?:today|now|the day)|please|thanks))*"
+                     r"[\s,!.?]*$", re.IGNORECASE)
 _SEGMENTS = re.compile(r"[,.!;:?]+")
 
 
@@ -55,7 +63,7 @@ def is_explicit_stop(text: str) -> bool:
     stop!", "Ouch. Stop."): a stop said on its own anywhere is a stop.
     """
     t = " ".join(text.strip().split())
-    if _EXPLICIT.match(t):
+    if _EXPLICIT.match(t) or _ENDING.match(t):
         return True
     parts = [p.strip() for p in _SEGMENTS.split(t)]
     return len(parts) > 1 and any(p and _EXPLICIT.match(p) for p in parts)
