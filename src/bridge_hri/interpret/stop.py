@@ -19,7 +19,7 @@ _LEAD = (r"(?:(?:please|robot|hey|ok|okay|no|oh|wait|ow|ouch|ah|just|whoa|woah|h
          r"|can we|could we|shall we|should we|i want to|i would like to|i need to|i want it to"
          r"|i need it to|make it|please make it|i'd like you to|i'd like to)[\s,!.]*)*")
 _TAIL = (r"(?:please|now|right now|immediately|at once|stop|it|this instant|thanks|thank you"
-         r"|right there"  # the idiom for halting ("stop here" / "stop right here" are places)
+         r"|right there"  # the idiom for halting ("stop (right) here" is a place)
          r"|for now|(?:for )?(?:a|one) (?:second|moment|bit|minute|sec|mo|tick))")
 # "stop <task verb>ing": the task itself, not one of its qualities (those are changes).
 _TASK = (r"(?:moving|wiping|scratching|feeding|washing|bathing|cleaning|dusting|scrubbing|rubbing"
