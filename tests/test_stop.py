@@ -14,8 +14,8 @@ STOPS = ["Stop.", "STOP STOP", "please stop", "Stop the robot arm.", "Wait, wait
          "Stop moving your arm.", "Stop polishing."]
 NOT_STOPS = ["stop here", "Stop right here.", "stop going near my wrist", "stop pressing so hard",
              "stop the cloth here", "stop the pressure near my wrist", "don't stop",
-             "Stop going up so far toward my elbow.", "You can stop rushing.", "Stop there, please.",
-             "I want to stop at the elbow.", "Can you stop being so rough?"]
+             "Stop going up so far toward my elbow.", "You can stop rushing.",
+             "Stop there, please.", "I want to stop at the elbow.", "Can you stop being so rough?"]
 
 
 @pytest.mark.parametrize("text", STOPS)
