@@ -49,3 +49,13 @@ cases:
       - {utterance: "Do my leg differently.", reply: "global:\n    clarification: true\nWhat would you like me to change about your leg?"}
     utterance: "Slower all along it."
     expect: {outcome: change, velocity: {at: all, factor: down}}
+  - {id: pos-barely-reaching, trajectory: bathing, utterance: "You're barely reaching me.",
+     expect: {outcome: change, position: {at: {near: left wrist}, toward: left wrist}}}
+  - {id: pos-crowding, trajectory: bathing, utterance: "You're crowding me.",
+     expect: {outcome: change, position: {at: {near: left elbow}, away_from: left elbow}}}
+  - {id: pos-less-on, trajectory: bathing, utterance: "Less on my wrist, more on my elbow.",
+     expect: {outcome: change, position: {at: {near: left elbow}, toward: left elbow}}}
+  - {id: pos-wash-higher, trajectory: bathing, utterance: "Wash higher up.",
+     expect: {outcome: change, position: {at: {near: left elbow}, toward: left shoulder}}}
+  - {id: pos-clean-lower, trajectory: bathing, utterance: "Clean a bit lower down.",
+     expect: {outcome: change, position: {at: {near: left elbow}, toward: left wrist}}}

@@ -111,3 +111,12 @@ Head back up to my mouth more slowly.: "waypoint 5:\n    velocity: 1/2.0\nwaypoi
   waypoint 12:\n    velocity: 1/2.0\nwaypoint 13:\n    velocity: 1/2.0\nwaypoint 19:\n    velocity: 1/2.0\n\
   waypoint 20:\n    velocity: 1/2.0\nSure, I'll take it more slowly on the way to you."
 Slower all along it.: "global:\n    velocity: 1/2.0\nGot it, I'll take it more slowly."
+You're barely reaching me.: "left wrist:\n    attract: 2.0\nleft elbow:\n    attract: 2.0\nGot it, I'll\
+  \ move closer to your wrist."
+You're crowding me.: "left wrist:\n    attract: 1/2.0\nleft elbow:\n    attract: 1/2.0\nGot it, I'll give\
+  \ your wrist more room."
+Less on my wrist, more on my elbow.: "left wrist:\n    attract: 1/2.0\nleft elbow:\n    attract: 2.0\n\
+  Okay, I'll give your wrist more room and stay closer to your elbow."
+Wash higher up.: "left shoulder:\n    attract: 2.0\nOkay, I'll move further up toward your shoulder."
+Clean a bit lower down.: "left wrist:\n    attract: 1.4\nSure, I'll move a little further down toward\
+  \ your wrist."

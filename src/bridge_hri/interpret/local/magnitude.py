@@ -15,7 +15,7 @@ def grade(text: str, at: int | None = None, cue_len: int = 0) -> tuple[float, bo
         for m in rx.finditer(text):
             if at is None:
                 return k, True
-            if text[m.end():].startswith((" feel", " touch")):
+            if text[m.end():].startswith((" feel", " touch", " reach")):
                 continue  # "I can barely feel it" asks for more, not for a little more
             d = min(abs(m.end() - at), abs(m.start() - at))
             if best is None or d < best[0]:

@@ -145,13 +145,14 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             if um is None or not free(um.span(), used):
                 continue
             m = um
-            if re.search(r"\b(?:turn|speed|hurry|pick|ease|slow|let|lighten|calm|give|tone|dial"
+            if (m.group(0) in ("up", "down") and re.search(
+                    r"\b(?:turn|speed|hurry|pick|ease|slow|let|lighten|calm|give|tone|dial"
                          r"|wind|settle|knock|cool|quiet|scale|toned|dialed|dialled|keep|catch"
                          r"|set|warm|heat|cheer|wake|fill|mess|eat|drink|use|sit|heal|dry|buck"
                          r"|sum|add|break|shut|hang|wash|clear|lock|pack|open|write|look"
                          r"|finish\w*|wrap\w*|tidy\w*|end|ending|clean|cleaning|mop\w*)"
                          r"(?: \w+){0,2} $",
-                         clause[:m.start()]) or (m.group(0) == "down" and re.search(
+                         clause[:m.start()])) or (m.group(0) == "down" and re.search(
                     r"\b(?:press|push|bear|weigh|pressing|pushing|presses|pushes)(?: it)? $",
                     clause[:m.start()])) or (m.group(0) in ("lower", "upper", "higher")
                                              and re.search(r"\b(?:the|my|your|that|this) $",
@@ -165,7 +166,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                     r"\bright $", clause[:m.start()]) and re.match(r" (?:against|next to|by)\b",
                                                                    clause[m.end():])):
                 continue  # "the leaves are right up against the window": where, not a move
-            if re.search(r"\b(?:turn|put|bring|keep|set|warm|heat|cool|clean|tidy|fill|wash|dry"
+            if m.group(0) in ("up", "down") and re.search(
+                    r"\b(?:turn|put|bring|keep|set|warm|heat|cool|clean|tidy|fill|wash|dry"
                          r"|give|eat|drink|use|hang|lock|open|look)(?: \w+){1,2} $",
                          clause[:m.start()]) \
                     and not re.search(r"\b(?:it|that|this|yourself|the (?:cloth|brush|spoon"

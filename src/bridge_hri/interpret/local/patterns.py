@@ -59,6 +59,7 @@ FAR = rx(r"(?:too|so|very|a bit too|a little too|way too) far (?:away|off|from)(
          r"|touch(?:ing|ed)?|mak(?:e|ing) it (?:down |up |over )?to|go(?:ing)? (?:far enough|all"
          r" the way) (?:to|down to|up to))"
          r"|not close enough|could be closer|not near enough"
+         r"|(?:barely|hardly|scarcely|only just|not even) reach(?:ing|es)?"
          # the person has to make up the distance: "I have to lean forward to get it"
          r"|(?:have|had|need|needs|got) to (?:lean|reach|stretch|strain|crane)(?: \w+){0,2}"
          r"|(?:i am|i keep|keep|am) (?:leaning|reaching|stretching|straining|craning)"
