@@ -59,3 +59,9 @@ cases:
      expect: {outcome: change, position: {at: {near: left elbow}, toward: left shoulder}}}
   - {id: pos-clean-lower, trajectory: bathing, utterance: "Clean a bit lower down.",
      expect: {outcome: change, position: {at: {near: left elbow}, toward: left wrist}}}
+  - {id: vel-hang-about, trajectory: bathing, utterance: "Don't hang about near my elbow.",
+     expect: {outcome: change, velocity: {at: {near: left elbow}, factor: up}}}
+  - {id: stage-every-time-arrive, trajectory: scratching, utterance: "Every time you get to my wrist, slow down.",
+     expect: {outcome: change, velocity: {at: {near: left wrist}, factor: down}}}
+  - {id: frc-each-time-back-to, trajectory: scratching, utterance: "Gentler each time you come back to my wrist.",
+     expect: {outcome: change, force: {at: {near: left wrist}, factor: down}}}

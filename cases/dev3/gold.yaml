@@ -120,3 +120,8 @@ Less on my wrist, more on my elbow.: "left wrist:\n    attract: 1/2.0\nleft elbo
 Wash higher up.: "left shoulder:\n    attract: 2.0\nOkay, I'll move further up toward your shoulder."
 Clean a bit lower down.: "left wrist:\n    attract: 1.4\nSure, I'll move a little further down toward\
   \ your wrist."
+Don't hang about near my elbow.: "left elbow:\n    velocity: 2.0\nOkay, I'll go faster around your elbow."
+Every time you get to my wrist, slow down.: "left wrist:\n    velocity: 1/2.0\nGot it, I'll go slower\
+  \ around your wrist."
+Gentler each time you come back to my wrist.: "left wrist:\n    force: 1/2.0\nOkay, I'll use less pressure\
+  \ around your wrist."

@@ -98,7 +98,7 @@ def find_stage(clause: str, used: list[tuple[int, int]]
     arrival = pt.ARRIVAL.search(clause)
     for name, rx in pt.STAGES:
         m = rx.search(clause)
-        if m and arrival is not None and m.start() == arrival.start():
+        if m and arrival is not None and arrival.start() <= m.start() < arrival.end():
             continue  # "when you get to my mouth" is at the mouth, not on the way there
         if m and free(m.span(), used):
             used.append(m.span())

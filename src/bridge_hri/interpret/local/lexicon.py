@@ -63,6 +63,7 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
     (r"(?:go|going|take it|nice and|keep it|more) stead(?:y|ily|ier)"
      r"|slow(?:ed|s|ing)? (?:it |things |this |yourself )?down|take (?:your|its|it|more|the) time"
      r"|spend (?:a bit |a little |much |a lot |some )?(?:more|extra|longer) time|linger(?:ing)?"
+     r"|hang(?:ing)? (?:about|around)"
      r"|dwell(?:ing)?|(?:stay|wait|pause|hold|remain) (?:a bit |a little |much |a lot )?longer"
      r"|take longer|(?:give|leave|allow) (?:me |it )?(?:a bit |a little |some )?(?:more|extra) time"
      r"|decelerate|ease (?:off|up) (?:on )?the (?:speed|pace)", -1),

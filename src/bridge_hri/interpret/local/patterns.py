@@ -125,7 +125,8 @@ STAGES = (
                    r"|(?:going|heading|coming|getting) (?:back )?home"
                    r"|(?:going|heading|moving) back to (?:the start|where you started|your (?:home"
                    r"|starting|rest) \w+)")),
-    ("approach", rx(r"(?:when|while|as|whenever|before|if|where) (?:you are |you |it is |it )?"
+    ("approach", rx(r"(?:when|while|as|whenever|before|if|where|each time|every time|any time)"
+                    r" (?:you are |you |it is |it )?"
                     r"(?:first |just |then |still )?"
                     r"(?:com(?:e|es|ing)|mov(?:e|es|ing)|go(?:ing)?|head(?:s|ing)?"
                     r"|approach(?:es|ing)?|get(?:s|ting)?"
@@ -187,15 +188,18 @@ PLACE_PHRASE = re.compile(r"^(?:and |but |especially |mainly |mostly |only |just
 THERE = rx(r"there|there too|in there|at that (?:spot|place|part)|as well|same (?:place|spot)"
            r"|(?:that|this|those) (?:part|bit|section|stretch|stage|parts|bits)"
            r"|(?<=[a-z] )too$")
-ARRIVAL = rx(r"(?:when|once|as soon as|whenever|after|if|as|while|just as|right as)"
-             r" (?:you |it |the \w+ )?(?:get|gets|got"
+ARRIVAL = rx(r"(?:when|once|as soon as|whenever|after|if|as|while|just as|right as|each time"
+             r"|every time|any time)"
+             r" (?:you |it |the \w+ )?(?:get|gets|got|come back|comes back|get back|go back"
+             r"|return|returns"
              r"|reach|reaches|arrive|arrives|are|is|come|comes) (?:to |at |near |up to |close to "
              r"|closer to |near to |right up to |really close to |right by |by |next to "
              r"|(?:down|up|over|right) (?:by|at|near|to|around) )?"
              r"(?:my|the|your) \w+")
 # a clause that only says when ("while you're coming toward me, go slower")
 STAGE_LEAD = re.compile(r"^(?:and |but |so |then )?(?:just |right |only |even |especially )?"
-                        r"(?:when|while|as|whenever|once|before|after"
+                        r"(?:when|while|as|whenever|once|before|after|each time|every time"
+                        r"|any time|anytime|the moment|as soon as"
                         r"|on the way|on your way|during|in between|between|at the (?:start"
                         r"|end|beginning|finish)|at first|to begin with"
                         r"|(?:coming|heading|moving|going|getting|bringing|carrying|pulling"
