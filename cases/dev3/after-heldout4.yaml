@@ -65,3 +65,14 @@ cases:
      expect: {outcome: change, velocity: {at: {near: left wrist}, factor: down}}}
   - {id: frc-each-time-back-to, trajectory: scratching, utterance: "Gentler each time you come back to my wrist.",
      expect: {outcome: change, force: {at: {near: left wrist}, factor: down}}}
+  - {id: ign-other-subject-past, trajectory: bathing, utterance: "The queue at the chemist was so slow.",
+     expect: {outcome: ignore}}
+  - {id: ign-other-subject-these-days, trajectory: feeding, utterance: "Everybody rushes so much these days.",
+     expect: {outcome: no_change}}
+  - {id: ign-attributive, trajectory: bathing, utterance: "That's a soft towel.", expect: {outcome: ignore}}
+  - {id: ign-under-pressure, trajectory: scratching, utterance: "My son is under a lot of pressure.",
+     expect: {outcome: ignore}}
+  - {id: vel-your-arm, trajectory: bathing, utterance: "Your arm is going too fast.",
+     expect: {outcome: change, velocity: {at: all, factor: down}}}
+  - {id: vel-last-pass-was, trajectory: bathing, utterance: "The last pass was too quick.",
+     expect: {outcome: change, velocity: {at: all, factor: down}}}

@@ -125,3 +125,9 @@ Every time you get to my wrist, slow down.: "left wrist:\n    velocity: 1/2.0\nG
   \ around your wrist."
 Gentler each time you come back to my wrist.: "left wrist:\n    force: 1/2.0\nOkay, I'll use less pressure\
   \ around your wrist."
+The queue at the chemist was so slow.: ''
+Everybody rushes so much these days.: ''
+That's a soft towel.: ''
+My son is under a lot of pressure.: ''
+Your arm is going too fast.: "global:\n    velocity: 1/2.0\nOkay, I'll take it more slowly."
+The last pass was too quick.: "global:\n    velocity: 1/2.0\nSure, I'll take it more slowly."

@@ -16,6 +16,7 @@ from bridge_hri.editing import DEFAULT, EditParams
 from bridge_hri.errors import ConfigError
 from bridge_hri.interpret.base import Context, Reply
 from bridge_hri.interpret.local import lexicon as lx
+from bridge_hri.interpret.local import patterns as pt
 from bridge_hri.interpret.local.cues import has_cue
 from bridge_hri.interpret.local.history import (
     correct,
@@ -374,8 +375,10 @@ class LocalInterpreter:
             return self._ask(seed, kind="here", conf=0.6)
         if p.ack:
             return Modification(), "", 0.9
-        news = not has_cue(text) and not p.unclear and not any(
-            w.split()[-1] in lx.BODY_WORDS for w in p.missing) and _NEWS.search(text)
+        other = pt.OTHER_SUBJECT.match(text)
+        news = not p.unclear and not any(w.split()[-1] in lx.BODY_WORDS for w in p.missing) and (
+            (not has_cue(text) and _NEWS.search(text)) or (
+                other is not None and other.group(1) not in pt.MOTION_SUBJECTS))
         if p.missing and not news:  # ("there's a robin on the fence": news, not a request)
             miss = p.missing[0]
             return self._ask(seed, miss if miss.startswith("the ") else f"your {miss}",

@@ -71,6 +71,9 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
             continue  # "head back quicker": the verb, not the head
         if any(a <= m.start(2) < b for a, b in taken):
             continue
+        if word in ("arm", "arms", "hand", "hands", "fingers", "finger") and not side \
+                and clause[:m.start()].endswith("your "):
+            continue  # "your arm is too fast": the robot's arm, not a place on the person
         base = lx.BODY_WORDS[word]
         names = tuple(info.body_part(base, side))
         shown = f"{side} {word}" if side and side != "other" else word

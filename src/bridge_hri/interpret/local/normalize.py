@@ -230,6 +230,8 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\bkeep (?:it|that) up\b(?! (?:my|the|your|toward|towards|near|to|higher|further))",
      "that is good"),
     (r"\bkid gloves\b", "gently"),
+    (r"\bunder (?:a lot of |so much |some |too much |a bit of |a great deal of )?pressure\b",
+     "stressed"),  # "I'm under a lot of pressure at work"
     (r"\b(slow|speed|calm|ease|settle|turn) (?:her|him|them) (down|up|off)\b", r"\1 it \2"),
     (r"\b(?:step on it|put your foot down|chop chop|get cracking|shake a leg|look lively)\b",
      "faster"),

@@ -276,6 +276,16 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         final = noun or pt.FINAL.fullmatch(clause[a:b]) is not None
         if pt.THIRD_PARTY.match(clause) and not (final and not noun):
             continue  # "my son drives too fast", "I used to run fast" ("I can't feel it" is ours)
+        other = pt.OTHER_SUBJECT.match(clause)
+        if other and other.end() <= a and other.group(1) not in pt.MOTION_SUBJECTS \
+                and other.group(1) not in lx.BODY_WORDS and other.group(1) not in info.objects \
+                and other.group(1) not in info.surface and other.group(1) not in lx.QUANTITY_NOUNS:
+            continue  # "the traffic was slow this morning", "life moves so fast"
+        if re.search(r"\b(?:a|an)\s+$", prefix) and not re.search(r"(?:er|ly)$", clause[a:b]) \
+                and re.match(r" (?!(?:touch|stroke|strokes|pressure|hand|grip|pace|speed|rub"
+                             r"|scrub|wipe|scratch|motion|push|press|bit|little|lot|tad|go"
+                             r"|job|way|pass)\b)[a-z]+", suffix):
+            continue  # "that's a soft towel", "it's a hard life": a thing described
         if (re.search(r"\b(?:neither|nor)\s+$", prefix) and re.search(r"\bneither\b", clause)) \
                 or (not noun and re.search(
                     r"(?:^|\b(?:but|just|please|so|and|now) )(?:no|not any)\s+$", prefix)):

@@ -254,7 +254,27 @@ THIRD_PARTY = re.compile(
 # a story about another time, said of no one here ("the nurse was rough with me yesterday")
 ELEWHEN_TIME = (r"yesterday|last (?:week|night|month|year|weekend|christmas|summer)|years ago"
                 r"|the other day|when i was (?:young|little|a \w+)|as a (?:child|kid|boy|girl)"
-                r"|back in the day|a (?:week|month|year) ago")
+                r"|back in the day|a (?:week|month|year) ago|this morning|earlier today"
+                r"|these days|nowadays|in the old days|at work|at home|on the bus|on the news")
+# a sentence about some other thing ("the traffic was slow", "life moves so fast"): its subject
+# is neither the robot, its tool, the motion, the person's body nor anything in the scene
+OTHER_SUBJECT = re.compile(r"^(?:(?:oh|well|honestly|you know),? )*"
+                           r"(?:the |my |our |his |her |their )?"
+                           r"([a-z]+)(?: (?:at|in|on|of|from|near|by|down|up) (?:the |my |a |our )?"
+                           r"[a-z]+)? (?:(?:was|were|had been|moved|went|got|ran|drove|felt"
+                           r"|seemed)"
+                           r"|(?:is|are|moves|goes|gets|runs|drives|feels|seems)(?=.*\b(?:these"
+                           r" days|nowadays|always|usually|sometimes|every day|in general"
+                           r"|lately)\b))"
+                           r"\b(?!.*\b(?:you|please|could|would|can)\b)")
+MOTION_SUBJECTS = frozenset("""
+it this that you robot arm machine cloth washcloth rag towel sponge spoon fork brush scratcher tool
+gripper movement motion speed pace pressure force touch stroke strokes scratching wiping washing
+feeding cleaning everything thing which hand one what there here i we he she they pass passes
+wipe wipes scratch scratches bit part time round go approach way trip start end beginning finish
+last first second third spoonful bite mouthful row rows rub scrub contact landing move moves
+journey return retreat exit entry session
+""".split())  # noqa: SIM905
 ELSEWHEN = re.compile(r"^(?!.*\b(?:you|your|it|this|robot|today|now|again|still)\b).*\b(?:"
                       + ELEWHEN_TIME + r")\b")
 # how the person has been, over days ("I have been feeling much better this week"): small talk
