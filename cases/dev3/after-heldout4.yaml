@@ -76,3 +76,10 @@ cases:
      expect: {outcome: change, velocity: {at: all, factor: down}}}
   - {id: vel-last-pass-was, trajectory: bathing, utterance: "The last pass was too quick.",
      expect: {outcome: change, velocity: {at: all, factor: down}}}
+  - {id: clar-meh, trajectory: feeding, utterance: "Meh.", expect: {outcome: clarify}}
+  - {id: clar-kind-of-funny, trajectory: scratching, utterance: "It feels kind of funny.", expect: {outcome: clarify}}
+  - {id: clar-not-quite-yet, trajectory: bathing, utterance: "Not quite there yet.", expect: {outcome: clarify}}
+  - {id: clar-other-way-of-doing, trajectory: table-wiping, utterance: "Could you try a different way?",
+     expect: {outcome: clarify}}
+  - {id: clar-irritating, trajectory: bathing, utterance: "This is irritating my skin.", expect: {outcome: clarify}}
+  - {id: ign-funny-story, trajectory: bathing, utterance: "That's a funny story.", expect: {outcome: ignore}}

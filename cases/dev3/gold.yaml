@@ -131,3 +131,9 @@ That's a soft towel.: ''
 My son is under a lot of pressure.: ''
 Your arm is going too fast.: "global:\n    velocity: 1/2.0\nOkay, I'll take it more slowly."
 The last pass was too quick.: "global:\n    velocity: 1/2.0\nSure, I'll take it more slowly."
+Meh.: "global:\n    clarification: true\nWhat should I do differently?"
+It feels kind of funny.: "global:\n    clarification: true\nWhat would you like me to change?"
+Not quite there yet.: "global:\n    clarification: true\nHow can I make this better for you?"
+Could you try a different way?: "global:\n    clarification: true\nWhat would you like me to change?"
+This is irritating my skin.: "global:\n    clarification: true\nWhat should I do differently?"
+That's a funny story.: ''
