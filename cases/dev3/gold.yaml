@@ -137,3 +137,7 @@ Not quite there yet.: "global:\n    clarification: true\nHow can I make this bet
 Could you try a different way?: "global:\n    clarification: true\nWhat would you like me to change?"
 This is irritating my skin.: "global:\n    clarification: true\nWhat should I do differently?"
 That's a funny story.: ''
+Go towards the bottom.: "global:\n    shift:\n        down: 0.02\nOkay, I'll move down."
+Move toward the left side of the mirror.: "global:\n    shift:\n        left: 0.02\nOkay, I'll move to\
+  \ the left."
+Faster across the top.: "global:\n    velocity: 2.0\nGot it, I'll move more quickly."

@@ -28,3 +28,9 @@ cases:
      expect: {outcome: change, position: {at: all, direction: left}}}
   - {id: obj-mir-rail, trajectory: scenes/mirror.yaml, utterance: "Not so close to the soap pump.",
      expect: {outcome: change, position: {at: {near: soap dispenser}, away_from: soap dispenser}}}
+  - {id: obj-mir-toward-bottom, trajectory: scenes/mirror.yaml, utterance: "Go towards the bottom.",
+     expect: {outcome: change, position: {at: all, direction: down}}}
+  - {id: obj-mir-left-side-of, trajectory: scenes/mirror.yaml, utterance: "Move toward the left side of the mirror.",
+     expect: {outcome: change, position: {at: all, direction: left}}}
+  - {id: obj-mir-faster-across-top, trajectory: scenes/mirror.yaml, utterance: "Faster across the top.",
+     expect: {outcome: change, velocity: {at: all, factor: up}}}

@@ -158,7 +158,7 @@ SHIFT_DIRS: Mapping[str, str] = {
     "left": "left", "right": "right", "forward": "forward", "forwards": "forward",
     "ahead": "forward", "front": "forward", "backward": "back", "backwards": "back", "back": "back",
     "up": "up", "upward": "up", "upwards": "up", "higher": "up", "down": "down",
-    "downward": "down", "downwards": "down", "lower": "down",
+    "downward": "down", "downwards": "down", "lower": "down", "top": "up", "bottom": "down",
 }
 
 # Body words -> the base name used by bridge_hri.landmarks (chains and groups).

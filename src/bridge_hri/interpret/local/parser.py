@@ -242,10 +242,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                                                           clause[:sm.start()]):
             m = sm
             word = next(g for g in m.groups() if g)
-            nxt = clause[m.end():m.end() + 12]
             if stage == "retreat" and cues and word.startswith("back"):
                 pass  # "when you're done, go back faster": the retreat, said twice
-            elif not re.match(r"\s*(?:wrist|elbow|shoulder|arm|hand|side of)", nxt):
+            elif not re.match(r"\s*(?:wrist|elbow|shoulder|arm|hand|side of (?:my|your))",
+                              clause[m.end():m.end() + 20]):
                 d = lx.SHIFT_DIRS[word]
                 used.append(m.span())
                 _, k, graded = magnitude(clause, clause[:m.end()], clause[m.end():], 1)

@@ -82,6 +82,8 @@ SHIFT = rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|furt
            r"(?! (?:at|now|away|there|here|before|after|when|as|by|in|on|under|behind|where"
            r"|then|so|from|up to|until|round|around)\b)"
            r"|(?:toward|towards|to) (?:the |your |my )?(left|right|back|front)(?! of)"
+           r"|(?:toward|towards|to|nearer|nearer to|closer to|up to|down to) the (?:very )?"
+           r"(top|bottom)(?! of (?:my|your))"
            r"|(?:move|go|shift|slide|scoot|come|step|a bit|a little|more|further|farther|pull)"
            r"(?: it| things| everything| yourself| the \w+)? (back|backward|backwards)(?! to)"
            r"|(?:move|shift|slide|scoot|push) (?:it|things|everything|the \w+) "
