@@ -83,3 +83,15 @@ cases:
      expect: {outcome: clarify}}
   - {id: clar-irritating, trajectory: bathing, utterance: "This is irritating my skin.", expect: {outcome: clarify}}
   - {id: ign-funny-story, trajectory: bathing, utterance: "That's a funny story.", expect: {outcome: ignore}}
+  - id: hist-maybe-not
+    trajectory: scratching
+    history:
+      - {utterance: "Harder.", reply: "global:\n    force: 2.0\nI'll press harder."}
+    utterance: "Hmm, perhaps not."
+    expect: {outcome: change, force: {at: all, factor: [0.45, 0.55]}}
+  - id: hist-second-thoughts
+    trajectory: bathing
+    history:
+      - {utterance: "Slower.", reply: "global:\n    velocity: 1/2.0\nI'll slow down."}
+    utterance: "On second thoughts, no."
+    expect: {outcome: change, velocity: {at: all, factor: [1.8, 2.2]}}

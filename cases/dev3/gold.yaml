@@ -141,3 +141,5 @@ Go towards the bottom.: "global:\n    shift:\n        down: 0.02\nOkay, I'll mov
 Move toward the left side of the mirror.: "global:\n    shift:\n        left: 0.02\nOkay, I'll move to\
   \ the left."
 Faster across the top.: "global:\n    velocity: 2.0\nGot it, I'll move more quickly."
+Hmm, perhaps not.: "global:\n    force: 1/2.0\nUndoing that, I'll use less pressure."
+On second thoughts, no.: "global:\n    velocity: 2.0\nSure, I'll move more quickly to undo that."

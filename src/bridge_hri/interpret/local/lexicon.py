@@ -224,7 +224,9 @@ OBJECT_SYNONYMS: Mapping[str, tuple[str, ...]] = {
 }
 
 # Conversation references.
-UNDO = (r"undo|un do|go back(?! a little| a bit| slightly| partway| some| a touch| halfway)"
+UNDO = (r"undo|un do|(?:maybe|perhaps|actually|on second thoughts?),? not(?: (?:that|then))?$"
+        r"|on second thoughts?|second thoughts"
+        r"|go back(?! a little| a bit| slightly| partway| some| a touch| halfway)"
         r"|back to (?:the )?(?:old|original|previous|first) (?:way|one|setting|speed|pressure)"
         r"|forget (?:that|it|this|what i (?:just )?said|about it|i said that)"
         r"|never ?mind|cancel (?:that|it|the last)|revert|scratch that|take (?:that|it) back"
