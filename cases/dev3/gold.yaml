@@ -143,3 +143,39 @@ Move toward the left side of the mirror.: "global:\n    shift:\n        left: 0.
 Faster across the top.: "global:\n    velocity: 2.0\nGot it, I'll move more quickly."
 Hmm, perhaps not.: "global:\n    force: 1/2.0\nUndoing that, I'll use less pressure."
 On second thoughts, no.: "global:\n    velocity: 2.0\nSure, I'll move more quickly to undo that."
+Gentler on my upper back, please.: "left shoulder blade:\n    force: 1/2.0\nright shoulder blade:\n  \
+  \  force: 1/2.0\nI'll use less pressure around your upper back."
+Lower, into the small of my back.: "lower back:\n    attract: 2.0\nI'll move further down toward your\
+  \ small of my back."
+Press harder on my back.: "global:\n    force: 2.0\nSure, I'll press more firmly."
+Lighter at the back of my neck.: "neck:\n    force: 1/2.0\nI'll be gentler around your neck."
+When you're done, pull away nice and slowly.: "waypoint 5:\n    velocity: 1/2.0\nwaypoint 9:\n    velocity:\
+  \ 1/2.0\nwaypoint 13:\n    velocity: 1/2.0\nwaypoint 17:\n    velocity: 1/2.0\nwaypoint 18:\n    velocity:\
+  \ 1/2.0\nwaypoint 19:\n    velocity: 1/2.0\nI'll take it more slowly on the way back."
+softer on my next: "neck:\n    force: 1/2.0\nI'll press more lightly around your neck."
+You're digging into my shoulder.: "left shoulder:\n    force: 1/2.0\nright shoulder:\n    force: 1/2.0\n\
+  I'll press more lightly around your shoulder."
+My elbow's sore, gentler there please.: "left elbow:\n    force: 1/2.0\nI'll be gentler around your elbow."
+Faster at my wrist, it's not sore there.: "left wrist:\n    velocity: 2.0\nGot it, I'll go faster around\
+  \ your wrist."
+Move over to the left.: "global:\n    shift:\n        left: 0.02\nGot it, I'll move to the left."
+A bit quicker please, the water is getting cold on my skin.: "global:\n    velocity: 1.4\nI'll go a little\
+  \ faster."
+Give the plate area a good scrub.: "plate:\n    force: 2.0\nI'll use more pressure around the plate."
+Don't push the spoon in so hard.: "global:\n    force: 1/2.0\nOkay, I'll use less pressure."
+little fast her: "global:\n    velocity: 1.4\nI'll go a little faster."
+Carry on, you're doing fine.: ''
+Load more food onto the spoon.: ''
+Keep further from them.: "flower vase:\n    attract: 1/2.0\nI'll keep further away from the flower vase."
+That's too much, take it back down a little.: "global:\n    velocity: 1/1.2490659742048251\nGot it, I'll\
+  \ go just a touch slower."
+slowdown by the vase: "flower vase:\n    velocity: 1/2.0\nSure, I'll slow down around the flower vase."
+Those hospital gowns are always so scratchy.: ''
+Go easy near the laptop, you're zooming past it.: "laptop:\n    velocity: 1/2.0\nGot it, I'll take it\
+  \ more slowly around the laptop."
+Could you turn the bedroom radio down?: ''
+Not right on the elbow, please.: "left elbow:\n    attract: 1/2.0\nI'll keep further away from your elbow."
+That's not exactly where I meant.: "global:\n    clarification: true\nWhat should I do differently?"
+I'm not sure that's helping.: "global:\n    clarification: true\nCould you tell me more about what you'd\
+  \ like?"
+Oh, that's my son at the window.: ''

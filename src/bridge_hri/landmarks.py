@@ -25,6 +25,7 @@ CHAINS: tuple[tuple[str, ...], ...] = (
     ("toes", "foot", "ankle", "shin", "calf", "knee", "thigh", "hip"),  # shin, calf: one level
     ("hip", "waist", "stomach", "chest", "neck", "chin", "mouth", "nose", "eyes", "forehead",
      "head"),
+    ("hip", "lower back", "back", "upper back", "shoulder blade", "neck"),  # the back, upward
 )
 
 # Group word -> body parts it covers (unsided base names).
@@ -41,7 +42,9 @@ GROUPS: Mapping[str, tuple[str, ...]] = {
     "foot": ("toes", "foot", "ankle"),
     "face": ("mouth", "nose", "chin", "cheek", "eyes", "forehead", "lips"),
     "head": ("head", "forehead", "eyes", "nose", "mouth", "chin", "cheek", "lips"),
-    "torso": ("chest", "stomach", "waist", "back"),
+    "torso": ("chest", "stomach", "waist", "back", "lower back", "upper back"),
+    "back": ("lower back", "back", "upper back", "shoulder blade"),
+    "upper back": ("upper back", "shoulder blade"),
 }
 
 # Frame direction -> its opposite.

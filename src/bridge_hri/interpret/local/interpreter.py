@@ -72,9 +72,15 @@ _NO = re.compile(rf"^{_NO_WORD}(?:,? {_NO_WORD})*$")
 _RESUME = re.compile(r"^(?:okay |ok |alright |please |you can )*(?:keep going|continue|go on|"
                      r"carry on|resume|start again|go ahead|proceed|you can go)(?: now| please)*$")
 _EVEN = re.compile(r"\b(?:even|still|again)\b")
+_CARRY_ON = re.compile(r"\b(?:keep going|carry on|continue|go on|keep it up)\b")
 # a statement of what is somewhere, with no request in it
-_NEWS = re.compile(r"^(?:oh |look,? |hey,? )?(?:there is|there are|there was|there were|i see|i saw"
-                   r"|i can see|someone is|somebody is|the \w+ is|my \w+ is|it is raining)\b")
+_NEWS = re.compile(r"^(?:oh,? |look,? |hey,? )?(?:there is|there are|there was|there were|i see"
+                   r"|i saw|i can see|someone is|somebody is|the \w+ is|my \w+ is|it is raining"
+                   r"|that is (?:the|my|a|our|your) \w+ (?:at|on|in|by|outside)"
+                   r")\b")
+# a remark about things in general ("these hospital beds are so uncomfortable")
+_GENERAL = re.compile(r"^(?:oh,? |honestly,? |well,? )?(?:these|those|all these|all those)"
+                      r" (?:\w+ ){0,2}\w+s (?:are|were|always|never|get|make)\b")
 # a correction of the last turn: "no, I meant slower", "no, my elbow", "not there, my elbow"
 _CORRECTION = re.compile(r"^(?:oh )?(?:(?:no|nope|nah|wrong|oops|sorry|not that|not there)\b"
                          r"|not (?:my|the|your) \w+(?: \w+)?,)"
@@ -299,6 +305,10 @@ class LocalInterpreter:
         elif context.pending_question:
             question_names = self._question_names(context, info)
         conf = max(0.55, 0.93 - 0.08 * len(norm.repairs) - 0.04 * min(norm.unknown, 3))
+        prior = last_change(context)
+        if p.alt_reference and p.intents and all(it.mode == "shift" for it in p.intents) \
+                and prior is not None and "position" not in prior.quantities():
+            p.reference, p.intents = p.alt_reference, []  # "too much, bring it back down a bit"
         if p.alt_reference and all(it.mode == "shift" and it.direction == "back"
                                    for it in p.intents) and last_change(context) is not None:
             p.reference, p.intents = p.alt_reference, []
@@ -346,6 +356,8 @@ class LocalInterpreter:
             return Modification(), s[self.verbosity], 0.85  # resume after a stop: no change
         if p.reference is not None:
             last = last_change(context)
+            if last is None and p.reference == "more" and _CARRY_ON.search(text):
+                return Modification(), "", 0.8  # "keep going" with nothing to repeat: go on
             if last is None:
                 return self._ask(seed, conf=0.4)
             if p.reference == "extend":
@@ -386,6 +398,8 @@ class LocalInterpreter:
         if p.blocked:
             lm = _display(tuple(p.mentioned_names), p, info) if p.mentioned_names else None
             return self._ask(seed, lm, kind="cannot", conf=0.55)
+        if _GENERAL.match(text) and not p.mentioned:
+            return Modification(), "", 0.7
         if p.unclear:
             lm = _display(tuple(p.mentioned_names), p, info) if p.mentioned_names else None
             return self._ask(seed, lm, conf=0.5)

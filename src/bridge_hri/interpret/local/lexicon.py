@@ -29,7 +29,8 @@ GRADES: tuple[tuple[str, float], ...] = (
      r"|dramatically|enormously|immensely|incredibly|unbelievably|insanely|ridiculously"
      r"|hugely|as much as (?:you can|possible)", 3.0),
     (r"quite a bit|a fair bit|a good bit|a fair amount|a good amount|quite a lot", 1.9),
-    (r"(?:a )?(?:little |wee |small )?bit|a little|slightly|somewhat|a touch|just a little"
+    (r"(?:a )?(?:little |wee |small )?bit|a little|^little(?= \w+er\b)|slightly|somewhat|a touch"
+     r"|just a little"
      r"|a smidge|kind of|kinda|sort of|a little more|a little less|mildly|gradually|moderately"
      r"|not (?:too |that |so )?much|not a lot|a little bit|a tiny bit more", 1.4),
     (r"much|really|very|quite|significantly|considerably|substantially|a good deal|plenty"
@@ -81,8 +82,10 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
     (r"(?:press|push)(?:ing|es)? (?:a lot|that much|really hard|very hard)", +1),
     (r"press(?:ing)? (?:down )?(?:harder|more(?! \w+ly| gentl| soft| light| careful)|firmer|in)"
      r"|push(?:ing)? (?:harder|more(?! \w+ly| gentl| soft| light)|in)"
-     r"|dig(?:ging)? in|b(?:ear|ears|earing|ore) down|(?:press|push)(?:ing)? into"
+     r"|dig(?:ging|s)? in(?:to)?|b(?:ear|ears|earing|ore) down|(?:press|push)(?:ing)? into"
      r"|(?:really|properly|thoroughly|vigorously) (?:scrub|rub|scour|work at|go at|get into)"
+     r"|(?:a )?(?:proper|good|real|thorough|decent) (?:scrub|rub|clean|going over)"
+     r"|(?:press|push)(?:ing|es)? (?:it|that|the \w+) in(?! closer)"
      r"|put (?:some )?(?:more )?(?:weight|muscle|effort) (?:into|in)", +1),
     (r"ease (?:up|off)|go easy|easy (?:on|with)|back off (?:the )?(?:pressure|force)|lighten up"
      r"|let up|take (?:it|things) easy", -1),
@@ -143,6 +146,8 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sw
          r"|(?:hitting|bumping|knocking|banging|bashing|poking|jabbing|prodding|catching"
          r"|clipping|scraping|brushing against)(?= (?:my|the|your|into|against) )"
          r"|crowding|crowd(?:s|ed)? (?:me|my)|in my face|on top of me|breathing down"
+         r"|not (?:right|directly|exactly|straight) on(?= (?:the|my|your) )"
+         r"|(?:move|get|come|lift|ease) off (?:it|that|there|of it)\b"
          r"|(?:less|not so much|not as much|not too much)(?: time)? (?:on|at|around|near)"
          r"(?= (?:my|the|your) )"
          r"|too close|so close|off (?:of )?my|distance|further away|farther away|not near"
@@ -176,7 +181,11 @@ BODY_WORDS: Mapping[str, str] = {
     "legs": "leg", "thigh": "thigh", "knee": "knee", "knees": "knee", "shin": "shin",
     "ankle": "ankle", "ankles": "ankle", "foot": "foot", "feet": "foot", "toes": "toes",
     "lower leg": "lower leg", "torso": "torso", "skin": "skin",
-    "calf": "calf", "calves": "calf", "kneecap": "knee", "kneecaps": "knee", "knee cap": "knee",
+    "back": "back", "lower back": "lower back", "upper back": "upper back",
+    "small of my back": "lower back", "small of the back": "lower back",
+    "shoulder blade": "shoulder blade", "shoulder blades": "shoulder blade",
+    "shoulderblade": "shoulder blade", "calf": "calf", "calves": "calf", "kneecap": "knee",
+    "kneecaps": "knee", "knee cap": "knee",
     "heel": "foot", "heels": "foot", "sole": "foot", "instep": "foot", "toe": "toes",
     "big toe": "toes", "shins": "shin", "shinbone": "shin", "thighs": "thigh",
     "thumb": "fingers", "thumbs": "fingers", "knuckles": "hand", "knuckle": "hand",
@@ -229,7 +238,8 @@ UNDO = (r"undo|un do|(?:maybe|perhaps|actually|on second thoughts?),? not(?: (?:
         r"|go back(?! a little| a bit| slightly| partway| some| a touch| halfway)"
         r"|back to (?:the )?(?:old|original|previous|first) (?:way|one|setting|speed|pressure)"
         r"|forget (?:that|it|this|what i (?:just )?said|about it|i said that)"
-        r"|never ?mind|cancel (?:that|it|the last)|revert|scratch that|take (?:that|it) back"
+        r"|never ?mind|cancel (?:that|it|the last)|revert|scratch that"
+        r"|take (?:that|it) back(?! down| up| a little| a bit| slightly| some)"
         r"|i did not mean (?:that|it)|(?:that is|that was|it is) not what i (?:meant|wanted|said)"
         r"|let us not do that"
         r"|(?:scrap|ditch|drop|bin|cancel|undo|lose) (?:that|it|the last (?:one|change|thing)"
@@ -283,6 +293,8 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:weird|strange|odd|off|wrong|b
            r" funny|not quite(?: it| there| right)?(?: yet)?$|something else|another way"
            r"|(?:a )?different"
            r" way|irritat\w*|^(?:that|it|this) is (?:a lot|a bit much|too much)$"
+           r"|not (?:really |quite |exactly )?(?:where|the (?:right )?(?:spot|place|bit))"
+           r"|not (?:so |too |really |entirely )?sure (?:that|if|whether|it|this)"
            r"|(?:have|got) (?:my |some )?doubts|not (?:so |too |that |very |really )?(?:keen|fond)"
            r"|not (?:a |much of a |really a )?fan|not (?:doing it|working|cutting it) for me"
            r"|(?:does|do) nothing for me|not my (?:thing|cup of tea)"

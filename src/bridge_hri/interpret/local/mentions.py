@@ -47,9 +47,10 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
     taken: list[tuple[int, int]] = []
     for m in _PLACE_PREP.finditer(clause):
         w = m.group(1)
-        if w in _NOT_PLACES or w in lx.BODY_WORDS or w in info.objects or len(w) < 3 \
-                or w in info.surface:
-            continue
+        mine = clause[m.start(1) - 3:m.start(1)] == "my " and w not in lx.BODY_WORDS
+        if (w in _NOT_PLACES and not (mine and _sounds_like(w, info))) or w in lx.BODY_WORDS \
+                or w in info.objects or len(w) < 3 or w in info.surface:
+            continue  # (but "on my next" is heard for "on my neck" where a neck is worked on)
         after = clause[m.end(1):].split(maxsplit=1)
         if after and after[0] in info.objects:
             continue  # a modifier of a name said next ("the desk lamp")
@@ -64,8 +65,11 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
         taken.append((m.start(1), m.end(1)))
     for m in pt.BODY.finditer(clause):
         side, word = m.group(1), m.group(2)
-        if word in ("back", "skin"):
-            continue  # "back" is a direction; the skin is the whole person, not a place
+        if word == "skin" or (word == "back" and not (
+                re.search(r"\b(?:my|your|his|her|the|whole|entire)\s+$", clause[:m.start()])
+                and not re.match(r" (?:of|to|toward|towards|up|down|off|away|out|in|there"
+                                 r"|here|a bit|a little)\b", clause[m.end():]))):
+            continue  # "back" is a direction (but "my back" is the back); the skin is everywhere
         if word == "head" and not side and _HEAD_VERB.match(clause, m.end()) and not \
                 re.search(r"\b(?:my|your|the|his|her|their|of)\s+$", clause[:m.start()]):
             continue  # "head back quicker": the verb, not the head
@@ -75,6 +79,8 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                 and clause[:m.start()].endswith("your "):
             continue  # "your arm is too fast": the robot's arm, not a place on the person
         base = lx.BODY_WORDS[word]
+        if not side and (word in info.task or base in info.task) and len(info.person) > 1:
+            continue  # "scrub my back harder" washing the back: the whole task, not one place
         names = tuple(info.body_part(base, side))
         shown = f"{side} {word}" if side and side != "other" else word
         if names:

@@ -50,6 +50,8 @@ _CONTRACTIONS = (
     (r"'d\b", " would"), (r"'ve\b", " have"),
     (r"\bits(?= (?:too|to|two|so|very|really|a bit|a little|way|much|quite|getting|going|not"
      r"|fine|good|perfect|great|okay|better|worse|still|just|kind of|hurting|painful))", "it is"),
+    (r"'s(?= (?:sore|tender|itchy|sensitive|aching|achy|stiff|raw|bruised|numb|painful|hurting"
+     r"|fragile|delicate|swollen|dry|wet|cold|dirty|clean|ticklish)\b)", " is"),
     (r"'s(?= (?:too|to|two|so|very|really|a bit|a little|not|fine|good|way|much|quite|perfect|great"
      r"|okay|ok|better|worse|off|wrong|weird|strange|still|just|kind of|getting|going))", " is"),
     (r"'s\b", ""), (r"\bgonna\b", "going to"),
@@ -230,6 +232,11 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\bkeep (?:it|that) up\b(?! (?:my|the|your|toward|towards|near|to|higher|further))",
      "that is good"),
     (r"\bkid gloves\b", "gently"),
+    (r"\bslowdown\b", "slow down"), (r"\bspeedup\b", "speed up"),
+    # "nice and slowly": one word, not two clauses
+    (r"\b(?:nice|good|lovely|real) (?:and|n) (?=(?:slow|slowly|gentle|gently|easy|soft|softly"
+     r"|steady|steadily|firm|firmly|hard|quick|quickly|fast|light|lightly|careful|carefully)\b)",
+     ""),
     (r"\bunder (?:a lot of |so much |some |too much |a bit of |a great deal of )?pressure\b",
      "stressed"),  # "I'm under a lot of pressure at work"
     (r"\b(slow|speed|calm|ease|settle|turn) (?:her|him|them) (down|up|off)\b", r"\1 it \2"),

@@ -97,6 +97,11 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                     r"\b(?:rush|hurry|race|dash|zoom|speed|charge|fly|whizz|zip|shoot|creep"
                     r"|crawl|dawdle)\w*(?: \w+)? $", clause[:m.start()]):
                 continue  # "don't rush over to me": how fast it comes, not a move
+            if sign == 1 and not mentions and not pt.ME.search(clause[m.end():]):
+                sm = pt.SHIFT.search(clause)
+                word = next((g for g in sm.groups() if g), None) if sm else None
+                if word and lx.SHIFT_DIRS.get(word) in info.frame_dirs:
+                    continue  # "shift over to the right": the frame's direction, not a place
             used.append(m.span())
             targets = [i for i, mm in enumerate(mentions) if mm.start >= m.start()
                        and i not in position_targets] or [
@@ -168,10 +173,12 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 continue  # "the leaves are right up against the window": where, not a move
             if m.group(0) in ("up", "down") and re.search(
                     r"\b(?:turn|put|bring|keep|set|warm|heat|cool|clean|tidy|fill|wash|dry"
-                         r"|give|eat|drink|use|hang|lock|open|look)(?: \w+){1,2} $",
+                         r"|give|eat|drink|use|hang|lock|open|look)(?: \w+){1,3} $",
                          clause[:m.start()]) \
-                    and not re.search(r"\b(?:it|that|this|yourself|the (?:cloth|brush|spoon"
-                                      r"|sponge|arm|tool|towel|scratcher|washcloth))(?: \w+)? $",
+                    and not re.search(r"\b(?:it|that|this|yourself|everything|the whole (?:thing"
+                                      r"|lot|path|motion|movement)|the (?:cloth|brush|spoon"
+                                      r"|sponge|arm|tool|towel|scratcher|washcloth|rag|pad"
+                                      r"|wiper|duster|squeegee|robot))(?: \w+)? $",
                                       clause[:m.start()]):
                 continue  # "turn the telly down": some other thing, not the motion
             used.append(m.span())
@@ -214,6 +221,11 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 parse.blocked.append(d)
             break
     # weak attract ("stay near my elbow", "stop going near my wrist") when no v/f cue
+    subject = re.match(r"^(?:the|our|this|that) ([a-z]+) (?:is|are|was|were|keeps|goes|gets)\b",
+                       clause)
+    if subject and subject.group(1) not in pt.MOTION_SUBJECTS \
+            and subject.group(1) not in lx.BODY_WORDS and subject.group(1) not in info.objects:
+        mentions = []  # "the water is going cold on my back": said of the water, not a move
     if not cues and not pos and mentions:
         weak = [*pt.CONTACT_VERB.finditer(clause), *pt.ATTRACT_WEAK.finditer(clause)]
         for m in weak:
@@ -381,6 +393,13 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                 and any(rx.search(c) for _, rx in pt.STAGES):
             pending_scope += c + " "  # "while you're coming toward me, go slower"
             continue
+        why = pt.REASON.match(c) if i + 1 < len(clauses) and not groups else None
+        place = re.match(r"^(?:because |as |since )?(my (?:left |right )?\w+(?: \w+)?) (?:is|are"
+                         r"|feels|feel|gets|has been|have been|was|seems)\b", c) if why else None
+        if place and has_place(place.group(1), info) and has_cue(clauses[i + 1]) \
+                and pt.THERE.search(clauses[i + 1]):
+            pending_scope += f"at {place.group(1)} "  # "my wrist is sore, lighter there please"
+            continue
         if not pending_scope and any(g for _, g in groups) and pt.REASON.match(c):
             continue  # "less pressure on my wrist, it's tender": the reason, not a new change
         got = _clause(pending_scope + c, info, p, raw_question)
@@ -462,6 +481,13 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             groups[i] = (c, [replace(it, where=ref.where, names=ref.names, stage=ref.stage,
                                      waypoints=ref.waypoints) for it in got])
     intents = [it for _, got in groups for it in got]
+    if any(it.ambiguous for it in intents) and not pt.FORCE_TALK.search(text) \
+            and not any(it.quantity == "velocity" for it in intents) \
+            and any(m.group(0) not in ("easy", "easier", "easily")
+                    for m in pt.SPEED_TALK.finditer(text)):
+        # "take it easy round the wheel, you're whizzing past it": the easing is the speed
+        intents = [replace(it, quantity="velocity", ambiguous=False) if it.ambiguous else it
+                   for it in intents]
     if any(it.ambiguous for it in intents) and not pt.FORCE_TALK.search(text) \
             and pt.EASIER.search(text):
         # "take it easier, you're going too fast": the easing is the slowing down

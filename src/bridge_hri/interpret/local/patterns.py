@@ -29,7 +29,8 @@ EXCEPT = rx(r"except(?: for| at| near| around| on)?|apart from|other than|but no
             r"|besides|not (?:at|near|around|on)|(?<=everywhere )but|(?<=everything )but")
 EXCEPT_LEAD = re.compile(r"^(?:but |and )?(?:except|not|apart from|other than|excluding|besides"
                          r"|leaving out|skip)\b")
-SPEED_TALK = rx(r"speed|pace|tempo|rush(?:ing)?|hurr(?:y|ying)|fast|quick(?:ly)?|slow(?:ly|er)?")
+SPEED_TALK = rx(r"speed|pace|tempo|rush(?:ing)?|hurr(?:y|ying)|fast|quick(?:ly)?|slow(?:ly|er)?"
+                r"|whizz\w*|zoom\w*|racing|flying|speeding|zipping|dashing|charging")
 FORCE_TALK = rx(r"pressure|force|press(?:ing)?|push(?:ing)?|hard|harder|rough(?:ly)?|firm\w*")
 FOR = tuple((rx(p), s) for p, s in lx.FORCE_CUES)
 FINAL = re.compile(lx.FINAL_CUES)
@@ -218,7 +219,8 @@ REASON = re.compile(r"^(?:because |as |since |cause |cos |coz )?"
                     r"(?: (?:a bit|a little|really|very|so|quite|rather|pretty|kind of|still|all))*"
                     r" (?:sore|sensitive|achy|aching|irritated|raw|bruised|stiff|tender|numb|itchy"
                     r"|arthritic|fragile|delicate|painful|hurting|ticklish|swollen|sunburnt"
-                    r"|sunburned|healing|weak|injured|broken|bad|not great)$"
+                    r"|sunburned|healing|weak|injured|broken|bad|not great)(?: there| here| now"
+                    r"| today| at the moment)?$"
                     r"|^(?:because |as |since )?(?:it|that|this|they) (?:hurts|hurt|stings|aches)"
                     r"(?: a bit| a little| a lot)?$")
 # before a contact verb, a warning: the contact is to avoid ("you'll hit the vase")
@@ -309,7 +311,7 @@ SATISFIED = rx(r"(?:is|are|feels|seems) (?:fine|good|okay|great|perfect|right|ju
 STOP_HERE = rx(r"stop (?:right )?(?:here|there)|stay (?:right )?(?:here|there)|right there"
                r"|that (?:spot|place) is (?:good|right)"
                r"|(?:keep|stay) (?:at |on )?this (?:spot|place)")
-ME = rx(r"me|my body|my skin|you|the person|person|myself|him|her|them"
+ME = rx(r"me|my body|my skin|you|the person|person|myself|him|her"
         r"|my (?:side|end|edge|bit)(?: of (?:the|it|this)(?: \w+)?)?")
 MOVE_VERB = rx(r"go(?:es|ing)?|mov(?:e|es|ing)|stay(?:ing)?|com(?:e|ing)|get(?:ting)?"
                r"|keep(?:ing)?|scratch(?:ing)?|wip(?:e|ing)|work(?:ing)?|stick"

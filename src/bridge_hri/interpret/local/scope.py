@@ -54,6 +54,7 @@ class SceneInfo:
     x: np.ndarray  # (n, 3) waypoint positions [m]
     f: np.ndarray  # (n,) forces [N]
     surface: frozenset[str] = frozenset()  # words for the worked surface ("desk", "counter")
+    task: frozenset[str] = frozenset()  # words of the scene's name ("back-washing": the back)
 
     def stages_for(self, stage: str, target: tuple[str, ...] = (), toward: bool = False
                    ) -> tuple[int, ...]:
@@ -239,7 +240,8 @@ def scene_info(scene: Scene, labels: Sequence[str | None]) -> SceneInfo:
     stages = _stages(labels, traj.x, traj.f, person, lms)
     return SceneInfo(lms, tuple(labels), lms.visited_side(labels), visited, person, stages,
                      {k: tuple(v) for k, v in objects.items()}, tuple(dict.fromkeys(words)),
-                     frozenset(scene.frame.names()), len(traj), traj.x, traj.f, surface)
+                     frozenset(scene.frame.names()), len(traj), traj.x, traj.f, surface,
+                     frozenset(re.findall(r"[a-z]+", (scene.name or "").lower())))
 
 
 _CACHE: dict[tuple[int, int], tuple[Scene, tuple[str | None, ...], SceneInfo]] = {}
