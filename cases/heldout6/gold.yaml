@@ -1,5 +1,6 @@
-# cases/heldout6: held-back set, never tune on it (see README.md)
-# gold replies for bathing.yaml, scratching.yaml, feeding.yaml, leg-lotion.yaml
+# gold replies for cases/heldout6 (utterance -> raw reply, paper wire format)
+# body half (one writer), then the object half (another writer); merged unchanged (one
+# utterance both wrote has the same gold reply in both)
 Could you speed it up a little? We'll be here all day at this rate.: "global:\n    velocity: 1.5\nI'm going a little faster."
 Slow down, love, you're rushing me.: "global:\n    velocity: 1/2.0\nI'm slowing down."
 Much quicker than that, please, I'm getting cold.: "global:\n    velocity: 3.0\nI'm going much faster."
@@ -35,9 +36,9 @@ I'd like you to stop now.: "global:\n    stop: true\nI'm stopping."
 Ooh, I'm not sure about that.: "global:\n    clarification: true\nWhat would you like me to change?"
 Something's not right with my wrist.: "global:\n    clarification: true\nWhat would you like me to change at your wrist?"
 Hmm, no, not like that.: "global:\n    clarification: true\nHow would you like it instead?"
-My daughter's coming round later with the shopping.: ""
-Is that the same flannel as last week?: ""
-Could you do my back while you're at it?: ""
+My daughter's coming round later with the shopping.: ''
+Is that the same flannel as last week?: ''
+Could you do my back while you're at it?: ''
 Scratch a bit quicker, it's really itching.: "global:\n    velocity: 1.5\nI'll scratch a little faster."
 Slower, please, you're going at it like a woodpecker.: "global:\n    velocity: 1/2.0\nI'm slowing down."
 Can you go loads faster?: "global:\n    velocity: 3.0\nI'm going much faster."
@@ -70,10 +71,10 @@ Stop going so fast at it, would you.: "global:\n    velocity: 1/2.0\nI'm slowing
 Right, stop please.: "global:\n    stop: true\nI'm stopping."
 Eh, that's not doing it for me.: "global:\n    clarification: true\nWhat would you like me to change?"
 Something's off.: "global:\n    clarification: true\nWhat feels off to you?"
-It's always worse at night, this itch.: ""
-Did you catch the rugby on Saturday?: ""
-Could you put some cream on it afterwards?: ""
-Scratch my left knee instead.: ""
+It's always worse at night, this itch.: ''
+Did you catch the rugby on Saturday?: ''
+Could you put some cream on it afterwards?: ''
+Scratch my left knee instead.: ''
 Could you bring it a bit quicker? I'm starving.: "global:\n    velocity: 1.5\nI'll bring it a little faster."
 Much slower, dear, I can't keep up with my chewing.: "global:\n    velocity: 1/3.0\nI'm going much slower."
 Faster with the spoon, please.: "global:\n    velocity: 2.0\nI'm moving the spoon faster."
@@ -87,11 +88,9 @@ Come closer to my mouth, I can't reach it.: "mouth:\n    attract: 2.0\nI'll come
 That's too close to my face.: "mouth:\n    attract: 1/2.0\nI'll keep further from your mouth."
 You're stopping a bit short of my mouth.: "mouth:\n    attract: 1.5\nI'll come a little closer to your mouth."
 Hold the spoon further back from my mouth.: "mouth:\n    attract: 1/2.0\nI'll hold the spoon further from your mouth."
-Be quicker on the way up to my mouth.: "waypoint 5:\n    velocity: 2.0\nwaypoint 6:\n    velocity: 2.0\nwaypoint 12:\n    velocity: 2.0\nwaypoint 13:\n    velocity: 2.0\nwaypoint 19:\n    velocity: 2.0\n\
-  waypoint 20:\n    velocity: 2.0\nI'll be quicker bringing the spoon up to your mouth."
+Be quicker on the way up to my mouth.: "waypoint 5:\n    velocity: 2.0\nwaypoint 6:\n    velocity: 2.0\nwaypoint 12:\n    velocity: 2.0\nwaypoint 13:\n    velocity: 2.0\nwaypoint 19:\n    velocity: 2.0\nwaypoint 20:\n    velocity: 2.0\nI'll be quicker bringing the spoon up to your mouth."
 Slow down as you come towards my face.: "waypoint 6:\n    velocity: 1/2.0\nwaypoint 13:\n    velocity: 1/2.0\nwaypoint 20:\n    velocity: 1/2.0\nI'll slow down as I come toward you."
-You can go faster going back to the bowl.: "waypoint 8:\n    velocity: 2.0\nwaypoint 9:\n    velocity: 2.0\nwaypoint 15:\n    velocity: 2.0\nwaypoint 16:\n    velocity: 2.0\nwaypoint 22:\n    velocity:\
-  \ 2.0\nI'll go back to the bowl faster."
+You can go faster going back to the bowl.: "waypoint 8:\n    velocity: 2.0\nwaypoint 9:\n    velocity: 2.0\nwaypoint 15:\n    velocity: 2.0\nwaypoint 16:\n    velocity: 2.0\nwaypoint 22:\n    velocity: 2.0\nI'll go back to the bowl faster."
 When you're all done, put the spoon away a bit slower.: "waypoint 22:\n    velocity: 1/1.5\nwaypoint 23:\n    velocity: 1/1.5\nI'll move away a little slower at the end."
 Slower and a lot more gently, please, my gums are sore.: "global:\n    force: 1/3.0\n    velocity: 1/2.0\nI'm going slower and much more gently."
 Scoop faster, and be gentler at my mouth.: "bowl:\n    velocity: 2.0\nmouth:\n    force: 1/2.0\nI'll scoop faster and be gentler at your mouth."
@@ -108,10 +107,10 @@ Stop bringing it so close to my face.: "mouth:\n    attract: 1/2.0\nI'll keep th
 Hold on hold on, stop.: "global:\n    stop: true\nI'm stopping."
 Not like that, dear.: "global:\n    clarification: true\nWhat would you like me to do differently?"
 The spoon's doing something weird near my mouth.: "global:\n    clarification: true\nWhat would you like me to change near your mouth?"
-Mmm, this applesauce is lovely.: ""
-Can you pass me the remote?: ""
-Put some more sugar in it.: ""
-Could you feed my husband as well?: ""
+Mmm, this applesauce is lovely.: ''
+Can you pass me the remote?: ''
+Put some more sugar in it.: ''
+Could you feed my husband as well?: ''
 Slow down a touch, there's no hurry.: "global:\n    velocity: 1/1.5\nI'm slowing down a little."
 You can rub a lot faster than that.: "global:\n    velocity: 3.0\nI'm rubbing much faster."
 Go slower round my knee.: "right knee:\n    velocity: 1/2.0\nI'll go slower around your knee."
@@ -144,10 +143,108 @@ a bit further up the leg to wards the knee: "right knee:\n    attract: 1.5\nI'll
 Okay, that's plenty, stop.: "global:\n    stop: true\nI'm stopping."
 Stop a minute, I've got cramp.: "global:\n    stop: true\nI'm stopping."
 Stop pushing on my ankle like that.: "right ankle:\n    force: 1/2.0\nI'll press more gently on your ankle."
-Don't stop, that feels nice.: ""
+Don't stop, that feels nice.: ''
 That feels a bit funny.: "global:\n    clarification: true\nWhat would you like me to change?"
 Not sure I like what you're doing to my knee.: "global:\n    clarification: true\nWhat would you like me to change at your knee?"
 Hmm, could you do that some other way?: "global:\n    clarification: true\nHow would you like me to do it?"
-My legs have always been dry in the winter.: ""
-The nurse said to do this twice a day.: ""
-Do my right hand next.: ""
+My legs have always been dry in the winter.: ''
+The nurse said to do this twice a day.: ''
+Do my right hand next.: ''
+Could you speed it up a bit? We haven't got all day.: "global:\n    velocity: 1.3\nI'm going a little faster."
+Oh, that's awfully slow, love, go a lot quicker.: "global:\n    velocity: 2.5\nI'm going a lot faster."
+Slow down round the soap dish, it'll end up in the sink.: "soap dish:\n    velocity: 1/2.0\nI'm slowing down around the soap dish."
+Take your time near the tap, would you.: "tap:\n    velocity: 1/2.0\nI'm slowing down near the tap."
+Go about thirty percent slower overall.: "global:\n    velocity: 1/1.43\nI'm going thirty percent slower."
+You can zip along by the hand cream, there's nothing there to knock over.: "hand cream:\n    velocity: 2.0\nI'm speeding up by the hand cream."
+Scrub harder round the tap, there's limescale all over it.: "tap:\n    force: 2.0\nI'm pressing harder around the tap."
+Not so heavy-handed, you'll scratch the finish.: "global:\n    force: 1/2.0\nI'm pressing more lightly."
+Ease off the pressure a touch near the toothbrush mug.: "toothbrush mug:\n    force: 1/1.3\nI'm easing off a little near the toothbrush mug."
+Give it a proper scrub all over, double the pressure.: "global:\n    force: 2.0\nI'm doubling the pressure."
+Really lean on it by the soap dish, that gunk is caked on.: "soap dish:\n    force: 2.5\nI'm pressing a lot harder by the soap dish."
+Get a bit closer to the tap, you're missing the grime round the base.: "tap:\n    attract: 1.5\nI'm moving a bit closer to the tap."
+Keep away from the toothbrush mug, please, I don't want it knocked over.: "toothbrush mug:\n    attract: 1/2.0\nI'm keeping away from the toothbrush mug."
+Don't go so near the hand cream.: "hand cream:\n    attract: 1/2.0\nI'm staying further from the hand cream."
+Shift it all a little to the left.: "global:\n    shift:\n        left: 0.02\nI'm moving a little to your left."
+Could you work a bit further back towards me? You're right up against the mirror.: "global:\n    shift:\n        back: 0.03\nI'm moving back towards you."
+Move over to the right a touch, the mess is on that side.: "global:\n    shift:\n        right: 0.02\nI'm moving a touch to your right."
+Slow down on the way in, you make me jump.: "waypoint 1:\n    velocity: 1/2.0\nwaypoint 2:\n    velocity: 1/2.0\nI'm slowing down on the way in."
+Once you're done you can head off a lot quicker.: "waypoint 17:\n    velocity: 2.0\nwaypoint 18:\n    velocity: 2.0\nI'm leaving a lot faster once I'm done."
+Pull away more slowly when you've finished, there's the towel rail behind you.: "waypoint 17:\n    velocity: 1/2.0\nwaypoint 18:\n    velocity: 1/2.0\nI'm moving away more slowly at the end."
+Be quicker getting over to the sink at the start.: "waypoint 1:\n    velocity: 2.0\nwaypoint 2:\n    velocity: 2.0\nI'm getting to the sink faster at the start."
+Slower and gentler round the soap dish, please.: "soap dish:\n    velocity: 1/2.0\n    force: 1/2.0\nI'm going slower and gentler around the soap dish."
+Go faster overall, but press less by the tap.: "global:\n    velocity: 2.0\ntap:\n    force: 1/2.0\nI'm going faster and pressing less by the tap."
+A bit harder everywhere, and stay clear of the hand cream.: "global:\n    force: 1.3\nhand cream:\n    attract: 1/2.0\nI'm pressing a bit harder and keeping clear of the hand cream."
+Quicker, and shift a bit to the left while you're at it.: "global:\n    velocity: 2.0\n    shift:\n        left: 0.03\nI'm going faster and moving a bit to your left."
+Even slower round there, if you can.: "soap dish:\n    velocity: 1/2.0\nI'm going even slower around the soap dish."
+Mm, no, go back to how you had it.: "tap:\n    force: 1/2.0\nI'm going back to the earlier pressure at the tap."
+Bit more over that way.: "global:\n    shift:\n        left: 0.03\nI'm moving a bit further to your left."
+The other way, actually, I meant slower.: "global:\n    velocity: 1/3.0\nI'm slowing down instead."
+You keep nudging it, give it more room.: "toothbrush mug:\n    attract: 1/2.0\nI'm giving the toothbrush mug more room."
+slow down by the so dish please: "soap dish:\n    velocity: 1/2.0\nI'm slowing down by the soap dish."
+press hard or near the tap: "tap:\n    force: 2.0\nI'm pressing harder near the tap."
+be more jen tell round the hand cream: "hand cream:\n    force: 1/2.0\nI'm being gentler around the hand cream."
+can you go fast or now: "global:\n    velocity: 2.0\nI'm going faster."
+keep away from the tooth rush mug: "toothbrush mug:\n    attract: 1/2.0\nI'm keeping away from the toothbrush mug."
+Stop, stop, you've caught the tap!: "global:\n    stop: true\nI'm stopping."
+Oh, please stop for a second.: "global:\n    stop: true\nI'm stopping."
+Stop now, I need to move the soap.: "global:\n    stop: true\nI'm stopping."
+Stop pushing so hard on the soap dish side.: "soap dish:\n    force: 1/2.0\nI'm pressing more lightly by the soap dish."
+Stop going so close to the tap.: "tap:\n    attract: 1/2.0\nI'm keeping further from the tap."
+Hmm, that's not really what I was picturing.: "global:\n    clarification: true\nWhat would you like me to change?"
+Something's off around the toothbrush mug.: "global:\n    clarification: true\nWhat would you like me to change around the toothbrush mug?"
+My grandson bought me that hand cream, it smells lovely.: ''
+Is it going to rain later, do you reckon?: ''
+Go gently around the razor.: ''
+Make the water a bit warmer, would you.: ''
+Quicker, please, I want to get to bed.: "global:\n    velocity: 2.0\nI'm going faster."
+Nice and slowly past the photo frame, it was my late husband's.: "photo frame:\n    velocity: 1/2.0\nI'm going slowly past the photo frame."
+Just a smidge faster by the jewellery box.: "jewellery box:\n    velocity: 1.3\nI'm going a little faster by the jewellery box."
+You're crawling. Triple the speed.: "global:\n    velocity: 3.0\nI'm tripling my speed."
+Lighter round the lamp base, it wobbles.: "bedside lamp:\n    force: 1/2.0\nI'm pressing more lightly around the lamp."
+You could press a fair bit harder, there's dust ground into the grain.: "global:\n    force: 2.0\nI'm pressing harder."
+Use half the pressure on that wood, please.: "global:\n    force: 1/2.0\nI'm halving the pressure."
+Firmer by the hairbrush, there's hair stuck to the wood.: "hairbrush:\n    force: 2.0\nI'm pressing firmer by the hairbrush."
+Come in closer to the jewellery box, you're leaving a ring of dust.: "jewellery box:\n    attract: 2.0\nI'm coming closer to the jewellery box."
+Steer clear of the photo frame.: "photo frame:\n    attract: 1/2.0\nI'm steering clear of the photo frame."
+Move forward a bit, you're only doing the edge.: "global:\n    shift:\n        forward: 0.03\nI'm moving a bit forward."
+Further over to my left, please.: "global:\n    shift:\n        left: 0.03\nI'm moving further to your left."
+Not so close to the bedside lamp, love.: "bedside lamp:\n    attract: 1/2.0\nI'm keeping further from the bedside lamp."
+Speed up on the way over, it takes ages to get started.: "waypoint 1:\n    velocity: 2.0\nwaypoint 2:\n    velocity: 2.0\nI'm speeding up on the way over."
+When you move off at the end, go slower.: "waypoint 15:\n    velocity: 1/2.0\nwaypoint 16:\n    velocity: 1/2.0\nI'm going slower as I move off at the end."
+Slow down and press a bit less everywhere.: "global:\n    velocity: 1/2.0\n    force: 1/1.3\nI'm slowing down and pressing a bit less."
+Softer by the photo frame, and keep more away from it too.: "photo frame:\n    force: 1/2.0\n    attract: 1/2.0\nI'm being softer and keeping away from the photo frame."
+Go faster near the hairbrush and move a touch to the right.: "global:\n    shift:\n        right: 0.02\nhairbrush:\n    velocity: 2.0\nI'm going faster by the hairbrush and moving a touch to your right."
+Even gentler, it's an antique.: "jewellery box:\n    force: 1/2.0\nI'm being even gentler by the jewellery box."
+Ooh, too much, undo that one.: "global:\n    velocity: 1/2.0\nI'm going back to the earlier speed."
+It's just too rough on the wood.: "global:\n    force: 1/2.0\nI'm being gentler."
+No, I meant the photo frame.: "hairbrush:\n    attract: 1/2.0\nphoto frame:\n    attract: 2.0\nI'm moving closer to the photo frame instead."
+slow her near the jury box: "jewellery box:\n    velocity: 1/2.0\nI'm going slower near the jewellery box."
+more gentle buy the lamp: "bedside lamp:\n    force: 1/2.0\nI'm being gentler by the lamp."
+keep away from the for to frame: "photo frame:\n    attract: 1/2.0\nI'm keeping away from the photo frame."
+press harder on the hair rush: "hairbrush:\n    force: 2.0\nI'm pressing harder by the hairbrush."
+Stop, there's a necklace caught on you.: "global:\n    stop: true\nI'm stopping."
+Right, that'll do. Stop.: "global:\n    stop: true\nI'm stopping."
+no stop stop stop please: "global:\n    stop: true\nI'm stopping."
+Stop rushing past the lamp.: "bedside lamp:\n    velocity: 1/2.0\nI'm slowing down past the lamp."
+That doesn't look right near the hairbrush.: "global:\n    clarification: true\nWhat would you like me to change near the hairbrush?"
+I keep meaning to dust in here myself.: ''
+Be careful of the perfume bottle.: ''
+Can you open the top drawer for me while you're there?: ''
+Slow down by the laptop, I don't want it splashed.: "laptop:\n    velocity: 1/2.0\nI'm slowing down by the laptop."
+Go a wee bit softer near the plate.: "plate:\n    force: 1/1.3\nI'm going a little softer near the plate."
+Get right up to the flower vase, there's pollen underneath.: "flower vase:\n    attract: 2.0\nI'm getting closer to the flower vase."
+Shift everything a couple of centimetres forward.: "global:\n    shift:\n        forward: 0.02\nI'm moving two centimetres forward."
+Back off from the coffee mug a bit.: "coffee mug:\n    attract: 1/1.5\nI'm backing off from the coffee mug."
+Make the trip in a bit slower.: "waypoint 1:\n    velocity: 1/1.3\nwaypoint 2:\n    velocity: 1/1.3\nI'm coming in a bit slower."
+Gentler on the laptop side, and slow down there as well.: "laptop:\n    velocity: 1/2.0\n    force: 1/2.0\nI'm going gentler and slower by the laptop."
+A bit more.: "plate:\n    force: 1.3\nI'm pressing a bit harder still around the plate."
+Actually, forget that.: "coffee mug:\n    velocity: 2.0\nI'm back to my earlier speed by the mug."
+slower by the flower face: "flower vase:\n    velocity: 1/2.0\nI'm going slower by the flower vase."
+press lesson the coffee mug: "coffee mug:\n    force: 1/2.0\nI'm pressing less by the coffee mug."
+Stop, you're about to hit the vase!: "global:\n    stop: true\nI'm stopping."
+Stop it, stop, the mug's tipping.: "global:\n    stop: true\nI'm stopping."
+Please stop, I'll move the laptop first.: "global:\n    stop: true\nI'm stopping."
+Stop scrubbing so hard round the plate.: "plate:\n    force: 1/2.0\nI'm scrubbing more gently around the plate."
+Hmm, not like that round the laptop.: "global:\n    clarification: true\nWhat would you like me to change around the laptop?"
+That mug was a present from my daughter.: ''
+Mind the teapot.: ''
