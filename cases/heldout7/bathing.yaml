@@ -351,12 +351,9 @@ cases:
         near: left elbow
 - id: stop-bath-04
   trajectory: bathing
-  utterance: Could you stop rushing through it?
+  utterance: Oi, stop for a minute, my arm's gone all pins and needles.
   expect:
-    outcome: change
-    velocity:
-      at: all
-      factor: down
+    outcome: stop
 - id: clar-bath-01
   trajectory: bathing
   utterance: Hmm, I'm not sure I like that.

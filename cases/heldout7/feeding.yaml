@@ -370,6 +370,11 @@ cases:
     velocity:
       at: all
       factor: up
+- id: stop-feed-05
+  trajectory: feeding
+  utterance: Stop it, stop it, that spoonful's far too hot!
+  expect:
+    outcome: stop
 - id: clar-feed-01
   trajectory: feeding
   utterance: Erm, that's not quite how I like it.
