@@ -21,7 +21,8 @@ SLOWER = ("Slower.", "global:\n    velocity: 1/2.0\nI'll go slower.")
     ("scratching", "On your way to my arm, go slower", {"wp.velocity": "1,2"}),
     ("scratching", "Coming in toward me, slow down", {"wp.velocity": "1,2"}),
     ("table-wiping", "On your way to the table, slow down", {"wp.velocity": "1,2"}),
-    ("scratching", "Moving toward my wrist, go gentler", {"wp.force": "1,2"}),
+    # force said of the approach (in the air) is where it lands: the first contact waypoint
+    ("scratching", "Moving toward my wrist, go gentler", {"wp.force": "3"}),
     # the retreat: "heading back", "after the <task>", "done and coming back"
     ("scratching", "Heading back, speed up", {"wp.velocity": "13,14"}),
     ("table-wiping", "when you're finished and coming back, faster please",
@@ -373,7 +374,7 @@ def test_less_time_at_a_place_is_faster_there(utterance: str, expected: dict[str
     ("The part where you leave is too fast", "wp.velocity", "13,14", "down"),
     ("The way back is rushed", "wp.velocity", "13,14", "down"),
     ("the start is too slow", "wp.velocity", "1,2", "up"),
-    ("The end part is too rough", "wp.force", "13,14", "down"),
+    ("The end part is too rough", "wp.force", "12", "down"),  # the end lifts off from 12
     ("The approach is too slow, go faster", "wp.velocity", "1,2", "up"),
     ("The bit where you come toward me is slow, speed it up", "wp.velocity", "1,2", "up"),
 ])

@@ -61,3 +61,9 @@ cases:
   - {id: clar-not-where, trajectory: scratching, utterance: "That's not exactly where I meant.", expect: {outcome: clarify}}
   - {id: clar-not-sure-that, trajectory: bathing, utterance: "I'm not sure that's helping.", expect: {outcome: clarify}}
   - {id: ign-visitor-at-door, trajectory: scratching, utterance: "Oh, that's my son at the window.", expect: {outcome: ignore}}
+  - {id: frc-landing, trajectory: bathing, utterance: "Softer each time the cloth comes down onto me.",
+     expect: {outcome: change, force: {at: [3, 7, 11, 15], factor: down}}}
+  - {id: frc-first-pass, trajectory: bathing, utterance: "Press lighter during the very first stroke.",
+     expect: {outcome: change, force: {at: [3, 4], factor: down, unchanged: [15, 16]}}}
+  - {id: vel-final-pass, trajectory: bathing, utterance: "Go slower on the last pass.",
+     expect: {outcome: change, velocity: {at: [15, 16], factor: down, unchanged: [3, 4]}}}

@@ -179,3 +179,10 @@ That's not exactly where I meant.: "global:\n    clarification: true\nWhat shoul
 I'm not sure that's helping.: "global:\n    clarification: true\nCould you tell me more about what you'd\
   \ like?"
 Oh, that's my son at the window.: ''
+Softer each time the cloth comes down onto me.: "waypoint 3:\n    force: 1/2.0\nwaypoint 7:\n    force:\
+  \ 1/2.0\nwaypoint 11:\n    force: 1/2.0\nwaypoint 15:\n    force: 1/2.0\nI'll be gentler on the way\
+  \ to you."
+Press lighter during the very first stroke.: "waypoint 3:\n    force: 1/2.5\nwaypoint 4:\n    force: 1/2.5\n\
+  I'll press much more lightly while I'm working."
+Go slower on the last pass.: "waypoint 15:\n    velocity: 1/2.0\nwaypoint 16:\n    velocity: 1/2.0\nOkay,\
+  \ I'll slow down while I'm working."

@@ -107,12 +107,14 @@ def find_stage(clause: str, used: list[tuple[int, int]]
 
 
 _FIRST = re.compile(r"\b(?:at|in) the (?:very )?(?:start|beginning)\b|\bat first\b"
+                    r"|\bthe (?:very )?(?:first|opening) (?:pass|stroke|wipe|go|round|sweep"
+                    r"|scratch|row|run|lap|swipe)\b"
                     r"|\bto begin with\b"
                     r"|\b(?:you )?first (?:come|go|move|head|get|approach|bring|reach)\b"
                     r"|\bthe first time\b")
 _LAST = re.compile(r"\bat the (?:very )?end\b|\bthe (?:last|final) time\b"
                    r"|\b(?:the )?(?:last|final) (?:bite|spoonful|mouthful|wipe|stroke|pass"
-                   r"|scratch|row|one|round|go)\b"
+                   r"|scratch|row|one|round|go|sweep|run|lap|swipe)\b"
                    r"|\b(?:you )?(?:finally|last) (?:leave|go|move|head|come|pull)\b")
 
 

@@ -35,6 +35,20 @@ from bridge_hri.interpret.local.scope import SceneInfo
 __all__ = ["GRADE_ONLY", "Intent", "Parse", "grade", "log_power", "parse"]
 
 
+def _landing(info: SceneInfo, wps: tuple[int, ...], stage: str) -> tuple[int, ...]:
+    """For a force change said of a stage in the air ("gentle as you come in to land"): the
+    contact waypoint each approach lands on (or each retreat lifts off from)."""
+    out: set[int] = set()
+    step = 1 if stage in ("approach", "start") else -1
+    for w in wps:
+        i = w - 1 + step
+        while 0 <= i < info.n and info.f[i] <= 0:
+            i += step
+        if 0 <= i < info.n:
+            out.add(i + 1)
+    return tuple(sorted(out))
+
+
 def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> list[Intent]:
     measured = distance(clause)  # "move 2 cm left": the length, then the words without it
     if measured is not None:
@@ -323,6 +337,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             if not wps and stage_target:  # no such stage around that place: the task's own
                 wps = info.stages_for(stage)
             wps = first_or_last(clause, stage, wps)
+            if quantity == "force" and wps and all(info.f[w - 1] <= 0 for w in wps):
+                wps = _landing(info, wps, stage)  # force in the air: where it touches down
             if wps:
                 out.append(Intent(quantity, s, k, graded, "stage", stage=stage, waypoints=wps,
                                   ambiguous=amb))

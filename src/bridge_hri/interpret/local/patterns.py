@@ -91,6 +91,10 @@ SHIFT = rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|furt
            r"(forward|forwards|ahead)")
 BODY = re.compile(_START + r"(?:(left|right|other)\s+)?(" + body_word_pattern() + ")" + _END)
 STAGES = (
+    # one run of the contact ("on the last pass"): first_or_last picks which
+    ("contact", rx(r"(?:on|during|for|in|with) (?:the|your|each) (?:very )?(?:first|last|final"
+                   r"|second|opening|closing) (?:pass|stroke|wipe|go|round|sweep|scratch|row|run"
+                   r"|lap|swipe)(?:es|s)?")),
     ("retreat", rx(r"on the way back from (?:my|the|your) \w+"
                    r"|(?:when|while|as|whenever|once|if|after|where)"
                    r" (?:you are |you have |you |it is "
@@ -129,7 +133,8 @@ STAGES = (
                    r"|(?:going|heading|moving) back to (?:the start|where you started|your (?:home"
                    r"|starting|rest) \w+)")),
     ("approach", rx(r"(?:when|while|as|whenever|before|if|where|each time|every time|any time)"
-                    r" (?:you are |you |it is |it )?"
+                    r" (?:you are |you |it is |it |the (?:cloth|spoon|brush|sponge|towel|scratcher"
+                    r"|arm|robot|tool|rag|pad) (?:is )?)?"
                     r"(?:first |just |then |still )?"
                     r"(?:com(?:e|es|ing)|mov(?:e|es|ing)|go(?:ing)?|head(?:s|ing)?"
                     r"|approach(?:es|ing)?|get(?:s|ting)?"
