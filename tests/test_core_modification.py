@@ -9,6 +9,7 @@ from hypothesis import strategies as st
 
 from bridge_hri.errors import ModificationError
 from bridge_hri.files import load_scene
+from bridge_hri.landmarks import Landmarks
 from bridge_hri.modification import (
     LandmarkChange,
     Modification,
@@ -158,3 +159,15 @@ def test_composition_and_inverse(a: Modification, b: Modification) -> None:
     assert both.velocity == pytest.approx(a.velocity * b.velocity)
     assert _close(a.then(a.inverse()).without_flags(), Modification())
     assert not a.inverse().stop
+
+
+def test_a_landmark_name_of_many_words_is_yaml_not_prose() -> None:
+    lm = Landmarks.from_mapping({"back of the neck": [0, 0, 1], "left wrist": [0, 0, 0]})
+    p = parse_reply("back of the neck:\n    force: 1/2.0\nI'll be gentler there.", landmarks=lm,
+                    n_waypoints=5)
+    assert p.modification.landmarks["back of the neck"].force == 0.5
+    assert p.sentence == "I'll be gentler there."
+    # a sentence that merely ends with a colon, with nothing indented after it, stays prose
+    q = parse_reply("global:\n    velocity: 2.0\nI will go faster now, like this:", landmarks=lm,
+                    n_waypoints=5)
+    assert q.modification.velocity == 2.0 and q.sentence.endswith("like this:")

@@ -200,7 +200,8 @@ def split_reply(raw: str) -> tuple[str, str]:
             block.append(ln)
             i += 1
             continue
-        if _YAML_LINE.match(ln) and not _looks_like_prose(ln):
+        if _YAML_LINE.match(ln) and not _looks_like_prose(
+                ln, lines[i + 1] if i + 1 < len(lines) else ""):
             block.append(ln)
             i += 1
             continue
@@ -208,11 +209,18 @@ def split_reply(raw: str) -> tuple[str, str]:
     return "\n".join(block), _sentence("\n".join(lines[i:]))
 
 
-def _looks_like_prose(line: str) -> bool:
-    """A top-level "key: value" line whose key has many words is a sentence, not YAML."""
+def _looks_like_prose(line: str, following: str = "") -> bool:
+    """A top-level "key: value" line whose key has many words is a sentence, not YAML.
+
+    A bare mapping header ("back of the neck:" with nothing after the colon, no sentence
+    punctuation, and an indented line after it) is YAML however many words the name has.
+    """
     if line[:1].isspace():
         return False
-    key = line.split(":", 1)[0]
+    key, _, rest = line.partition(":")
+    if not rest.strip() and following[:1].isspace() and following.strip() \
+            and len(key.split()) <= 8 and not re.search(r"[,.!?'\"]", key):
+        return False
     return len(key.split()) > 3
 
 
