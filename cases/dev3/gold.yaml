@@ -186,3 +186,33 @@ Press lighter during the very first stroke.: "waypoint 3:\n    force: 1/2.5\nway
   I'll press much more lightly while I'm working."
 Go slower on the last pass.: "waypoint 15:\n    velocity: 1/2.0\nwaypoint 16:\n    velocity: 1/2.0\nOkay,\
   \ I'll slow down while I'm working."
+Slow down round the hand cream.: "hand cream:\n    velocity: 1/2.0\nI'll slow down around the hand cream."
+Not so hard on the wood, please.: "global:\n    force: 1/2.0\nGot it, I'll be gentler."
+press lesson the plate: "plate:\n    force: 1/2.0\nSure, I'll use less pressure around the plate."
+The vase was a gift from my sister.: ''
+Lean on it a bit by the plate.: "plate:\n    force: 1.4\nI'll press a little more firmly around the plate."
+A little more that way.: "global:\n    shift:\n        right: 0.004854268271702418\nGot it, I'll move\
+  \ to the right even more."
+Gentler by the plate, and keep further from it too.: "plate:\n    attract: 1/2.0\n    force: 1/2.0\nSure,\
+  \ I'll press more lightly around the plate and keep further away from the plate."
+Take the trip over a bit faster.: "waypoint 1:\n    velocity: 1.4\nwaypoint 2:\n    velocity: 1.4\nOkay,\
+  \ I'll move a little more quickly on the way to you."
+Go slower when you move off at the end.: "waypoint 17:\n    velocity: 1/2.0\nwaypoint 18:\n    velocity:\
+  \ 1/2.0\nwaypoint 19:\n    velocity: 1/2.0\nOkay, I'll slow down on the way back."
+Be quicker getting to me.: "waypoint 1:\n    velocity: 2.0\nwaypoint 2:\n    velocity: 2.0\nSure, I'll\
+  \ pick up the pace on the way to you."
+There's too much pressing on it.: "left elbow:\n    force: 1/2.5\nGot it, I'll press much more lightly\
+  \ around your elbow."
+Quit pushing on my wrist so much.: "left wrist:\n    force: 1/3.0\nSure, I'll be much gentler around your\
+  \ wrist."
+I'm not sure I like this at my elbow.: "global:\n    clarification: true\nWhat should I do differently\
+  \ with your elbow?"
+Firmer on the elbow, the skin's dry there.: "left elbow:\n    force: 2.0\nSure, I'll press harder around\
+  \ your elbow."
+You're rather close to my wrist.: "left wrist:\n    attract: 1/2.0\nI'll keep further away from your wrist."
+Keep the spoon a little further back from my lips.: "mouth:\n    attract: 1/1.4\nGot it, I'll give your\
+  \ lips a little more room."
+You can whizz along by the laptop.: "laptop:\n    velocity: 2.0\nGot it, I'll go faster around the laptop."
+You keep stopping short of my elbow.: "left elbow:\n    attract: 2.0\nSure, I'll stay closer to your elbow."
+Lift off more slowly at the end.: "waypoint 15:\n    velocity: 1/2.0\nwaypoint 16:\n    velocity: 1/2.0\n\
+  waypoint 17:\n    velocity: 1/2.0\nGot it, I'll go slower toward the end."

@@ -167,7 +167,7 @@ def build(intents: list[Intent]) -> Modification:
                 for axis, d in shift_from_direction(it.direction, step).items():
                     shift[axis] = shift.get(axis, 0.0) + d
             else:
-                for n in it.names:
+                for n in dict.fromkeys(it.names):
                     c = lms.get(n, LandmarkChange())
                     lms[n] = replace(c, attract=_clamp(c.attract * f))
             continue
@@ -177,11 +177,11 @@ def build(intents: list[Intent]) -> Modification:
             else:
                 force = _clamp(force * f)
         elif it.where == "landmark":
-            for n in it.names:
+            for n in dict.fromkeys(it.names):  # a name said twice ("scoop ... in the bowl")
                 c = lms.get(n, LandmarkChange())
                 lms[n] = replace(c, **{it.quantity: _clamp(getattr(c, it.quantity) * f)})
         else:
-            for i in it.waypoints:
+            for i in dict.fromkeys(it.waypoints):
                 w = wps.get(i, WaypointChange())
                 wps[i] = replace(w, **{it.quantity: _clamp(getattr(w, it.quantity) * f)})
     return Modification(velocity=vel, force=force, shift=shift, landmarks=lms,

@@ -50,7 +50,9 @@ NEGATIONS = ("not", "never", "stop", "quit", "without", "nor")
 VELOCITY_CUES: tuple[tuple[str, int], ...] = (
     (r"(?:there is |there are |there will be )?(?:in )?no (?:rush|hurry|need to (?:rush|hurry))",
      -1),
-    (r"speed (?:it |things |this )?(?:up|along)|hurry(?: up)?|rush(?:ing|ed)?|pick up the pace"
+    (r"speed (?:it |things |this )?(?:up|along)|(?:zip|zipping|whizz|whizzing|zoom|zooming|race"
+     r"|racing|breeze|breezing) (?:along|past|through|by)|hurry(?: up)?|rush(?:ing|ed)?"
+     r"|pick up the pace"
      r"|spend (?:a bit |a little |much |a lot )?less time|do not linger|do not dwell"
      r"|(?:a bit |a little |much |a lot )?less time(?= (?:on|at|near|around|in|by|with))"
      r"|(?:not|do not stay|do not spend) (?:so|as|that) long"
@@ -85,6 +87,8 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"|dig(?:ging|s)? in(?:to)?|b(?:ear|ears|earing|ore) down|(?:press|push)(?:ing)? into"
      r"|(?:really|properly|thoroughly|vigorously) (?:scrub|rub|scour|work at|go at|get into)"
      r"|(?:a )?(?:proper|good|real|thorough|decent) (?:scrub|rub|clean|going over)"
+     r"|lean(?:ing)? (?:on|into|onto) (?:it|that|this|there)|(?:really|properly) lean"
+     r"|(?:press|push)(?:ing|es)? (?:on|onto|against|down on)(?= (?:the|my|your|it|that) )"
      r"|(?:press|push)(?:ing|es)? (?:it|that|the \w+) in(?! closer)"
      r"|put (?:some )?(?:more )?(?:weight|muscle|effort) (?:into|in)", +1),
     (r"ease (?:up|off)|go easy|easy (?:on|with)|back off (?:the )?(?:pressure|force)|lighten up"
@@ -115,7 +119,8 @@ FINAL_CUES = (r"(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|r
 QUANTITY_NOUNS: Mapping[str, str] = {
     "speed": "velocity", "pace": "velocity", "velocity": "velocity", "tempo": "velocity",
     "pressure": "force", "force": "force", "strength": "force", "intensity": "force",
-    "weight": "force", "vigour": "force", "vigor": "force", "effort": "force",
+    "weight": "force", "pressing": "force", "pushing": "force", "vigour": "force",
+    "vigor": "force", "effort": "force",
 }
 NOUN_UP = (r"twice|too little|too (?:low|weak|small|light|soft|gentle|slow)|not enough"
            r"|(?:is|are|seems|feels) (?:\w+ ){0,2}(?:low|weak)|(?:could|can) (?:not|barely) feel"
@@ -146,6 +151,8 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sw
          r"|(?:hitting|bumping|knocking|banging|bashing|poking|jabbing|prodding|catching"
          r"|clipping|scraping|brushing against)(?= (?:my|the|your|into|against) )"
          r"|crowding|crowd(?:s|ed)? (?:me|my)|in my face|on top of me|breathing down"
+         r"|(?:a bit|a little|bit|quite|rather|very|really|awfully|pretty|a touch) (?:close|near)"
+         r"(?= (?:to|by)\b)|(?:further|farther|more) (?:back|away) from"
          r"|not (?:right|directly|exactly|straight) on(?= (?:the|my|your) )"
          r"|(?:move|get|come|lift|ease) off (?:it|that|there|of it)\b"
          r"|(?:less|not so much|not as much|not too much)(?: time)? (?:on|at|around|near)"
@@ -272,7 +279,9 @@ PARTIAL_UNDO = (r"too much|(?:a bit|a little|slightly|just a bit) too (?:much|fa
                 r"|(?:somewhere |something )?in between(?: the two)?$"
                 r"|halfway|half way|middle ground|meet (?:me )?(?:in the middle|halfway)"
                 r"|halve (?:it|that|this)|half (?:of )?that")
-MORE = (r"more|again|keep going|even more|further|some more|a bit more|a little more|same again"
+MORE = (r"(?:a bit |a little |bit |some )?more (?:over )?(?:that way|in that direction)"
+        r"|(?:further|farther) (?:over )?that way|the same way again|more|again|keep going"
+        r"|even more|further|some more|a bit more|a little more|same again"
         r"|do (?:that|it) again|once more|do more|keep it up|continue|still not enough"
         r"|not enough|more of that|still|that direction|go on|turn it up"
         r"|(?:increase|boost|raise|amplify|intensify|strengthen|up) (?:it|that|this|them)"
@@ -294,7 +303,7 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:weird|strange|odd|off|wrong|b
            r"|(?:a )?different"
            r" way|irritat\w*|^(?:that|it|this) is (?:a lot|a bit much|too much)$"
            r"|not (?:really |quite |exactly )?(?:where|the (?:right )?(?:spot|place|bit))"
-           r"|not (?:so |too |really |entirely )?sure (?:that|if|whether|it|this)"
+           r"|not (?:so |too |really |entirely )?sure (?:that|if|whether|it|this|i|about)"
            r"|(?:have|got) (?:my |some )?doubts|not (?:so |too |that |very |really )?(?:keen|fond)"
            r"|not (?:a |much of a |really a )?fan|not (?:doing it|working|cutting it) for me"
            r"|(?:does|do) nothing for me|not my (?:thing|cup of tea)"

@@ -8,7 +8,7 @@ from bridge_hri.interpret.local import lexicon as lx
 from bridge_hri.interpret.local import patterns as pt
 from bridge_hri.interpret.local.intent import Mention, Parse
 from bridge_hri.interpret.local.normalize import phonetic, similarity
-from bridge_hri.interpret.local.scope import SceneInfo
+from bridge_hri.interpret.local.scope import MATERIALS, SceneInfo
 from bridge_hri.landmarks import split_side
 
 _PLACE_PREP = re.compile(r"\b(?:near|around|by|next to|close to|closer to|away from|from|toward"
@@ -19,7 +19,9 @@ front left right back first last whole other start finish next part table counte
 lower upper top bottom middle second third big small little far near same
 trajectory path task speed pressure force pace job thing one cloth washcloth rag towel sponge
 spoon fork brush tool scratcher tray food robot gripper skin it way surface account behalf own
-mind word life turn fault goodness heart
+mind word life turn fault goodness heart daughter son grandson granddaughter husband wife
+friend friends nurse doctor carer mum mother dad father sister brother family neighbour children
+kids grandchildren niece nephew aunt uncle partner
 """.split())  # noqa: SIM905
 
 
@@ -49,7 +51,8 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
         w = m.group(1)
         mine = clause[m.start(1) - 3:m.start(1)] == "my " and w not in lx.BODY_WORDS
         if (w in _NOT_PLACES and not (mine and _sounds_like(w, info))) or w in lx.BODY_WORDS \
-                or w in info.objects or len(w) < 3 or w in info.surface:
+                or w in info.objects or len(w) < 3 or w in info.surface \
+                or (w in MATERIALS and bool(info.objects)):
             continue  # (but "on my next" is heard for "on my neck" where a neck is worked on)
         after = clause[m.end(1):].split(maxsplit=1)
         if after and after[0] in info.objects:
@@ -75,6 +78,10 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
             continue  # "head back quicker": the verb, not the head
         if any(a <= m.start(2) < b for a, b in taken):
             continue
+        if not side and word in info.objects and any(
+                re.search(r"\b" + re.escape(n.lower()) + r"\b", clause)
+                for n in info.objects[word]):
+            continue  # "the hand cream": the object's name, not the person's hand
         if word in ("arm", "arms", "hand", "hands", "fingers", "finger") and not side \
                 and clause[:m.start()].endswith("your "):
             continue  # "your arm is too fast": the robot's arm, not a place on the person

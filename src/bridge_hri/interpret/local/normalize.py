@@ -233,6 +233,8 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
      "that is good"),
     (r"\bkid gloves\b", "gently"),
     (r"\bslowdown\b", "slow down"), (r"\bspeedup\b", "speed up"),
+    (r"\blesson (?=(?:the|my|your|that|this)\b)", "less on "),
+    (r"\bmoron (?=(?:the|my|your|that|this)\b)", "more on "),
     # "nice and slowly": one word, not two clauses
     (r"\b(?:nice|good|lovely|real) (?:and|n) (?=(?:slow|slowly|gentle|gently|easy|soft|softly"
      r"|steady|steadily|firm|firmly|hard|quick|quickly|fast|light|lightly|careful|carefully)\b)",
@@ -360,15 +362,18 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
         if i + 1 < len(toks) and toks[i + 1] != ",":
             pair = f"{tok} {toks[i + 1]}"
             fixed = CONFUSIONS.get(pair)
-            if fixed is None and (toks[i + 1] in _FRAGMENTS or tok not in protected) \
+            named_here = i > 0 and (toks[i - 1] in _DETERMINERS or toks[i - 1] in scene)
+            if fixed is None and (toks[i + 1] in _FRAGMENTS or tok not in protected
+                                  or named_here) \
                     and tok not in FUNCTION_WORDS and not tok.isdigit() \
                     and toks[i + 1] not in targets:
                 joined = tok + toks[i + 1]
-                cand = _best(joined, words, keys, scene, i > 0 and (
-                    toks[i - 1] in _DETERMINERS or toks[i - 1] in scene))
+                cand = _best(joined, words, keys, scene, named_here)
                 long_half = len(toks[i + 1]) > 4 and toks[i + 1] not in _FRAGMENTS
-                if cand is not None and (tok not in protected or toks[i + 1] in _FRAGMENTS) \
+                if cand is not None and (tok not in protected or toks[i + 1] in _FRAGMENTS
+                                         or (named_here and cand in scene)) \
                         and cand != tok and not (long_half and cand not in scene):
+                    # (a scene's own name where a name goes: "the hair rush" is the hairbrush)
                     # a split word's second half is short ("fast or", "jen tell", "tool box");
                     # two whole words ("soup hotter") are not one damaged word
                     fixed = cand

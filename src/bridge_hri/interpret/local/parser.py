@@ -497,6 +497,13 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             groups[i] = (c, [replace(it, where=ref.where, names=ref.names, stage=ref.stage,
                                      waypoints=ref.waypoints) for it in got])
     intents = [it for _, got in groups for it in got]
+    if any(it.ambiguous for it in intents) and not pt.FORCE_TALK.search(text) and any(
+            it.quantity == "velocity" and it.where == "global" and not it.explicit_global
+            and any(a.ambiguous and a.sign == it.sign and a.where != "global" for a in intents)
+            for it in intents):
+        # "go easy near the laptop, you're zooming past it": the easing is slowing down there
+        intents = [replace(it, quantity="velocity", ambiguous=False) if it.ambiguous else it
+                   for it in intents if not (it.quantity == "velocity" and it.where == "global")]
     if any(it.ambiguous for it in intents) and not pt.FORCE_TALK.search(text) \
             and not any(it.quantity == "velocity" for it in intents) \
             and any(m.group(0) not in ("easy", "easier", "easily")
@@ -507,14 +514,21 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     if any(it.ambiguous for it in intents) and not pt.FORCE_TALK.search(text) \
             and pt.EASIER.search(text):
         # "take it easier, you're going too fast": the easing is the slowing down
-        slow = {(it.sign, it.where) for it in intents if it.quantity == "velocity"}
-        intents = [it for it in intents if not (it.ambiguous and (it.sign, it.where) in slow)]
+        slow = {it.sign for it in intents if it.quantity == "velocity"}
+        intents = [it for it in intents if not (it.ambiguous and it.sign in slow)]
     if any(it.mode == "attract" and it.sign > 0 and not it.implicit for it in intents):
         # "too far down, go back up toward my elbow": the named target says where the move goes
         steps = [it for it in intents if it.mode == "step" and it.graded]
         intents = [it if not (steps and it.mode == "attract" and it.sign > 0 and not it.graded)
                    else replace(it, k=steps[0].k, graded=True)
                    for it in intents if it.mode != "step"]  # "down a bit, closer to my wrist"
+    if p.mentioned_names and re.search(r"\b(?:it|them|there|that one|those)\b", text):
+        # "softer by the frame, and keep away from it too": "it" is the place said before
+        said = tuple(dict.fromkeys(p.mentioned_names))
+        intents = [replace(it, names=said, implicit=False)
+                   if it.quantity == "position" and it.mode == "attract" and it.implicit
+                   and (not it.names or set(it.names) == set(info.person)) else it
+                   for it in intents]
     p.intents = merge(intents)
     if p.intents:
         for kind, rx in (("undo", pt.UNDO), ("other_way", pt.OTHER), ("partial_undo", pt.PARTIAL)):

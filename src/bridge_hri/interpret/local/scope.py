@@ -118,7 +118,10 @@ def _stages(labels: Sequence[str | None], x: np.ndarray, f: np.ndarray,
             person: Sequence[str], landmarks: Landmarks) -> dict[str, tuple[int, ...]]:
     """approach / retreat / contact / start / end waypoints (from 1) around ``person``."""
     n = len(labels)
-    contact = [lab in person for lab in labels] if person else [bool(fi > 0) for fi in f]
+    # touching: at a body landmark, or pressing far from every landmark (mid-way along a long
+    # stroke); pressing at an object (the bowl) is not touching the person
+    contact = [lab in person or (lab is None and bool(fi > 0))
+               for lab, fi in zip(labels, f, strict=True)] if person else [bool(fi > 0) for fi in f]
     if not any(contact):
         contact = [lab is not None for lab in labels]
     pts = np.array([landmarks.position(p) for p in person]) if person else None
@@ -181,6 +184,13 @@ near between along across through up down off out away back then twice three fou
 times rows row passes pass strokes stroke lengthwise crosswise side sides top bottom left right
 front first last each every its their his her my your our this that these those is are be while
 when after before clamped placed standing sitting lying held using start end middle one
+""".split())  # noqa: SIM905
+
+
+# what a worked surface is made of ("harder on the wood"): the surface, not a missing object
+MATERIALS = frozenset("""
+wood wooden glass marble granite metal steel plastic paintwork varnish tiles tile laminate
+enamel chrome leather fabric
 """.split())  # noqa: SIM905
 
 
