@@ -48,3 +48,5 @@ cases:
   - {id: stage-long-stroke-contact, trajectory: ../heldout6/scenes/leg-lotion.yaml,
      utterance: "Lift off more slowly at the end.",
      expect: {outcome: change, velocity: {at: [15, 16, 17], factor: down, unchanged: [4, 9]}}}
+  - {id: frc-nails, trajectory: scratching, utterance: "More nails, please.", expect: {outcome: change, force: {at: all, factor: up}}}
+  - {id: clar-to-the-side, trajectory: scratching, utterance: "Just to one side.", expect: {outcome: clarify}}

@@ -216,3 +216,5 @@ You can whizz along by the laptop.: "laptop:\n    velocity: 2.0\nGot it, I'll go
 You keep stopping short of my elbow.: "left elbow:\n    attract: 2.0\nSure, I'll stay closer to your elbow."
 Lift off more slowly at the end.: "waypoint 15:\n    velocity: 1/2.0\nwaypoint 16:\n    velocity: 1/2.0\n\
   waypoint 17:\n    velocity: 1/2.0\nGot it, I'll go slower toward the end."
+More nails, please.: "global:\n    force: 2.0\nOkay, I'll press more firmly."
+Just to one side.: "global:\n    clarification: true\nWhat should I do differently?"

@@ -120,7 +120,7 @@ QUANTITY_NOUNS: Mapping[str, str] = {
     "speed": "velocity", "pace": "velocity", "velocity": "velocity", "tempo": "velocity",
     "pressure": "force", "force": "force", "strength": "force", "intensity": "force",
     "weight": "force", "pressing": "force", "pushing": "force", "vigour": "force",
-    "vigor": "force", "effort": "force",
+    "vigor": "force", "effort": "force", "nail": "force", "nails": "force",
 }
 NOUN_UP = (r"twice|too little|too (?:low|weak|small|light|soft|gentle|slow)|not enough"
            r"|(?:is|are|seems|feels) (?:\w+ ){0,2}(?:low|weak)|(?:could|can) (?:not|barely) feel"
@@ -304,6 +304,8 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:weird|strange|odd|off|wrong|b
            r" way|irritat\w*|^(?:that|it|this) is (?:a lot|a bit much|too much)$"
            r"|not (?:really |quite |exactly )?(?:where|the (?:right )?(?:spot|place|bit))"
            r"|not (?:so |too |really |entirely )?sure (?:that|if|whether|it|this|i|about)"
+           r"|^(?:a bit |a little |just )?(?:to|over to) (?:the|one) side$|^over a bit$"
+           r"|^a bit over$|^(?:move )?over(?: a bit| a little)?$"
            r"|(?:have|got) (?:my |some )?doubts|not (?:so |too |that |very |really )?(?:keen|fond)"
            r"|not (?:a |much of a |really a )?fan|not (?:doing it|working|cutting it) for me"
            r"|(?:does|do) nothing for me|not my (?:thing|cup of tea)"
