@@ -50,3 +50,8 @@ cases:
      expect: {outcome: change, velocity: {at: [15, 16, 17], factor: down, unchanged: [4, 9]}}}
   - {id: frc-nails, trajectory: scratching, utterance: "More nails, please.", expect: {outcome: change, force: {at: all, factor: up}}}
   - {id: clar-to-the-side, trajectory: scratching, utterance: "Just to one side.", expect: {outcome: clarify}}
+  - {id: stage-between-mouthfuls, trajectory: feeding, utterance: "Take longer in between mouthfuls.",
+     expect: {outcome: change, velocity: {at: [8, 9, 15, 16], factor: down, unchanged: {near: mouth}}}}
+  - {id: vel-give-me-a-moment, trajectory: feeding, utterance: "Give me a moment between spoonfuls.",
+     expect: {outcome: change, velocity: {at: [8, 9, 15, 16], factor: down, unchanged: {near: mouth}}}}
+  - {id: clar-spilling, trajectory: feeding, utterance: "Oops, it's dripping.", expect: {outcome: clarify}}

@@ -218,3 +218,14 @@ Lift off more slowly at the end.: "waypoint 15:\n    velocity: 1/2.0\nwaypoint 1
   waypoint 17:\n    velocity: 1/2.0\nGot it, I'll go slower toward the end."
 More nails, please.: "global:\n    force: 2.0\nOkay, I'll press more firmly."
 Just to one side.: "global:\n    clarification: true\nWhat should I do differently?"
+Take longer in between mouthfuls.: "waypoint 5:\n    velocity: 1/2.0\nwaypoint 6:\n    velocity: 1/2.0\n\
+  waypoint 8:\n    velocity: 1/2.0\nwaypoint 9:\n    velocity: 1/2.0\nwaypoint 12:\n    velocity: 1/2.0\n\
+  waypoint 13:\n    velocity: 1/2.0\nwaypoint 15:\n    velocity: 1/2.0\nwaypoint 16:\n    velocity: 1/2.0\n\
+  waypoint 19:\n    velocity: 1/2.0\nwaypoint 20:\n    velocity: 1/2.0\nwaypoint 22:\n    velocity: 1/2.0\n\
+  waypoint 23:\n    velocity: 1/2.0\nOkay, I'll slow down in between."
+Give me a moment between spoonfuls.: "waypoint 5:\n    velocity: 1/2.0\nwaypoint 6:\n    velocity: 1/2.0\n\
+  waypoint 8:\n    velocity: 1/2.0\nwaypoint 9:\n    velocity: 1/2.0\nwaypoint 12:\n    velocity: 1/2.0\n\
+  waypoint 13:\n    velocity: 1/2.0\nwaypoint 15:\n    velocity: 1/2.0\nwaypoint 16:\n    velocity: 1/2.0\n\
+  waypoint 19:\n    velocity: 1/2.0\nwaypoint 20:\n    velocity: 1/2.0\nwaypoint 22:\n    velocity: 1/2.0\n\
+  waypoint 23:\n    velocity: 1/2.0\nI'll slow down in between."
+Oops, it's dripping.: "global:\n    clarification: true\nCould you tell me more about what you'd like?"

@@ -69,6 +69,8 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r"|hang(?:ing)? (?:about|around)"
      r"|dwell(?:ing)?|(?:stay|wait|pause|hold|remain) (?:a bit |a little |much |a lot )?longer"
      r"|take longer|(?:give|leave|allow) (?:me |it )?(?:a bit |a little |some )?(?:more|extra) time"
+     r"|(?:give|leave|allow) me (?:a|one|another) (?:second|moment|minute|sec|mo|breather)"
+     r"|wait (?:a|one) (?:second|moment|minute|bit|sec|mo)(?= (?:before|between|after))"
      r"|decelerate|ease (?:off|up) (?:on )?the (?:speed|pace)", -1),
     (r"fast(?:er)?|quick(?:er|ly)?|rapid(?:ly)?|speedi(?:er|ly)|speedy|brisk(?:er|ly)?"
      r"|swift(?:er|ly)?|hast(?:y|ier)|zippier|sluggish|snappier|fastest|quickest", +1),
@@ -306,6 +308,7 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:weird|strange|odd|off|wrong|b
            r"|not (?:so |too |really |entirely )?sure (?:that|if|whether|it|this|i|about)"
            r"|^(?:a bit |a little |just )?(?:to|over to) (?:the|one) side$|^over a bit$"
            r"|^a bit over$|^(?:move )?over(?: a bit| a little)?$"
+           r"|spill(?:s|ing|ed)?|dripp?(?:ing|ed|s)?|shak(?:ing|y)|wobbl(?:e|ing|y)|jerky"
            r"|(?:have|got) (?:my |some )?doubts|not (?:so |too |that |very |really )?(?:keen|fond)"
            r"|not (?:a |much of a |really a )?fan|not (?:doing it|working|cutting it) for me"
            r"|(?:does|do) nothing for me|not my (?:thing|cup of tea)"

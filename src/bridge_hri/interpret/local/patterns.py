@@ -172,6 +172,7 @@ STAGES = (
                     r"|(?<=[a-z] )(?:toward|towards) (?:me|my \w+|your \w+)"
                     r"|(?:the|your|on the|on your|for the) approach")),
     ("between", rx(r"(?:in )?between (?:strokes|wipes|bites|passes|rows|scratches|spoonfuls"
+                   r"|mouthfuls|sweeps|laps|goes|rounds"
                    r"|each \w+|them|touches)|when (?:you are )?not touching (?:me|my \w+)"
                    r"(?: me| my \w+)?|on your way (?:in|to me|over)")),
     ("contact", rx(r"(?:when|while|as|whenever) (?:you are |you |it is )?"
