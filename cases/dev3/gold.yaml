@@ -229,3 +229,27 @@ Give me a moment between spoonfuls.: "waypoint 5:\n    velocity: 1/2.0\nwaypoint
   waypoint 19:\n    velocity: 1/2.0\nwaypoint 20:\n    velocity: 1/2.0\nwaypoint 22:\n    velocity: 1/2.0\n\
   waypoint 23:\n    velocity: 1/2.0\nI'll slow down in between."
 Oops, it's dripping.: "global:\n    clarification: true\nCould you tell me more about what you'd like?"
+Okay, please stop washing me now.: "global:\n    stop: true\nStopping now."
+Something isn't right about how it's moving near my elbow.: "global:\n    clarification: true\nHow can\
+  \ I make this better for your elbow?"
+Could you sing while you're down there?: ''
+Hmm, not really like that.: "global:\n    clarification: true\nHow can I make this better for you?"
+That's not the way my nurse does it.: "global:\n    clarification: true\nCould you tell me more about\
+  \ what you'd like?"
+Careful with my elbow, it's been sore.: "left elbow:\n    force: 1/2.0\nOkay, I'll use less pressure around\
+  \ your elbow."
+Press the spoon onto my lips a bit more.: "mouth:\n    force: 1.4\nGot it, I'll press a little harder\
+  \ around your lips."
+No, leave it how you had it before.: "global:\n    velocity: 1/2.0\nSure, I'll slow down to undo that."
+You're skimming past the plate, get in close to it.: "plate:\n    attract: 2.0\nI'll stay closer to the\
+  \ plate."
+You're right on my wrist bone, not so close.: "left wrist:\n    attract: 1/2.0\nOkay, I'll give your wrist\
+  \ more room."
+It comes over to me a bit too fast.: "waypoint 1:\n    velocity: 1/1.4\nwaypoint 2:\n    velocity: 1/1.4\n\
+  I'll take it a little more slowly on the way to you."
+Go slower scooping it up.: "bowl:\n    velocity: 1/2.0\nOkay, I'll slow down around the bowl."
+keep a way from the vase: "flower vase:\n    attract: 1/2.0\nOkay, I'll give the flower vase more room."
+Slower near the vase, it tips if you hurry past.: "flower vase:\n    velocity: 1/2.0\nOkay, I'll go slower\
+  \ around the flower vase."
+My physio says I should stretch more.: ''
+Firmer along my thigh.: "right thigh:\n    force: 2.0\nSure, I'll press harder around your thigh."

@@ -167,6 +167,8 @@ class Landmarks:
         p_side, base = split_side(part)
         side = p_side or side
         bases = GROUPS.get(base, (base,))
+        if base in GROUPS and any(split_side(n)[1] == base for n in self.names):
+            bases = (base,)  # "thigh" where a thigh landmark exists: that one, not its group
         out: list[str] = []
         for b in bases:
             hits = [n for n in self.names if split_side(n)[1] == b]

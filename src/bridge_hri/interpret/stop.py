@@ -22,7 +22,10 @@ _TAIL = (r"(?:please|now|right now|immediately|at once|stop|it|this instant|than
          r"|right there"  # the idiom for halting ("stop (right) here" is a place)
          r"|for now|(?:for )?(?:a|one) (?:second|moment|bit|minute|sec|mo|tick))")
 # "stop <task verb>ing": the task itself, not one of its qualities (those are changes).
-_TASK = (r"(?:moving|wiping|scratching|feeding|washing|bathing|cleaning|dusting|scrubbing|rubbing"
+_TASK = (r"(?:(?:scratching|wiping|washing|bathing|cleaning|scrubbing|rubbing|feeding|drying"
+         r"|brushing|creaming|massaging) (?:me|my (?:arm|leg|back|skin|face|hand|foot|feet|neck"
+         r"|shoulders?))"  # the task done to the person: "please stop scratching me"
+         r"|moving|wiping|scratching|feeding|washing|bathing|cleaning|dusting|scrubbing|rubbing"
          r"|everything|all motion|the motion|the task|what you are doing|what you're doing"
          r"|working|going|it|that|this|now|the robot|right now|immediately|pressing|pushing"
          r"|touching me|doing that|doing this|doing it"

@@ -77,6 +77,8 @@ _CARRY_ON = re.compile(r"\b(?:keep going|carry on|continue|go on|keep it up)\b")
 _NEWS = re.compile(r"^(?:oh,? |look,? |hey,? )?(?:there is|there are|there was|there were|i see"
                    r"|i saw|i can see|someone is|somebody is|the \w+ is|my \w+ is|it is raining"
                    r"|that is (?:the|my|a|our|your) \w+ (?:at|on|in|by|outside)"
+                   r"|(?:the|my) (?:doctor|nurse|physio|daughter|son|wife|husband|carer)"
+                   r" (?:said|says|told me|thinks|reckons)"
                    r")\b")
 # a remark about things in general ("these hospital beds are so uncomfortable")
 _GENERAL = re.compile(r"^(?:oh,? |honestly,? |well,? )?(?:these|those|all these|all those)"
@@ -356,6 +358,8 @@ class LocalInterpreter:
             return Modification(), s[self.verbosity], 0.85  # resume after a stop: no change
         if p.reference is not None:
             last = last_change(context)
+            if last is None and _NEWS.search(text):
+                return Modification(), "", 0.7  # "my physio says I should stretch more"
             if last is None and p.reference == "more" and _CARRY_ON.search(text):
                 return Modification(), "", 0.8  # "keep going" with nothing to repeat: go on
             if last is None:

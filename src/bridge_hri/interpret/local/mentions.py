@@ -9,7 +9,7 @@ from bridge_hri.interpret.local import patterns as pt
 from bridge_hri.interpret.local.intent import Mention, Parse
 from bridge_hri.interpret.local.normalize import phonetic, similarity
 from bridge_hri.interpret.local.scope import MATERIALS, SceneInfo
-from bridge_hri.landmarks import split_side
+from bridge_hri.landmarks import GROUPS, split_side
 
 _PLACE_PREP = re.compile(r"\b(?:near|around|by|next to|close to|closer to|away from|from|toward"
                          r"|towards|on|over|at|beside) (?:the|my|your|that|this) ([a-z]+)")
@@ -86,7 +86,8 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                 and clause[:m.start()].endswith("your "):
             continue  # "your arm is too fast": the robot's arm, not a place on the person
         base = lx.BODY_WORDS[word]
-        if not side and (word in info.task or base in info.task) and len(info.person) > 1:
+        if not side and (word in info.task or base in info.task) and base in GROUPS \
+                and len(info.person) > 1:  # (a group word: "back", "leg", not "knee")
             continue  # "scrub my back harder" washing the back: the whole task, not one place
         names = tuple(info.body_part(base, side))
         shown = f"{side} {word}" if side and side != "other" else word

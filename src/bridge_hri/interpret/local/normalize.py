@@ -245,7 +245,7 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b(?:step on it|put your foot down|chop chop|get cracking|shake a leg|look lively)\b",
      "faster"),
     (r"\b(?:mover|moove|moover|mov) (?=a?way\b)", "move "),
-    (r"(?<!\ba )(?<!\bthe )(?<!\blong )(?<!\bsome )(?<!\bbit )(?<!\bfar )(?<!\ball )"
+    (r"(?<!\bthe )(?<!\blong )(?<!\bsome )(?<!\bbit )(?<!\bfar )(?<!\ball )"
      r"(?<!\bany )(?<!\bno )(?<!\bone )(?<!\bthis )(?<!\bthat )(?<!\bwhich )\bway from\b",
      "away from"),  # heard "mover way from", "move way from"
 ))

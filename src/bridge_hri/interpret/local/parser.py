@@ -165,7 +165,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 continue
             m = um
             if (m.group(0) in ("up", "down") and re.search(
-                    r"\b(?:turn|speed|hurry|pick|ease|slow|let|lighten|calm|give|tone|dial"
+                    r"\b(?:turn|speed|hurry|pick|ease|slow|let|lighten|calm|give|tone|dial|scoop\w*"
+                    r"|spoon\w*|gather\w*"
                          r"|wind|settle|knock|cool|quiet|scale|toned|dialed|dialled|keep|catch"
                          r"|set|warm|heat|cheer|wake|fill|mess|eat|drink|use|sit|heal|dry|buck"
                          r"|sum|add|break|shut|hang|wash|clear|lock|pack|open|write|look"
@@ -177,7 +178,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                                              and re.search(r"\b(?:the|my|your|that|this) $",
                                                            clause[:m.start()])):
                 continue  # "the lower shelf" is a place word, not a move
-            if re.match(r" (?:by|at|near|around|beside|next to|on|in) (?:my|the|your) ",
+            if m.group(0) in ("up", "down") and re.match(r" (?:there|here)\b", clause[m.end():]):
+                continue  # "while you're up there": where it is, not a move
+            if re.match(r" (?:by|at|near|around|beside|next to|on|in|to) (?:my|the|your) ",
                         clause[m.end():]) and re.search(
                     r"\b(?:when|while|once|whenever|as|if)(?: \w+){1,3} $", clause[:m.start()]):
                 continue  # "when you're down by my wrist": where it is, not a move
@@ -299,6 +302,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             continue
         if pt.SELF.search(prefix) and not pt.ADDRESS.search(prefix + " " + suffix):
             continue
+        if re.search(r"\b(?:if|in case|otherwise|or else|or) you (?!(?:were|could|would|did"
+                     r"|might|went|got|tried)\b)(?:\w+ )?$", prefix) \
+                and not re.match(r"^(?:if|in case)\b", clause):
+            continue  # "slower round it, it wobbles if you rush past it": the reason
         final = noun or pt.FINAL.fullmatch(clause[a:b]) is not None
         if pt.THIRD_PARTY.match(clause) and not (final and not noun):
             continue  # "my son drives too fast", "I used to run fast" ("I can't feel it" is ours)
@@ -529,6 +536,12 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                    if it.quantity == "position" and it.mode == "attract" and it.implicit
                    and (not it.names or set(it.names) == set(info.person)) else it
                    for it in intents]
+    if intents and pt.NOT_RIGHT.search(text) and not has_cue(text) \
+            and not pt.ATTRACT_STRONG.search(text) and not pt.FAR.search(text) \
+            and not pt.REPEL.search(text) and all(
+                it.quantity == "position" and it.mode == "attract" for it in intents):
+        intents = []  # "something's not right with how it's coming to my mouth": ask
+        p.unclear = True
     p.intents = merge(intents)
     if p.intents:
         for kind, rx in (("undo", pt.UNDO), ("other_way", pt.OTHER), ("partial_undo", pt.PARTIAL)):

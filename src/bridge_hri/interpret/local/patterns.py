@@ -42,11 +42,13 @@ ATTRACT_STRONG = rx(r"closer|nearer|toward(?:s)?|approach|in closer|more on|more
                     r"|concentrate (?:more )?(?:on|near|around|at)"
                     r"|focus (?:more )?(?:near|around|at)"
                     r"|over to|aim for|head (?:for|to)|lean in|come in|move in"
-                    r"|(?:get|go|reach|work|wipe|clean|scrub|dust) (?:right )?(?:in )?"
+                    r"|(?:get|go|reach|work|wipe|clean|scrub|dust) (?:right )?(?:down )?(?:in )?"
                     r"(?:under|underneath|beneath|behind|in behind|into|round the back of)"
+                    r"|(?:get|go|come|work) (?:right )?in (?:by|close to|next to|near)"
                     r"(?= (?:the|my|your|that|this) )"
                     r"|(?:(?<!quite )(?<!not )(?<!is )(?<!all )(?<!feels )(?<!looks )(?<!seems )"
-                    r"(?<!feel )(?<!look )(?<!seem )(?<!just )(?<!that )(?<!it )right|directly"
+                    r"(?<!feel )(?<!look )(?<!seem )(?<!just )(?<!that )(?<!it )(?<!are )"
+                    r"(?<!am )(?<!were )right|directly"
                     r"|exactly|squarely|bang|smack) (?:on|over|at|onto)"
                     r"(?= (?:the|my|your|that|this) )"
                     r"|(?:missed|missing|skipped|left) (?:a bit|a spot|some|a patch|a streak|bits"
@@ -61,6 +63,7 @@ FAR = rx(r"(?:too|so|very|a bit too|a little too|way too) far (?:away|off|from)(
          r" the way) (?:to|down to|up to))"
          r"|not close enough|could be closer|not near enough"
          r"|(?:barely|hardly|scarcely|only just|not even) reach(?:ing|es)?"
+         r"|(?:skimming|skipping|sliding|gliding) (?:past|over|by)"
          r"|(?:you are|it is|you keep|you have been|you are always) (?:\w+ )?(?:stopping|coming"
          r"|falling|ending up|finishing|pulling up) (?:a bit |a little |just |well |way )?short"
          r"(?: of)?"
@@ -75,6 +78,9 @@ CONTACT_VERB = rx(r"touch(?:es|ing)?|hit(?:s|ting)?|knock(?:s|ing)?(?: over| int
                   r"|wip(?:e|es|ing) (?:off|away|out)"
                   r"|(?:ram|jam|shove|stab|jab)(?:s|med|ming|bing|bed)?(?: \w+){0,2} into")
 REPEL = rx(lx.REPEL)
+NOT_RIGHT = rx(r"(?:something|it|that|this)(?: is| feels| seems| looks)? (?:not (?:quite )?right"
+               r"|off|wrong|weird|odd|funny)|(?:does|do) not (?:feel|seem|look) right"
+               r"|not (?:quite )?right with|not how i")
 UP = rx(lx.UP_WORDS)
 DOWN = rx(lx.DOWN_WORDS)
 SHIFT = rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|further|farther"
@@ -156,6 +162,8 @@ STAGES = (
                     r"|(?:the|your) (?:trip|journey|run|move) (?:in|over|to me|toward me"
                     r"|towards me)"
                     r"|(?:getting|get|coming|come) (?:over )?to (?:me|you)\b"
+                    r"|(?:the \w+|it|you) (?:comes?|moves?|goes?|gets?|is coming|are coming)"
+                    r" (?:up |over |in |down )?(?:to|toward|towards) me\b"
                     r"|(?:go|going|head|heading|come|coming|move|moving|get|getting) back"
                     r" (?:down |up |over )?to (?:my|the|your) \w+"
                     r"|^(?:and |then |when )?(?:coming|heading|moving|going|getting|on the way)"
