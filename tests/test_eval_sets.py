@@ -52,12 +52,15 @@ SETS = {
     "heldout7": Spec(250, 0.2, objects=70, earlier=("dev", "dev2", "heldout", "heldout2",
                                                      "heldout3", "heldout4", "heldout5",
                                                      "heldout6")),
+    "heldout8": Spec(180, 0.2, objects=50, earlier=("dev", "dev2", "heldout", "heldout2",
+                                                     "heldout3", "heldout4", "heldout5",
+                                                     "heldout6", "heldout7")),
 }
 # exactly one gold reply per utterance (heldout6 has one utterance twice, with the same reply)
-ONE_REPLY = ("heldout2", "heldout3", "heldout4", "heldout5", "heldout7")
+ONE_REPLY = ("heldout2", "heldout3", "heldout4", "heldout5", "heldout7", "heldout8")
 # gold written to the strict parser; heldout4's ignore replies carry a sentence (its writers' brief
 # allowed one), which the lenient parser reads as no change
-STRICT = ("heldout2", "heldout3", "heldout5", "heldout6", "heldout7")
+STRICT = ("heldout2", "heldout3", "heldout5", "heldout6", "heldout7", "heldout8")
 
 
 @cache
