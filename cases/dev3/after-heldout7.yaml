@@ -31,3 +31,7 @@ cases:
   - {id: ign-reported-advice, trajectory: bathing, utterance: "My physio says I should stretch more.", expect: {outcome: ignore}}
   - {id: frc-exact-landmark-over-group, trajectory: ../heldout7/scenes/knee-cream.yaml,
      utterance: "Firmer along my thigh.", expect: {outcome: change, force: {at: {near: right thigh}, factor: up, unchanged: {near: right knee}}}}
+  - {id: obj-dir-word-in-name, trajectory: ../heldout8/scenes/ironing-board.yaml, utterance: "Move over to the left a touch.",
+     expect: {outcome: change, position: {at: all, direction: left}}}
+  - {id: obj-tool-word-in-name, trajectory: ../heldout8/scenes/ironing-board.yaml, utterance: "Push the iron along more slowly.",
+     expect: {outcome: change, velocity: {at: all, factor: down}}}

@@ -253,3 +253,6 @@ Slower near the vase, it tips if you hurry past.: "flower vase:\n    velocity: 1
   \ around the flower vase."
 My physio says I should stretch more.: ''
 Firmer along my thigh.: "right thigh:\n    force: 2.0\nSure, I'll press harder around your thigh."
+Move over to the left a touch.: "global:\n    shift:\n        left: 0.005\nOkay, I'll move to the left\
+  \ a touch."
+Push the iron along more slowly.: "global:\n    velocity: 1/2.0\nOkay, I'll slow down."

@@ -29,6 +29,12 @@ _HEAD_VERB = re.compile(r" (?:back|off|over|home|out|away|for|to|toward|towards|
                         r"|across|along)\b")
 
 
+# what the robot holds; a scene name that starts with one ("iron rest") is not named by it alone
+_TOOLS = frozenset("""
+iron cloth spoon brush sponge towel rag scratcher razor comb duster mop wipe hose squeegee pad
+""".split())  # noqa: SIM905
+
+
 def _sounds_like(word: str, info: SceneInfo) -> tuple[str, ...]:
     """The scene's body landmarks a word not in the scene was probably heard for ("press harder
     on my chin" washing a shin, "not so hard on my need" at the knee), or ()."""
@@ -115,6 +121,11 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                         n for n in prev.names if n in info.objects[w]), f"{prev.word} {w}")
                     continue
                 names = info.objects[w]
+                nxt = clause[m.end():].split(maxsplit=1)
+                whole = [n for n in names if nxt and f"{w} {nxt[0]}" in n.lower()]
+                heads = {n.lower().split()[-1] for n in names}
+                if not whole and w not in heads and (w in lx.SHIFT_DIRS or w in _TOOLS):
+                    continue  # "to the left" is not the "left cuff"; "the iron" is the tool
                 out.append(Mention(m.start(), m.end(), tuple(names), w))
         for mm in out:
             if mm.names and mm.word not in parse.mentioned:
