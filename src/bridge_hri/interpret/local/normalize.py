@@ -442,24 +442,19 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
             i += 1
             continue
         named = i > 0 and (toks[i - 1] in _DETERMINERS or toks[i - 1] in scene)
-        if tok in COMMON_ENGLISH and tok not in CONFUSIONS:
+        common = tok in COMMON_ENGLISH and tok not in CONFUSIONS  # a real word, known
+        if common:
             fixed = _best(tok, extra, _scene_keys(extra), scene, named) if named else None
-            if fixed is not None and fixed != tok:
-                out.append(fixed)
-                repairs.append((tok, fixed))
-            else:
-                out.append(tok)
-            i += 1
-            continue
-        fixed = CONFUSIONS.get(tok) or _best(tok, words, keys, scene, named)
-        if fixed in _BODY and tok not in CONFUSIONS and not named \
-                and similarity(tok, fixed) < 0.75:
-            fixed = None  # a body word where no "my" / "the" asks for one: "nice and shiny"
+        else:
+            fixed = CONFUSIONS.get(tok) or _best(tok, words, keys, scene, named)
+            if fixed in _BODY and tok not in CONFUSIONS and not named \
+                    and similarity(tok, fixed) < 0.75:
+                fixed = None  # a body word where no "my" / "the" asks for one: "nice and shiny"
         if fixed is not None and fixed != tok:
             out.append(fixed)
             repairs.append((tok, fixed))
         else:
             out.append(tok)
-            unknown += 1
+            unknown += 0 if common else 1
         i += 1
     return Normalized(" ".join(out).replace(" ,", ","), tuple(repairs), unknown)
