@@ -312,7 +312,7 @@ class LocalInterpreter:
                 and prior is not None and "position" not in prior.quantities():
             p.reference, p.intents = p.alt_reference, []  # "too much, bring it back down a bit"
         if p.alt_reference and all(it.mode == "shift" and it.direction == "back"
-                                   for it in p.intents) and last_change(context) is not None:
+                                   for it in p.intents) and prior is not None:
             p.reference, p.intents = p.alt_reference, []
         if p.intents:
             intents = p.intents
@@ -321,7 +321,7 @@ class LocalInterpreter:
                 # (a question about the whole limb being worked on leaves the answer global)
                 intents = [self._rescoped(it, question_names) for it in intents]
             elif any(it.implicit for it in intents):
-                last = last_change(context)
+                last = prior
                 moved = tuple(n for n, c in last.landmarks.items() if c.attract != 1.0) \
                     if last is not None else ()
                 if moved:  # "further away" after "closer to my elbow": from the elbow
@@ -332,13 +332,13 @@ class LocalInterpreter:
             if not intents:
                 return self._ask(seed, conf=0.5)
             mod = build(intents)
-            last = last_change(context) if _CORRECTION.search(text) else None
+            last = prior if _CORRECTION.search(text) else None
             fixed = correct(last, mod) if last is not None else None
             if fixed is not None:  # "no, I meant slower": the last change back, then this one
                 return (fixed.clamped(lx.K_MIN, lx.K_MAX),
                         assurance(_said_intents(intents, p, info), seed, self.verbosity), conf)
             even = bool(_EVEN.search(text))
-            last = last_change(context) if even else None
+            last = prior if even else None
             if last is not None and len(intents) == 1 and intents[0].where == "global" \
                     and intents[0].quantity != "position" and not intents[0].explicit_global:
                 it = intents[0]
@@ -357,7 +357,7 @@ class LocalInterpreter:
             s = {"full": "Okay, I'll carry on.", "short": "Carrying on.", "silent": ""}
             return Modification(), s[self.verbosity], 0.85  # resume after a stop: no change
         if p.reference is not None:
-            last = last_change(context)
+            last = prior
             if last is None and _NEWS.search(text):
                 return Modification(), "", 0.7  # "my physio says I should stretch more"
             if last is None and p.reference == "more" and _CARRY_ON.search(text):
@@ -377,7 +377,7 @@ class LocalInterpreter:
             said = _said_mod(mod, info)
             return mod, assurance(said, seed, self.verbosity, even=even and not undo,
                                   undo=p.reference == "undo"), min(conf, 0.9)
-        last = last_change(context) if _CORRECTION.search(text) and p.mentioned_names \
+        last = prior if _CORRECTION.search(text) and p.mentioned_names \
             and not p.missing else None
         if last is not None:
             named = tuple(n for n in p.mentioned_names if n not in last.landmarks) \
