@@ -50,24 +50,30 @@ def _sounds_like(word: str, info: SceneInfo) -> tuple[str, ...]:
     return best[1]
 
 
+def _add(out: list[Mention], parse: Parse, span: tuple[int, int], names: tuple[str, ...],
+         word: str) -> None:
+    """Record a mention of landmarks ``names``, said as ``word``."""
+    out.append(Mention(span[0], span[1], names, word))
+    parse.mentioned.append(word)
+    parse.mentioned_names.extend(n for n in names if n not in parse.mentioned_names)
+
+
 def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
     out: list[Mention] = []
     taken: list[tuple[int, int]] = []
     for m in _PLACE_PREP.finditer(clause):
         w = m.group(1)
-        mine = clause[m.start(1) - 3:m.start(1)] == "my " and w not in lx.BODY_WORDS
-        if (w in _NOT_PLACES and not (mine and _sounds_like(w, info))) or w in lx.BODY_WORDS \
-                or w in info.objects or len(w) < 3 or w in info.surface \
+        if w in lx.BODY_WORDS or w in info.objects or len(w) < 3 or w in info.surface \
                 or (w in MATERIALS and bool(info.objects)):
+            continue
+        heard = _sounds_like(w, info) if not info.objects else ()
+        if w in _NOT_PLACES and not (heard and clause[m.start(1) - 3:m.start(1)] == "my "):
             continue  # (but "on my next" is heard for "on my neck" where a neck is worked on)
         after = clause[m.end(1):].split(maxsplit=1)
         if after and after[0] in info.objects:
             continue  # a modifier of a name said next ("the desk lamp")
-        heard = _sounds_like(w, info) if not info.objects else ()
         if heard:
-            out.append(Mention(m.start(1), m.end(1), heard, w))
-            parse.mentioned.append(split_side(heard[0])[1])
-            parse.mentioned_names.extend(n for n in heard if n not in parse.mentioned_names)
+            _add(out, parse, (m.start(1), m.end(1)), heard, split_side(heard[0])[1])
         else:
             parse.missing.append(w if not info.objects else f"the {w}")
             out.append(Mention(m.start(1), m.end(1), (), w))
@@ -98,13 +104,9 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
         names = tuple(info.body_part(base, side))
         shown = f"{side} {word}" if side and side != "other" else word
         if names:
-            out.append(Mention(m.start(), m.end(), names, shown))
-            parse.mentioned.append(shown)
-            parse.mentioned_names.extend(n for n in names if n not in parse.mentioned_names)
+            _add(out, parse, m.span(), names, shown)
         elif heard := _sounds_like(word, info):
-            out.append(Mention(m.start(), m.end(), heard, split_side(heard[0])[1]))
-            parse.mentioned.append(split_side(heard[0])[1])
-            parse.mentioned_names.extend(n for n in heard if n not in parse.mentioned_names)
+            _add(out, parse, m.span(), heard, split_side(heard[0])[1])
         else:
             parse.missing.append(shown)
             out.append(Mention(m.start(), m.end(), (), shown))
