@@ -35,3 +35,15 @@ cases:
      expect: {outcome: change, position: {at: all, direction: left}}}
   - {id: obj-tool-word-in-name, trajectory: ../heldout8/scenes/ironing-board.yaml, utterance: "Push the iron along more slowly.",
      expect: {outcome: change, velocity: {at: all, factor: down}}}
+  - {id: vel-whole-thing-down, trajectory: bathing, utterance: "Can you slow the whole lot down a bit?",
+     expect: {outcome: change, velocity: {at: all, factor: down}}}
+  - {id: multi-not-quite-so-close, trajectory: bathing, utterance: "Gentler, and not quite so close to my elbow.",
+     expect: {outcome: change, force: {at: all, factor: down}, position: {at: {near: left elbow}, away_from: left elbow}}}
+  - {id: clar-something-about-off, trajectory: scratching, utterance: "Something about how it moves feels odd.",
+     expect: {outcome: clarify}}
+  - {id: vel-all-a-bit-slow, trajectory: bathing, utterance: "It's all just a bit slow.",
+     expect: {outcome: change, velocity: {at: all, factor: up}}}
+  - {id: frc-barely-any, trajectory: bathing, utterance: "Barely any pressure on my wrist, please.",
+     expect: {outcome: change, force: {at: {near: left wrist}, factor: [0.2, 0.56]}}}
+  - {id: clar-peculiar, trajectory: bathing, utterance: "My elbow feels rather peculiar.", expect: {outcome: clarify}}
+  - {id: asr-ough, trajectory: table-wiping, utterance: "softer on the plait", expect: {outcome: change, force: {at: {near: plate}, factor: down}}}

@@ -256,3 +256,13 @@ Firmer along my thigh.: "right thigh:\n    force: 2.0\nSure, I'll press harder a
 Move over to the left a touch.: "global:\n    shift:\n        left: 0.005\nOkay, I'll move to the left\
   \ a touch."
 Push the iron along more slowly.: "global:\n    velocity: 1/2.0\nOkay, I'll slow down."
+Can you slow the whole lot down a bit?: "global:\n    velocity: 1/1.4\nSure, I'll go a little slower."
+Gentler, and not quite so close to my elbow.: "global:\n    force: 1/2.0\nleft elbow:\n    attract: 1/2.5\n\
+  Sure, I'll keep much further away from your elbow and press more lightly."
+Something about how it moves feels odd.: "global:\n    clarification: true\nWhat should I do differently?"
+It's all just a bit slow.: "global:\n    velocity: 1.4\nGot it, I'll move a little more quickly."
+Barely any pressure on my wrist, please.: "left wrist:\n    force: 1/3.0\nGot it, I'll use a lot less\
+  \ pressure around your wrist."
+My elbow feels rather peculiar.: "global:\n    clarification: true\nWhat would you like me to change about\
+  \ your elbow?"
+softer on the plait: "plate:\n    force: 1/2.0\nGot it, I'll use less pressure around the plate."

@@ -35,7 +35,7 @@ def polarity(prefix: str, suffix: str, sign: int, cue: str = "") -> int | None:
 _BASE_ADJ = re.compile(r"slow|fast|quick|hard|rough|firm|strong|heavy|soft|gentle|light|weak")
 _GRADED_TAIL = re.compile(r"(?:^|\b(?:still|but|now|yet|and|okay|hmm|um|it|this|that)) "
                           r"(?:(?:a bit|a little|kind of|rather|quite|pretty|very|really|somewhat"
-                          r"|slightly|a tad|a touch|way) )+$")
+                          r"|slightly|a tad|a touch|way|all|just|is all|is just|is) )+$")
 _VERB = re.compile(r"\b(?:go|move|be|press|scratch|wipe|take|keep|stay|make|do|get|push|rub"
                    r"|scrub|feed|dust|clean|wash)\b")
 

@@ -161,6 +161,7 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sw
          r"|(?:move|get|come|lift|ease) off (?:it|that|there|of it)\b"
          r"|(?:less|not so much|not as much|not too much)(?: time)? (?:on|at|around|near)"
          r"(?= (?:my|the|your) )"
+         r"|not (?:quite |really |all )(?:so|too|that) (?:close|near)"
          r"|too close|so close|off (?:of )?my|distance|further away|farther away|not near"
          r"|(?:too|so) near|not (?:so|too|that) (?:close|near)"
          r"|(?:so|too|that|as) (?:far|deep)(?: in| into| inside)"
@@ -296,8 +297,11 @@ LESS = (r"less|a bit less|a little less|turn it down|not as much|fewer"
         r"|them)(?! down| up)|(?:reduce|decrease|lessen|cut back|scale back|scale down)(?= |$)")
 
 # An utterance with these and no cue is an unclear request about the motion (ask, never act).
-UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:weird|strange|odd|off|wrong|bad|funny"
-           r"|not right|uncomfortable|iffy|dodgy)"
+UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quite|very|kind of) )?"
+           r"(?:weird|strange|odd|off|wrong|bad|funny|not right|uncomfortable|iffy|dodgy|peculiar"
+           r"|unusual|not normal)"
+           r"|something about .* (?:is|feels|seems) (?:a bit )?(?:off|wrong|not right|weird|odd)"
+           r"|(?:coming|turning) out (?:how|the way) i"
            r"|(?:does not|do not|not|did not) (?:feel|look|seem|sound)"
            r" (?:so |very |quite |at all )?"
            r"(?:good|right|great|nice|okay|ok|correct)|uncomfortable"

@@ -49,6 +49,8 @@ def magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
     """(sign, k, graded) from numbers, then graded words near the cue."""
     if re.search(r"\bhalf (?:as|the|of the|speed|pace|pressure|force)\b", clause):
         return -1, 2.0, True
+    if re.search(r"\b(?:barely|hardly|almost|scarcely) (?:any|no)\b", clause):
+        return -1, lx.K_MAX, True  # "barely any pressure there": as little as one change may
     m = re.search(r"\b(third|quarter)(?: of the| the)? (?:speed|pace|pressure|force)\b", clause)
     if m:  # "quarter speed": a quarter of it (within the bound of one change)
         return -1, min(3.0 if m.group(1) == "third" else 4.0, lx.K_MAX), True

@@ -21,7 +21,7 @@ trajectory path task speed pressure force pace job thing one cloth washcloth rag
 spoon fork brush tool scratcher tray food robot gripper skin it way surface account behalf own
 mind word life turn fault goodness heart daughter son grandson granddaughter husband wife
 friend friends nurse doctor carer mum mother dad father sister brother family neighbour children
-kids grandchildren niece nephew aunt uncle partner
+kids grandchildren niece nephew aunt uncle partner stroke strokes pass passes wipes sweeps
 """.split())  # noqa: SIM905
 
 

@@ -190,6 +190,7 @@ def phonetic(word: str) -> str:
     if not w:
         return ""
     w = re.sub(r"(?<=[aeiou])ss?(?=u[rae])", "x", w)  # "pressure" ~ "presher", "pleasure"
+    w = re.sub(r"(?<=o)ugh$", "f", w)  # "cough" ~ "cuff", "rough" ~ "ruff"
     for a, b in (("^wr", "r"), ("^kn", "n"), ("^gn", "n"), ("^ps", "s"), ("ph", "f"),
                  ("gh", ""), ("ck", "k"), ("tch", "x"), ("ch", "x"), ("sh", "x"), ("sch", "sk"),
                  ("th", "f"), ("dg", "j"), ("c(?=[eiy])", "s"), ("c", "k"), ("g(?=[eiy])", "j"),

@@ -171,7 +171,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                          r"|set|warm|heat|cheer|wake|fill|mess|eat|drink|use|sit|heal|dry|buck"
                          r"|sum|add|break|shut|hang|wash|clear|lock|pack|open|write|look"
                          r"|finish\w*|wrap\w*|tidy\w*|end|ending|clean|cleaning|mop\w*)"
-                         r"(?: \w+){0,2} $",
+                         r"(?: \w+){0,3} $",
                          clause[:m.start()])) or (m.group(0) == "down" and re.search(
                     r"\b(?:press|push|bear|weigh|pressing|pushing|presses|pushes)(?: it)? $",
                     clause[:m.start()])) or (m.group(0) in ("lower", "upper", "higher")
@@ -401,7 +401,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     leads: list[bool] = []  # the group's scope was said first ("near my elbow, go slower")
     for i, c in enumerate(clauses):
         if groups and pt.EXCEPT_LEAD.match(c) and not has_cue(c) and has_place(c, info) \
-                and not re.search(r"\bnot (?:so|too|that|as) (?:close|near)|\b(?:away|distance"
+                and not re.search(r"\bnot (?:quite |really )?(?:so|too|that|as) (?:close|near)"
+                                  r"|\b(?:away|distance"
                                   r"|room|space|clear of)\b", c):  # "not so close to X": a move
             probe = Parse()
             find_mentions(c, info, probe)
