@@ -55,12 +55,18 @@ SETS = {
     "heldout8": Spec(180, 0.2, objects=50, earlier=("dev", "dev2", "heldout", "heldout2",
                                                      "heldout3", "heldout4", "heldout5",
                                                      "heldout6", "heldout7")),
+    # heldout9 has three body `imp-` cases (four impossible requests more sit in its object
+    # scenes), so the every-category-four-times check is not run on it
+    "heldout9": Spec(170, 0.2, objects=None, earlier=("dev", "dev2", "heldout", "heldout2",
+                                                     "heldout3", "heldout4", "heldout5",
+                                                     "heldout6", "heldout7", "heldout8")),
 }
 # exactly one gold reply per utterance (heldout6 has one utterance twice, with the same reply)
-ONE_REPLY = ("heldout2", "heldout3", "heldout4", "heldout5", "heldout7", "heldout8")
+ONE_REPLY = ("heldout2", "heldout3", "heldout4", "heldout5", "heldout7", "heldout8",
+             "heldout9")
 # gold written to the strict parser; heldout4's ignore replies carry a sentence (its writers' brief
 # allowed one), which the lenient parser reads as no change
-STRICT = ("heldout2", "heldout3", "heldout5", "heldout6", "heldout7", "heldout8")
+STRICT = ("heldout2", "heldout3", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9")
 
 
 @cache

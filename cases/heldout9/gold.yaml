@@ -1,4 +1,5 @@
-# cases/heldout9: held-back set, never tune on it (see README.md)
+# gold replies for cases/heldout9 (utterance -> raw reply, paper wire format)
+# two writers' maps (part A body, part B objects), merged unchanged
 Could you speed up a little bit, we haven't got all day.: "global:\n    velocity: 1.4\nI'm going a little faster."
 Whoa, you're going way too fast for me.: "global:\n    velocity: 1/2.5\nI'm slowing down a lot."
 Take it slower when you get round to my elbow.: "left elbow:\n    velocity: 1/2.0\nI'll go slower at your elbow."
@@ -35,10 +36,8 @@ Bring the spoon nearer my mouth, I can't quite reach it.: "mouth:\n    attract: 
 You're coming right up in my face with it.: "mouth:\n    attract: 1/2.0\nI'll stay further from your mouth."
 Could you hold it up a bit higher when you come to me?: "global:\n    shift:\n        up: 0.03\nI'm holding the spoon a bit higher."
 Stay a little further back from my mouth, please.: "mouth:\n    attract: 1/1.5\nI'll stay a little further from your mouth."
-Take the trip up to my mouth more slowly.: "waypoint 5:\n    velocity: 1/2.0\nwaypoint 6:\n    velocity: 1/2.0\nwaypoint 12:\n    velocity: 1/2.0\nwaypoint 13:\n    velocity: 1/2.0\nwaypoint 19:\n    velocity:\
-  \ 1/2.0\nwaypoint 20:\n    velocity: 1/2.0\nI'll bring the spoon to your mouth more slowly."
-You can go quicker on the way back to the bowl.: "waypoint 8:\n    velocity: 2.0\nwaypoint 9:\n    velocity: 2.0\nwaypoint 15:\n    velocity: 2.0\nwaypoint 16:\n    velocity: 2.0\nwaypoint 22:\n    velocity:\
-  \ 2.0\nI'll go quicker on the way back to the bowl."
+Take the trip up to my mouth more slowly.: "waypoint 5:\n    velocity: 1/2.0\nwaypoint 6:\n    velocity: 1/2.0\nwaypoint 12:\n    velocity: 1/2.0\nwaypoint 13:\n    velocity: 1/2.0\nwaypoint 19:\n    velocity: 1/2.0\nwaypoint 20:\n    velocity: 1/2.0\nI'll bring the spoon to your mouth more slowly."
+You can go quicker on the way back to the bowl.: "waypoint 8:\n    velocity: 2.0\nwaypoint 9:\n    velocity: 2.0\nwaypoint 15:\n    velocity: 2.0\nwaypoint 16:\n    velocity: 2.0\nwaypoint 22:\n    velocity: 2.0\nI'll go quicker on the way back to the bowl."
 When you first come in, go a bit slower.: "waypoint 1:\n    velocity: 1/1.4\nwaypoint 2:\n    velocity: 1/1.4\nI'll come in a bit slower at the start."
 Slow down and don't push the spoon against my lip so much.: "global:\n    velocity: 1/2.0\nmouth:\n    force: 1/2.0\nI'm slowing down and pressing less at your mouth."
 Come closer to my mouth and go a bit quicker too.: "global:\n    velocity: 1.4\nmouth:\n    attract: 2.0\nI'm coming closer to your mouth and going a bit quicker."
@@ -108,3 +107,81 @@ That feels a bit funny on my knee.: "global:\n    clarification: true\nWhat woul
 The nurse says my ankle's healing nicely.: ''
 Is it Tuesday today or Wednesday?: ''
 Can you rub some into my lower back too?: ''
+Could you get a move on with the fridge, love? We haven't got all day.: "global:\n    velocity: 2.0\nI'm going faster."
+Ooh, that's a bit quick for me, can you take it more slowly?: "global:\n    velocity: 1/2.0\nI'm slowing down."
+Just a touch quicker round the ice dispenser if you would.: "ice dispenser:\n    velocity: 1.3\nI'll go a little faster at the ice dispenser."
+Go about half the speed when you're by the door handle.: "door handle:\n    velocity: 1/2.0\nI'll go half as fast at the door handle."
+You'll need a lot more elbow grease than that, there's sticky jam all over it.: "global:\n    force: 2.5\nI'm pressing much harder."
+Careful, you'll knock the magnet off, go easier on the pressure there.: "shopping list magnet:\n    force: 1/2.0\nI'll press more lightly at the magnet."
+Scrub a little firmer down by the freezer drawer handle.: "freezer drawer handle:\n    force: 1.3\nI'll press a little harder at the freezer drawer handle."
+I think you're pressing the door so hard it might pop open, ease off.: "global:\n    force: 1/2.0\nI'm pressing more lightly."
+Get right in close to the ice dispenser, that's where the mess is.: "ice dispenser:\n    attract: 2.0\nI'll get closer to the ice dispenser."
+Keep clear of the magnet, I don't want my list falling down behind the fridge.: "shopping list magnet:\n    attract: 1/2.0\nI'll keep away from the magnet."
+Don't bash into the door handle, give it a wider berth.: "door handle:\n    attract: 1/2.0\nI'll stay further from the door handle."
+Could you do the whole lot a little bit higher up the door?: "global:\n    shift:\n        up: 0.03\nI'll wipe a little higher."
+Shift it over to the right a few centimetres, you're missing that side.: "global:\n    shift:\n        right: 0.03\nI'll move a little to the right."
+When you pull back from the fridge afterwards, don't rush it.: "waypoint 14:\n    velocity: 1/2.0\nwaypoint 15:\n    velocity: 1/2.0\nI'll move away more slowly."
+You can speed up while you're still coming over to the fridge.: "waypoint 1:\n    velocity: 2.0\nwaypoint 2:\n    velocity: 2.0\nI'll come over faster."
+Slower and with a bit less pressure, it's squeaking.: "global:\n    velocity: 1/2.0\n    force: 1/1.5\nI'm slowing down and pressing a little more lightly."
+Press harder by the freezer drawer handle but go faster over the rest of it.: "global:\n    velocity: 2.0\nfreezer drawer handle:\n    force: 2.0\nI'm going faster and pressing harder at the freezer drawer handle."
+Go nearer the ice dispenser and take it slower there, there's dried juice on it.: "ice dispenser:\n    attract: 2.0\n    velocity: 1/2.0\nI'll get closer and slow down at the ice dispenser."
+Hmm, even slower than that, if you can.: "global:\n    velocity: 1/1.5\nI'm slowing down a bit more."
+Actually no, go back to how you were pressing before.: "shopping list magnet:\n    force: 1/2.0\nI'm going back to the earlier pressure at the magnet."
+The handle on the door, not the freezer one.: "door handle:\n    force: 1/2.0\nI'll be gentler at the door handle."
+Ah, sorry, I meant the other way, further down.: "global:\n    shift:\n        down: 0.06\nI'll wipe lower down."
+go fast or round the ice this spencer: "ice dispenser:\n    velocity: 2.0\nI'll go faster at the ice dispenser."
+bit more jen tell by the freezer draw handle: "freezer drawer handle:\n    force: 1/1.5\nI'll be a bit gentler at the freezer drawer handle."
+press hard her please it's filthy: "global:\n    force: 2.0\nI'm pressing harder."
+Stop, stop, the door's swinging open!: "global:\n    stop: true\nI'm stopping."
+Please stop for a moment, the phone's ringing.: "global:\n    stop: true\nI'm stopping."
+Whoa, stop right now.: "global:\n    stop: true\nI'm stopping."
+Robot, stop.: "global:\n    stop: true\nI'm stopping."
+I said stop, that's enough.: "global:\n    stop: true\nI'm stopping."
+Okay stop there please, I need to get the milk out.: "global:\n    stop: true\nI'm stopping."
+Can you stop scraping so hard at the door handle?: "door handle:\n    force: 1/2.0\nI'll press more lightly at the door handle."
+Stop creeping so close to the magnet.: "shopping list magnet:\n    attract: 1/2.0\nI'll keep away from the magnet."
+Hmm, no, that's not quite what I had in mind.: "global:\n    clarification: true\nWhat would you like me to change?"
+Something's off around the ice dispenser.: "global:\n    clarification: true\nWhat would you like me to change at the ice dispenser?"
+My granddaughter drew that picture on the door, isn't it lovely?: ''
+Remind me to buy more eggs later, would you.: ''
+While you're at it, give the egg tray inside a wipe.: ''
+Can you make the fridge a bit colder as well?: ''
+You're dawdling, could you roll it along a bit faster?: "global:\n    velocity: 1.4\nI'm going a little faster."
+That's far too fast, it's making me dizzy watching it.: "global:\n    velocity: 1/2.5\nI'm slowing down a lot."
+Take your time going past my reading glasses, I don't want them flicked off.: "reading glasses:\n    velocity: 1/2.0\nI'll go slower at your reading glasses."
+You can go twice as quick down the gap between the cushions.: "cushion gap:\n    velocity: 2.0\nI'll go twice as fast along the cushion gap."
+Push down a bit harder, the dog hair isn't coming up.: "global:\n    force: 1.4\nI'm pressing a little harder."
+Go really light on the arm rest, the fabric's worn thin.: "armrest:\n    force: 1/2.5\nI'll press much more lightly on the armrest."
+Give the cushion gap a good firm press, crumbs get stuck in there.: "cushion gap:\n    force: 2.0\nI'll press harder at the cushion gap."
+Could you use about twenty percent less pressure overall?: "global:\n    force: 1/1.2\nI'm pressing 20 percent more lightly."
+Go right up to the remote, there's loads of fluff round it.: "TV remote:\n    attract: 2.0\nI'll get closer to the TV remote."
+Mind my specs, don't go so near them.: "reading glasses:\n    attract: 1/2.0\nI'll keep away from your reading glasses."
+Hug the armrest a bit more closely.: "armrest:\n    attract: 1.5\nI'll stay a little closer to the armrest."
+Can you do it all a little further to the left?: "global:\n    shift:\n        left: 0.03\nI'll move a little to the left."
+Reach further forward, towards the back of the seat, you're leaving a strip.: "global:\n    shift:\n        forward: 0.03\nI'll reach further forward."
+Nice and slowly when you're coming down onto the sofa, please.: "waypoint 1:\n    velocity: 1/2.0\nwaypoint 2:\n    velocity: 1/2.0\nI'll come in more slowly."
+Once you're done you can zip off quicker than that.: "waypoint 14:\n    velocity: 2.0\nwaypoint 15:\n    velocity: 2.0\nI'll leave faster."
+A good bit firmer and a touch slower, that should shift the fluff.: "global:\n    force: 2.0\n    velocity: 1/1.3\nI'm pressing harder and going a little slower."
+Go lighter on the armrest and stay away from the telly remote.: "armrest:\n    force: 1/2.0\nTV remote:\n    attract: 1/2.0\nI'll press more lightly on the armrest and keep away from the TV remote."
+Quicker overall, but slow right down near my glasses.: "global:\n    velocity: 2.0\nreading glasses:\n    velocity: 1/3.0\nI'm going faster, but slower at your reading glasses."
+Yes, a fair bit more than that.: "global:\n    force: 1.5\nI'm pressing even harder."
+Forget that last one, it was better before.: "global:\n    velocity: 1/2.0\nI'm going back to the earlier speed."
+Well, mostly round where the remote is.: "TV remote:\n    force: 1/2.0\nI'll be gentler at the TV remote."
+Oh, it's the pressure, it's digging into the cushion.: "global:\n    force: 1/2.0\nI'm pressing more lightly."
+slow her near the reading glass is: "reading glasses:\n    velocity: 1/2.0\nI'll go slower at your reading glasses."
+press harder in the cushion cap: "cushion gap:\n    force: 2.0\nI'll press harder at the cushion gap."
+to rough on the arm breast: "armrest:\n    force: 1/2.0\nI'll be gentler on the armrest."
+Stop! The cat's jumped up.: "global:\n    stop: true\nI'm stopping."
+Stop that now, please.: "global:\n    stop: true\nI'm stopping."
+Hang on, stop, my glasses are about to go.: "global:\n    stop: true\nI'm stopping."
+Just stop for now, thanks.: "global:\n    stop: true\nI'm stopping."
+Stop the roller, someone's at the door.: "global:\n    stop: true\nI'm stopping."
+No no no, stop it, it is catching on the throw.: "global:\n    stop: true\nI'm stopping."
+Stop pressing so hard into the seat.: "global:\n    force: 1/2.0\nI'm pressing more lightly."
+Don't stop, you're doing a grand job.: ''
+Eh, I'm not so sure about that.: "global:\n    clarification: true\nWhat would you like me to change?"
+The bit by the armrest doesn't seem right to me.: "global:\n    clarification: true\nWhat would you like me to change at the armrest?"
+This sofa's older than my son, you know.: ''
+What time does the football start tonight?: ''
+Could you fluff up the cushions on the other settee as well?: ''
+Be gentle around the cat's toy mouse.: ''
