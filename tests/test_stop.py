@@ -11,11 +11,12 @@ STOPS = ["Stop.", "STOP STOP", "please stop", "Stop the robot arm.", "Wait, wait
          "Wait, stop a second.", "stop for now", "Hold on, stop one moment please.",
          "Okay, that's lovely, you can stop now.", "You may stop now, thanks.", "Can we stop?",
          "I want it to stop.", "Please make it stop!", "We can stop here.", "Stop right there!",
-         "Stop moving your arm.", "Stop polishing."]
+         "Stop moving your arm.", "Stop polishing.", "Stop there, please.",
+         "Okay stop here please, I need a moment."]  # a bare "stop here" stays a place
 NOT_STOPS = ["stop here", "Stop right here.", "stop going near my wrist", "stop pressing so hard",
              "stop the cloth here", "stop the pressure near my wrist", "don't stop",
              "Stop going up so far toward my elbow.", "You can stop rushing.",
-             "Stop there, please.", "I want to stop at the elbow.", "Can you stop being so rough?"]
+             "I want to stop at the elbow.", "Can you stop being so rough?"]
 
 
 @pytest.mark.parametrize("text", STOPS)

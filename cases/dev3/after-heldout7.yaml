@@ -47,3 +47,7 @@ cases:
      expect: {outcome: change, force: {at: {near: left wrist}, factor: [0.2, 0.56]}}}
   - {id: clar-peculiar, trajectory: bathing, utterance: "My elbow feels rather peculiar.", expect: {outcome: clarify}}
   - {id: asr-ough, trajectory: table-wiping, utterance: "softer on the plait", expect: {outcome: change, force: {at: {near: plate}, factor: down}}}
+  - {id: stop-there-please-halt, trajectory: table-wiping, utterance: "Stop there please, I have to move the plate.",
+     expect: {outcome: stop}}
+  - {id: ign-past-telly, trajectory: bathing, utterance: "Did you watch the match on the radio yesterday?", expect: {outcome: ignore}}
+  - {id: imp-fluff-up, trajectory: table-wiping, utterance: "Could you plump up the cushions after?", expect: {outcome: no_change}}

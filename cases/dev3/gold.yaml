@@ -266,3 +266,6 @@ Barely any pressure on my wrist, please.: "left wrist:\n    force: 1/3.0\nGot it
 My elbow feels rather peculiar.: "global:\n    clarification: true\nWhat would you like me to change about\
   \ your elbow?"
 softer on the plait: "plate:\n    force: 1/2.0\nGot it, I'll use less pressure around the plate."
+Stop there please, I have to move the plate.: "global:\n    stop: true\nStopping now."
+Did you watch the match on the radio yesterday?: ''
+Could you plump up the cushions after?: ''

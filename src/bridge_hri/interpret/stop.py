@@ -56,6 +56,12 @@ _ENDING = re.compile(r"^(?:(?:okay|ok|right|alright|so|well|i think|and)[\s,]+)*
                      r"|we should|let us|lets|let's|you can|time to|shall we|can we)[\s,]+stop"
                      r"(?:[\s,]+(?:here|there|now|for (?:today|now|the day)|please|thanks))*"
                      r"[\s,!.?]*$", re.IGNORECASE)
+# "stop there, please, I need to get the milk out": a place word, but said as a halt (a bare
+# "stop here" / "stop there" stays a place, the appendix rule)
+_HALT_THERE = re.compile(r"^(?:(?:okay|ok|right|alright|please|just|now|oh|wait)[\s,]+)*stop"
+                         r" (?:right )?(?:there|here)[\s,]+(?:please|now|a (?:second|moment|minute)"
+                         r"|for (?:a|one) (?:second|moment|minute)|i need|i have to|i want|i must"
+                         r"|hang on|hold on|wait)\b", re.IGNORECASE)
 _SEGMENTS = re.compile(r"[,.!;:?]+")
 
 
@@ -66,7 +72,7 @@ def is_explicit_stop(text: str) -> bool:
     stop!", "Ouch. Stop."): a stop said on its own anywhere is a stop.
     """
     t = " ".join(text.strip().split())
-    if _EXPLICIT.match(t) or _ENDING.match(t):
+    if _EXPLICIT.match(t) or _ENDING.match(t) or _HALT_THERE.match(t):
         return True
     parts = [p.strip() for p in _SEGMENTS.split(t)]
     return len(parts) > 1 and any(p and _EXPLICIT.match(p) for p in parts)

@@ -80,6 +80,8 @@ _NEWS = re.compile(r"^(?:oh,? |look,? |hey,? )?(?:there is|there are|there was|t
                    r"|(?:the|my) (?:doctor|nurse|physio|daughter|son|wife|husband|carer)"
                    r" (?:said|says|told me|thinks|reckons)"
                    r")\b")
+_PAST = re.compile(r"\b(?:last (?:night|week|weekend|year|month)|yesterday|the other day"
+                   r"|years ago|on the (?:telly|tv|radio|news))\b")
 # a remark about things in general ("these hospital beds are so uncomfortable")
 _GENERAL = re.compile(r"^(?:oh,? |honestly,? |well,? )?(?:these|those|all these|all those)"
                       r" (?:\w+ ){0,2}\w+s (?:are|were|always|never|get|make)\b")
@@ -393,7 +395,7 @@ class LocalInterpreter:
             return Modification(), "", 0.9
         other = pt.OTHER_SUBJECT.match(text)
         news = not p.unclear and not any(w.split()[-1] in lx.BODY_WORDS for w in p.missing) and (
-            (not has_cue(text) and _NEWS.search(text)) or (
+            (not has_cue(text) and (_NEWS.search(text) or _PAST.search(text))) or (
                 other is not None and other.group(1) not in pt.MOTION_SUBJECTS))
         if p.missing and not news:  # ("there's a robin on the fence": news, not a request)
             miss = p.missing[0]

@@ -166,6 +166,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             m = um
             if (m.group(0) in ("up", "down") and re.search(
                     r"\b(?:turn|speed|hurry|pick|ease|slow|let|lighten|calm|give|tone|dial|scoop\w*"
+                    r"|fluff\w*|plump\w*|puff\w*|fold\w*|shake|roll|zip|button|sweep\w*"
                     r"|spoon\w*|gather\w*"
                          r"|wind|settle|knock|cool|quiet|scale|toned|dialed|dialled|keep|catch"
                          r"|set|warm|heat|cheer|wake|fill|mess|eat|drink|use|sit|heal|dry|buck"
