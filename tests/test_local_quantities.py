@@ -119,8 +119,6 @@ def test_side_from_the_trajectory_and_other_side() -> None:
 
 
 @pytest.mark.parametrize(("word", "expected"), [
-    ("arm", {"left wrist", "left elbow", "left shoulder"}),
-    ("forearm", {"left wrist", "left elbow"}),
     ("hand", {"left wrist"}),
     ("face", {"mouth"}),
     ("lips", {"mouth"}),
@@ -128,6 +126,13 @@ def test_side_from_the_trajectory_and_other_side() -> None:
 def test_groups_and_synonyms(word: str, expected: set[str]) -> None:
     r = ask("bathing", f"be gentler on my {word}")
     assert set(r.modification.landmarks) == expected, r.raw
+
+
+@pytest.mark.parametrize("word", ["arm", "forearm"])
+def test_a_group_covering_every_worked_place_is_global(word: str) -> None:
+    # bathing works on the wrist and the elbow: "my arm" / "my forearm" is all of it
+    r = ask("bathing", f"be gentler on my {word}")
+    assert not r.modification.landmarks and r.modification.force < 1.0, r.raw
 
 
 def test_missing_landmark_asks_and_names_it() -> None:

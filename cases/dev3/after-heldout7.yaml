@@ -51,3 +51,16 @@ cases:
      expect: {outcome: stop}}
   - {id: ign-past-telly, trajectory: bathing, utterance: "Did you watch the match on the radio yesterday?", expect: {outcome: ignore}}
   - {id: imp-fluff-up, trajectory: table-wiping, utterance: "Could you plump up the cushions after?", expect: {outcome: no_change}}
+  - {id: vel-whole-limb-global, trajectory: bathing, utterance: "Halve the speed on my arm.",
+     expect: {outcome: change, velocity: {at: all, factor: [0.45, 0.55]}}}
+  - {id: asr-little-more-gentle, trajectory: bathing, utterance: "little more soft her", expect: {outcome: change, force: {at: all, factor: [0.6, 0.95]}}}
+  - {id: vel-round-my, trajectory: bathing, utterance: "Slower round my elbow.",
+     expect: {outcome: change, velocity: {at: {near: left elbow}, factor: down, unchanged: {near: left wrist}}}}
+  - {id: frc-scraping-so-hard, trajectory: table-wiping, utterance: "Stop scrubbing so hard by the plate.",
+     expect: {outcome: change, force: {at: {near: plate}, factor: down}}}
+  - {id: pos-hug, trajectory: table-wiping, utterance: "Hug the laptop a bit more closely.",
+     expect: {outcome: change, position: {at: {near: laptop}, toward: laptop}}}
+  - {id: frc-firmer-down-by, trajectory: table-wiping, utterance: "A little firmer down by the plate.",
+     expect: {outcome: change, force: {at: {near: plate}, factor: [1.05, 1.6]}}}
+  - {id: ign-coming-round-afternoon, trajectory: bathing, utterance: "My nephew is popping round this evening.",
+     expect: {outcome: ignore}}

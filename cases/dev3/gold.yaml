@@ -269,3 +269,13 @@ softer on the plait: "plate:\n    force: 1/2.0\nGot it, I'll use less pressure a
 Stop there please, I have to move the plate.: "global:\n    stop: true\nStopping now."
 Did you watch the match on the radio yesterday?: ''
 Could you plump up the cushions after?: ''
+Halve the speed on my arm.: "global:\n    velocity: 1/2.0\nI'll go half as fast."
+little more soft her: "global:\n    force: 1/1.4\nI'll use a little less pressure."
+Slower round my elbow.: "left elbow:\n    velocity: 1/2.0\nI'll go slower around your elbow."
+Stop scrubbing so hard by the plate.: "plate:\n    force: 1/2.0\nSure, I'll press more lightly around\
+  \ the plate."
+Hug the laptop a bit more closely.: "laptop:\n    attract: 1.4\nSure, I'll stay a little closer to the\
+  \ laptop."
+A little firmer down by the plate.: "plate:\n    force: 1.4\nSure, I'll press a little harder around the\
+  \ plate."
+My nephew is popping round this evening.: ''

@@ -29,7 +29,8 @@ GRADES: tuple[tuple[str, float], ...] = (
      r"|dramatically|enormously|immensely|incredibly|unbelievably|insanely|ridiculously"
      r"|hugely|as much as (?:you can|possible)", 3.0),
     (r"quite a bit|a fair bit|a good bit|a fair amount|a good amount|quite a lot", 1.9),
-    (r"(?:a )?(?:little |wee |small )?bit|a little|^little(?= \w+er\b)|slightly|somewhat|a touch"
+    (r"(?:a )?(?:little |wee |small )?bit|a little|^little(?= \w+er\b| more\b| less\b)"
+     r"|slightly|somewhat|a touch"
      r"|just a little"
      r"|a smidge|kind of|kinda|sort of|a little more|a little less|mildly|gradually|moderately"
      r"|not (?:too |that |so )?much|not a lot|a little bit|a tiny bit more", 1.4),
@@ -82,7 +83,8 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"(?! \w+ly| gentl| soft| light)", +1),
     (r"(?:press|push)(?:ing)?(?: (?:a|a bit|a little|a tad|a touch|slightly|just|somewhat|much"
      r"|a lot|way|bit|little|tad|touch|notch))* (?:less|lighter|softer)", -1),
-    (r"(?:press|push)(?:ing|es)? (?:too much|so much|too hard|so hard|way too much)", -1),
+    (r"(?:press|push|scrap|scrub|rubb|grind|dig)(?:ing|es|e|s)? (?:too much|so much|too hard"
+     r"|so hard|way too much)", -1),
     (r"(?:press|push)(?:ing|es)? (?:a lot|that much|really hard|very hard)", +1),
     (r"press(?:ing)? (?:down )?(?:harder|more(?! \w+ly| gentl| soft| light| careful)|firmer|in)"
      r"|push(?:ing)? (?:harder|more(?! \w+ly| gentl| soft| light)|in)"
@@ -115,7 +117,8 @@ FINAL_CUES = (r"(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|r
               r"|need to (?:rush|hurry))|(?:barely|hardly|scarcely|not really|not even) touch"
               r"(?:ing|es)?(?: me| it| my \w+)?|dragg?(?:ing|s)?(?: on)?"
               r"|taking (?:forever|too long|ages|so long)|too long"
-              r"|(?:press|push)(?:ing|es)? (?:too much|so much|too hard|so hard|way too much)"
+              r"|(?:press|push|scrap|scrub|rubb|grind|dig)(?:ing|es|e|s)? (?:too much|so much"
+              r"|too hard|so hard|way too much)"
               r"|like a (?:snail|turtle|tortoise)|snail pace"
               r"|(?:can ?not|barely|hardly|scarcely|do not|can only just) feel"
               r" (?:(?:the|your|this|that) )?\w+")
@@ -214,7 +217,8 @@ LIMB_BASES = frozenset({"fingers", "hand", "wrist", "forearm", "elbow", "upper a
 OBJECT_SYNONYMS: Mapping[str, tuple[str, ...]] = {
     # keyed by a landmark name's last word; what else people call it
     "mug": ("cup", "coffee", "tea"), "cup": ("mug", "glass", "coffee", "tea"),
-    "glass": ("cup", "tumbler", "drink"), "tumbler": ("glass", "cup"), "bottle": ("flask",),
+    "glass": ("cup", "tumbler", "drink"), "glasses": ("specs", "spectacles"),
+    "tumbler": ("glass", "cup"), "bottle": ("flask",),
     "laptop": ("computer", "notebook", "pc"), "computer": ("pc", "laptop"),
     "monitor": ("screen", "display", "computer"), "screen": ("monitor", "display"),
     "display": ("screen", "monitor"), "television": ("tv", "telly", "screen"),

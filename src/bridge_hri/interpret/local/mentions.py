@@ -11,8 +11,9 @@ from bridge_hri.interpret.local.normalize import phonetic, similarity
 from bridge_hri.interpret.local.scope import MATERIALS, SceneInfo
 from bridge_hri.landmarks import GROUPS, split_side
 
-_PLACE_PREP = re.compile(r"\b(?:near|around|by|next to|close to|closer to|away from|from|toward"
-                         r"|towards|on|over|at|beside) (?:the|my|your|that|this) ([a-z]+)")
+_PLACE_PREP = re.compile(r"\b(?:near|around|round|by|next to|close to|closer to|away from|from"
+                         r"|toward|towards|on|over|at|beside|along|past) (?:the|my|your|that|this)"
+                         r" ([a-z]+)")
 _NOT_PLACES = frozenset("""
 end start beginning way top bottom middle moment time same rest edge side corner area spot place
 front left right back first last whole other start finish next part table counter shelf motion
@@ -22,6 +23,7 @@ spoon fork brush tool scratcher tray food robot gripper skin it way surface acco
 mind word life turn fault goodness heart daughter son grandson granddaughter husband wife
 friend friends nurse doctor carer mum mother dad father sister brother family neighbour children
 kids grandchildren niece nephew aunt uncle partner stroke strokes pass passes wipes sweeps
+morning afternoon evening night weekend week day minute moment while corner
 """.split())  # noqa: SIM905
 
 
@@ -102,6 +104,8 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                 and len(info.person) > 1:  # (a group word: "back", "leg", not "knee")
             continue  # "scrub my back harder" washing the back: the whole task, not one place
         names = tuple(info.body_part(base, side))
+        if names and base in GROUPS and len(info.person) > 1 and set(info.person) <= set(names):
+            continue  # "on my arm" while washing the arm: every place worked on, i.e. global
         shown = f"{side} {word}" if side and side != "other" else word
         if names:
             _add(out, parse, m.span(), names, shown)

@@ -93,6 +93,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         mentions = all_mentions
         stage = None
         stage_target = ()
+    # a clause about some other thing ("the water is going cold on my back") moves nothing
+    subject = re.match(r"^(?:the|our|this|that) ([a-z]+)(?: \w+)? (?:is|are|was|were|keeps|goes"
+                       r"|gets|is not|are not|isn't)\b", clause)
     position_targets: set[int] = set()
     # position: attract / repel with a named target
     pos: list[Intent] = []
@@ -179,6 +182,12 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                                              and re.search(r"\b(?:the|my|your|that|this) $",
                                                            clause[:m.start()])):
                 continue  # "the lower shelf" is a place word, not a move
+            if m.group(0) in ("up", "down") and ((cues and re.match(
+                    r" (?:by|at|near|around|beside|next to|on|in) (?:my|the|your) ",
+                    clause[m.end():])) or (subject and subject.group(1) not in pt.MOTION_SUBJECTS
+                                           and re.search(r"\b(?:coming|going|getting|moving"
+                                                         r"|lifting|rising|come|go)\b", clause))):
+                continue  # "firmer down by the handle"; "the dog hair isn't coming up"
             if m.group(0) in ("up", "down") and re.match(r" (?:there|here)\b", clause[m.end():]):
                 continue  # "while you're up there": where it is, not a move
             if re.match(r" (?:by|at|near|around|beside|next to|on|in|to) (?:my|the|your) ",
@@ -239,8 +248,6 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 parse.blocked.append(d)
             break
     # weak attract ("stay near my elbow", "stop going near my wrist") when no v/f cue
-    subject = re.match(r"^(?:the|our|this|that) ([a-z]+) (?:is|are|was|were|keeps|goes|gets)\b",
-                       clause)
     if subject and subject.group(1) not in pt.MOTION_SUBJECTS \
             and subject.group(1) not in lx.BODY_WORDS and subject.group(1) not in info.objects:
         mentions = []  # "the water is going cold on my back": said of the water, not a move
