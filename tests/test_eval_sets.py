@@ -60,13 +60,18 @@ SETS = {
     "heldout9": Spec(170, 0.2, objects=None, earlier=("dev", "dev2", "heldout", "heldout2",
                                                      "heldout3", "heldout4", "heldout5",
                                                      "heldout6", "heldout7", "heldout8")),
+    "heldout10": Spec(180, 0.2, objects=70, earlier=("dev", "dev2", "heldout", "heldout2",
+                                                      "heldout3", "heldout4", "heldout5",
+                                                      "heldout6", "heldout7", "heldout8",
+                                                      "heldout9")),
 }
 # exactly one gold reply per utterance (heldout6 has one utterance twice, with the same reply)
 ONE_REPLY = ("heldout2", "heldout3", "heldout4", "heldout5", "heldout7", "heldout8",
-             "heldout9")
+             "heldout9", "heldout10")
 # gold written to the strict parser; heldout4's ignore replies carry a sentence (its writers' brief
 # allowed one), which the lenient parser reads as no change
-STRICT = ("heldout2", "heldout3", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9")
+STRICT = ("heldout2", "heldout3", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9",
+          "heldout10")
 
 
 @cache

@@ -1,4 +1,5 @@
-# cases/heldout10: held-back set, never tune on it (see README.md)
+# gold replies for cases/heldout10 (utterance -> raw reply, paper wire format)
+# two writers' maps (part A body, part B objects), merged unchanged
 Could you go a touch slower, love? You're rushing me a bit.: "global:\n    velocity: 1/1.3\nI'll go a little slower."
 You can speed it up, I'm not made of glass.: "global:\n    velocity: 2.0\nI'm going faster."
 Slow right down, that's far too quick for me.: "global:\n    velocity: 1/2.5\nI'm slowing right down."
@@ -10,8 +11,7 @@ Be ever so gentle on my elbow, it's been sore since the fall.: "left elbow:\n   
 Keep the cloth closer in to my elbow, you're missing the crease.: "left elbow:\n    attract: 2.0\nI'll stay closer to your elbow."
 Don't go so near my wrist, I've got a cannula in there.: "left wrist:\n    attract: 1/2.0\nI'll keep away from your wrist."
 Could you keep a bit more clear of the elbow?: "left elbow:\n    attract: 1/1.5\nI'll keep a little further from your elbow."
-When you pull away after each wipe you can go quicker.: "waypoint 5:\n    velocity: 2.0\nwaypoint 9:\n    velocity: 2.0\nwaypoint 13:\n    velocity: 2.0\nwaypoint 17:\n    velocity: 2.0\nI'll move away\
-  \ faster after each wipe."
+When you pull away after each wipe you can go quicker.: "waypoint 5:\n    velocity: 2.0\nwaypoint 9:\n    velocity: 2.0\nwaypoint 13:\n    velocity: 2.0\nwaypoint 17:\n    velocity: 2.0\nI'll move away faster after each wipe."
 Come in a bit slower at the very beginning, it makes me jump.: "waypoint 1:\n    velocity: 1/1.5\nwaypoint 2:\n    velocity: 1/1.5\nI'll come in slower at the start."
 Slower and a bit lighter please, my skin's quite thin these days.: "global:\n    force: 1/1.3\n    velocity: 1/2.0\nI'll go slower and a little lighter."
 Quicker overall, but go softer when you get to my elbow.: "global:\n    velocity: 2.0\nleft elbow:\n    force: 1/2.0\nI'll go faster and be softer at your elbow."
@@ -39,10 +39,8 @@ Bring the spoon a bit closer to my mouth, I can't reach it.: "mouth:\n    attrac
 You're coming in too close to my face, back off from my mouth.: "mouth:\n    attract: 1/2.0\nI'll stay further from your mouth."
 Hold the spoon a little higher, I'm sitting up straighter now.: "global:\n    shift:\n        up: 0.03\nI'll hold the spoon a little higher."
 A touch lower with the spoon, it's almost at my nose.: "global:\n    shift:\n        down: 0.03\nI'll bring the spoon a little lower."
-Speed up on the trip back to the bowl, there's no food on it then.: "waypoint 8:\n    velocity: 2.0\nwaypoint 15:\n    velocity: 2.0\nwaypoint 22:\n    velocity: 2.0\nI'll go faster on the way back to the\
-  \ bowl."
-When you're bringing food over to me, go a little slower so it doesn't spill.: "waypoint 5:\n    velocity: 1/1.3\nwaypoint 6:\n    velocity: 1/1.3\nwaypoint 12:\n    velocity: 1/1.3\nwaypoint 13:\n    velocity:\
-  \ 1/1.3\nwaypoint 19:\n    velocity: 1/1.3\nwaypoint 20:\n    velocity: 1/1.3\nI'll go a little slower on the way to you."
+Speed up on the trip back to the bowl, there's no food on it then.: "waypoint 8:\n    velocity: 2.0\nwaypoint 15:\n    velocity: 2.0\nwaypoint 22:\n    velocity: 2.0\nI'll go faster on the way back to the bowl."
+When you're bringing food over to me, go a little slower so it doesn't spill.: "waypoint 5:\n    velocity: 1/1.3\nwaypoint 6:\n    velocity: 1/1.3\nwaypoint 12:\n    velocity: 1/1.3\nwaypoint 13:\n    velocity: 1/1.3\nwaypoint 19:\n    velocity: 1/1.3\nwaypoint 20:\n    velocity: 1/1.3\nI'll go a little slower on the way to you."
 Right at the end, when you're putting the spoon away, you can go quickly.: "waypoint 22:\n    velocity: 2.0\nwaypoint 23:\n    velocity: 2.0\nI'll move away faster at the end."
 Faster, and don't bring it quite so close to my mouth.: "global:\n    velocity: 2.0\nmouth:\n    attract: 1/1.5\nI'll go faster and stay a little further from your mouth."
 Scoop more gently and come to me a bit quicker.: "global:\n    velocity: 1.3\nbowl:\n    force: 1/2.0\nI'll scoop more gently and come a little quicker."
@@ -113,3 +111,83 @@ Hmm, that doesn't feel quite right on my back.: "global:\n    clarification: tru
 The physio said my posture's getting better.: ''
 Are you one of those new robots off the telly?: ''
 Wash my hair while you're back there.: ''
+Could you scrub a bit quicker? We'll be here all day at this rate.: "global:\n    velocity: 1.5\nI'm scrubbing a little quicker."
+Ooh, that's going too fast for my liking, slow it right down.: "global:\n    velocity: 1/2.0\nI'm slowing right down."
+Take it nice and steady across the tiles, half the speed you're doing now.: "global:\n    velocity: 1/2.0\nI'm going at half the speed."
+Go slower around the grab rail, it's a bit loose.: "grab rail:\n    velocity: 1/2.0\nI'll go slower around the grab rail."
+You can scrub harder than that, the grout's filthy.: "global:\n    force: 2.0\nI'm scrubbing harder."
+Ease off the pressure a touch.: "global:\n    force: 1/1.5\nI'm easing off a little."
+Press a lot harder by the mixer tap, there's limescale there.: "mixer tap:\n    force: 2.5\nI'll press a lot harder by the mixer tap."
+Not so heavy-handed near the soap dish, please, it chips easily.: "soap dish:\n    force: 1/2.0\nI'll be gentler near the soap dish."
+Get in closer to the soap dish, there's gunk behind it.: "soap dish:\n    attract: 2.0\nI'll get in closer to the soap dish."
+Can you work your way nearer the grab rail? That bit's been missed.: "grab rail:\n    attract: 2.0\nI'll work nearer the grab rail."
+Keep well clear of the mixer tap, you'll knock it on.: "mixer tap:\n    attract: 1/2.0\nI'll keep clear of the mixer tap."
+You're getting awfully close to the grab rail there.: "grab rail:\n    attract: 1/2.0\nI'll stay further from the grab rail."
+Shift the whole thing a little to the right, you're missing the tiles by the door.: "global:\n    shift:\n        right: 0.03\nI'm moving a little to the right."
+Could you scrub a bit higher up the wall?: "global:\n    shift:\n        up: 0.03\nI'm moving a bit higher."
+Slow down when you're coming in towards the wall.: "waypoint 1:\n    velocity: 1/2.0\nwaypoint 2:\n    velocity: 1/2.0\nI'll come in towards the wall more slowly."
+Once you're done, you can pull away from the wall quicker.: "waypoint 15:\n    velocity: 2.0\nwaypoint 16:\n    velocity: 2.0\nI'll pull away more quickly when I'm done."
+Be a bit more careful as you come back off the wall, there's no rush.: "waypoint 15:\n    velocity: 1/1.5\nwaypoint 16:\n    velocity: 1/1.5\nI'll come off the wall a little more slowly."
+Slower, and not so hard either.: "global:\n    velocity: 1/2.0\n    force: 1/2.0\nI'm going slower and gentler."
+Speed up a bit overall but go gentle round the soap dish.: "global:\n    velocity: 1.5\nsoap dish:\n    force: 1/2.0\nI'm speeding up a little and being gentle round the soap dish."
+Press harder on the tiles and stay further away from the mixer tap.: "global:\n    force: 2.0\nmixer tap:\n    attract: 1/2.0\nI'm pressing harder and staying away from the mixer tap."
+Even slower than that, love.: "global:\n    velocity: 1/1.5\nI'm going even slower."
+Hmm, no, go back to the pressure you had before.: "global:\n    force: 1/2.0\nI'm back to the pressure I had before."
+Too much welly, if I'm honest.: "global:\n    force: 1/2.0\nI'll use less pressure."
+No, sorry, I meant the soap dish.: "grab rail:\n    attract: 1/2.0\nsoap dish:\n    attract: 2.0\nI'll move closer to the soap dish instead."
+go slow her on the tiles please: "global:\n    velocity: 1/2.0\nI'm going slower."
+be jen tell near the mix a tap: "mixer tap:\n    force: 1/2.0\nI'll be gentle near the mixer tap."
+fast or please were nearly done: "global:\n    velocity: 2.0\nI'm going faster."
+Stop, you've gone and knocked the shampoo off.: "global:\n    stop: true\nI'm stopping."
+Please stop for a moment, the water's in my eyes.: "global:\n    stop: true\nI'm stopping."
+Whoa, stop right there.: "global:\n    stop: true\nI'm stopping."
+Stop now, I need to sit down.: "global:\n    stop: true\nI'm stopping."
+Can you stop leaning on it so heavily?: "global:\n    force: 1/2.0\nI'll press more lightly."
+Stop going so near the mixer tap.: "mixer tap:\n    attract: 1/2.0\nI'll keep away from the mixer tap."
+Something about that doesn't sit right with me.: "global:\n    clarification: true\nWhat would you like me to change about the scrubbing?"
+No, that's not how my carer does it.: "global:\n    clarification: true\nWhat does your carer do differently?"
+My son-in-law put these tiles up last spring.: ''
+Are you waterproof, then?: ''
+Turn the water up hotter, would you?: ''
+Give the shower screen a wipe as well while you're there.: ''
+Scrub round the towel hook too.: ''
+You're crawling along, pick up the pace.: "global:\n    velocity: 2.0\nI'm picking up the pace."
+Go three times as fast, I've got the grandkids coming.: "global:\n    velocity: 3.0\nI'm going three times as fast."
+That's a touch quick for me, slow down slightly.: "global:\n    velocity: 1/1.5\nI'm slowing down slightly."
+Slow it down over the control knobs so you don't turn one.: "control knobs:\n    velocity: 1/2.0\nI'll slow down over the control knobs."
+Rub a bit firmer, there's burnt-on gravy.: "global:\n    force: 1.5\nI'm rubbing a bit firmer."
+Much lighter pressure please, it's a glass top.: "global:\n    force: 1/2.5\nI'm using much lighter pressure."
+Press twenty percent harder.: "global:\n    force: 1.2\nI'm pressing twenty percent harder."
+Really scrub the large burner, it's filthy.: "large burner:\n    force: 2.0\nI'll scrub harder on the large burner."
+Get right in around the small burner, the ring's got crud round it.: "small burner:\n    attract: 2.0\nI'll get in closer around the small burner."
+Move in nearer to the kettle, there's a spill beside it.: "kettle:\n    attract: 2.0\nI'll move nearer to the kettle."
+Don't go so close to the kettle, it's still hot.: "kettle:\n    attract: 1/2.0\nI'll keep further from the kettle."
+Give the control knobs a wider berth.: "control knobs:\n    attract: 1/2.0\nI'll keep further from the control knobs."
+Could you move the whole thing a bit to the left?: "global:\n    shift:\n        left: 0.03\nI'm moving a bit to the left."
+Work a little further forward, you're missing the far edge.: "global:\n    shift:\n        forward: 0.03\nI'm moving a little further forward."
+Come in more slowly at the start, you made me jump.: "waypoint 1:\n    velocity: 1/2.0\nwaypoint 2:\n    velocity: 1/2.0\nI'll come in more slowly at the start."
+When you're finished, move away a bit faster.: "waypoint 15:\n    velocity: 1.5\nwaypoint 16:\n    velocity: 1.5\nI'll move away a bit faster when I'm finished."
+Take your time going back to your resting spot.: "waypoint 15:\n    velocity: 1/2.0\nwaypoint 16:\n    velocity: 1/2.0\nI'll go back more slowly."
+Quicker and a good bit firmer, if you would.: "global:\n    velocity: 2.0\n    force: 2.0\nI'm going quicker and pressing firmer."
+Slow down near the control knobs and press harder on the large burner.: "control knobs:\n    velocity: 1/2.0\nlarge burner:\n    force: 2.0\nI'll slow down near the knobs and press harder on the large burner."
+Half the speed and keep away from the kettle.: "global:\n    velocity: 1/2.0\nkettle:\n    attract: 1/2.0\nI'm going at half speed and keeping away from the kettle."
+A touch more again.: "global:\n    force: 1.5\nI'm pressing a touch harder again."
+Actually, scrap that, it was better before.: "global:\n    velocity: 1/2.0\nI'm back to the speed I had before."
+Other way, you're nearly on top of it.: "large burner:\n    attract: 1/4.0\nI'll move away from the large burner instead."
+You're dawdling, that's what.: "global:\n    velocity: 2.0\nI'll go faster."
+move away from the cattle please: "kettle:\n    attract: 1/2.0\nI'll move away from the kettle."
+press hard her on the large burn her: "large burner:\n    force: 2.0\nI'll press harder on the large burner."
+jen tell on the glass it scratches: "global:\n    force: 1/2.0\nI'll be gentler on the glass."
+Stop, the smoke alarm's going off.: "global:\n    stop: true\nI'm stopping."
+Oh stop it now, I've changed my mind.: "global:\n    stop: true\nI'm stopping."
+Please stop, I can smell burning.: "global:\n    stop: true\nI'm stopping."
+Stop, the kettle's wobbling!: "global:\n    stop: true\nI'm stopping."
+Stop scrubbing so hard at the glass.: "global:\n    force: 1/2.0\nI'll scrub more gently."
+Stop going anywhere near those control knobs.: "control knobs:\n    attract: 1/2.0\nI'll keep away from the control knobs."
+Hmm, no, I don't like how you're doing that.: "global:\n    clarification: true\nWhat would you like me to do differently?"
+That looks a bit odd to me.: "global:\n    clarification: true\nWhat would you like me to change?"
+I only cleaned this cooker on Sunday.: ''
+What are you having for your tea tonight?: ''
+Turn the small burner down to a simmer.: ''
+Wipe the oven door while you're at it.: ''
+Give the extractor hood a scrub too.: ''
