@@ -232,13 +232,14 @@ EXTEND = rx(r"too|as well|also|likewise|same (?:for|at|with|on|near|around|goes 
             r"|thing)|the same|that goes for|do (?:that|it|this|the same) (?:for|at|on|near|around)"
             r"|^(?:and|also|plus) (?:at|on|near|around|for|by|with)")
 # said of a named body part, a complaint to ask about ("my wrist is a bit sore")
-DISCOMFORT = rx(r"sore|sensitive|achy|aching|irritated|raw|bruised|stiff|tender|numb|itch(?:y|es)?")
+_SORE = r"sore|sensitive|achy|aching|irritated|raw|bruised|stiff|tender|numb"
+DISCOMFORT = rx(_SORE + r"|itch(?:y|es)?")
 # after a change, why it is wanted ("less pressure on my wrist, it's tender"): no change of its own
 REASON = re.compile(r"^(?:because |as |since |cause |cos |coz )?"
                     r"(?:it|they|that|this|my \w+(?: \w+)?|the skin|the skin \w+ \w+)"
                     r" (?:is|are|feels|feel|gets|get|has been|have been|was|seems)(?: getting)?"
                     r"(?: (?:a bit|a little|really|very|so|quite|rather|pretty|kind of|still|all))*"
-                    r" (?:sore|sensitive|achy|aching|irritated|raw|bruised|stiff|tender|numb|itchy"
+                    r" (?:" + _SORE + r"|itchy"
                     r"|arthritic|fragile|delicate|painful|hurting|ticklish|swollen|sunburnt"
                     r"|sunburned|healing|weak|injured|broken|bad|not great|dry|flaky|cracked"
                     r"|scaly|grubby|sticky|greasy|rough(?= there| here$))(?: there| here| now"
