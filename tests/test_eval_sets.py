@@ -64,14 +64,18 @@ SETS = {
                                                       "heldout3", "heldout4", "heldout5",
                                                       "heldout6", "heldout7", "heldout8",
                                                       "heldout9")),
+    "heldout11": Spec(250, 0.2, objects=80, earlier=("dev", "dev2", "dev3", "heldout",
+                                                      "heldout2", "heldout3", "heldout4",
+                                                      "heldout5", "heldout6", "heldout7",
+                                                      "heldout8", "heldout9", "heldout10")),
 }
 # exactly one gold reply per utterance (heldout6 has one utterance twice, with the same reply)
 ONE_REPLY = ("heldout2", "heldout3", "heldout4", "heldout5", "heldout7", "heldout8",
-             "heldout9", "heldout10")
+             "heldout9", "heldout10", "heldout11")
 # gold written to the strict parser; heldout4's ignore replies carry a sentence (its writers' brief
 # allowed one), which the lenient parser reads as no change
 STRICT = ("heldout2", "heldout3", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9",
-          "heldout10")
+          "heldout10", "heldout11")
 
 
 @cache
