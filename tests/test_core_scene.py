@@ -11,7 +11,7 @@ import yaml
 
 from bridge_hri.errors import TrajectoryError
 from bridge_hri.files import load_scene, save_scene, scenario_names
-from bridge_hri.landmarks import Landmarks
+from bridge_hri.landmarks import Landmarks, part_of
 from bridge_hri.sketch import sketch
 
 FORMATS_EXAMPLE = """
@@ -142,3 +142,16 @@ def test_anatomy_groups_sides_and_chains() -> None:
     assert lms.step("left elbow", -1) == "left wrist"
     assert lms.step("left wrist", -1) is None
     assert lms.find("LEFT  Wrist") == "left wrist"
+
+
+def test_a_part_word_finds_a_compound_landmark_on_that_part() -> None:
+    names = ("left shoulder blade", "right shoulder blade", "nape of neck", "inner wrist",
+             "hand cream", "table leg")
+    lms = Landmarks(names, np.arange(18, dtype=float).reshape(6, 3))
+    assert part_of("back of the neck") == "neck" and part_of("inner wrist") == "wrist"
+    assert part_of("shoulder blade") == "shoulder"
+    assert part_of("hand cream") == "hand cream" and part_of("table leg") == "table leg"
+    assert lms.resolve("neck") == ["nape of neck"]
+    assert lms.resolve("shoulder", "right") == ["right shoulder blade"]
+    assert lms.resolve("wrist", "left") == ["inner wrist"]  # (an unsided name serves either side)
+    assert lms.resolve("leg") == []  # "table leg" is an object, not a body part

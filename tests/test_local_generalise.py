@@ -366,7 +366,9 @@ def test_double_or_halve_the_last_change() -> None:
 
 @pytest.mark.parametrize(("utterance", "expected"), [
     ("The spoon hits my teeth.", {"mouth.attract": "down"}),
-    ("Don't ram the spoon into my mouth.", {"mouth.attract": "down"}),
+    # jabbing or ramming the spoon into the mouth is too much force there (five independent case
+    # writers read it so), while hitting the teeth is being too close
+    ("Don't ram the spoon into my mouth.", {"mouth.force": "down"}),
     ("Careful near my mouth, go slowly.", {"mouth.velocity": "down"}),
 ])
 def test_feeding_contact_complaints(utterance: str, expected: dict[str, str]) -> None:

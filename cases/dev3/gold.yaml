@@ -279,3 +279,60 @@ Hug the laptop a bit more closely.: "laptop:\n    attract: 1.4\nSure, I'll stay 
 A little firmer down by the plate.: "plate:\n    force: 1.4\nSure, I'll press a little harder around the\
   \ plate."
 My nephew is popping round this evening.: ''
+Could you hurry on the return to the bowl?: "waypoint 8:\n    velocity: 2.0\nwaypoint 9:\n    velocity:\
+  \ 2.0\nwaypoint 15:\n    velocity: 2.0\nwaypoint 16:\n    velocity: 2.0\nwaypoint 22:\n    velocity:\
+  \ 2.0\nwaypoint 23:\n    velocity: 2.0\nGot it, I'll go faster on the way back."
+On your journey back to the bowl, go slower.: "waypoint 8:\n    velocity: 1/2.0\nwaypoint 9:\n    velocity:\
+  \ 1/2.0\nwaypoint 15:\n    velocity: 1/2.0\nwaypoint 16:\n    velocity: 1/2.0\nwaypoint 22:\n    velocity:\
+  \ 1/2.0\nwaypoint 23:\n    velocity: 1/2.0\nSure, I'll slow down on the way back."
+Carry the spoon back to the bowl a bit quicker.: "waypoint 8:\n    velocity: 1.4\nwaypoint 9:\n    velocity:\
+  \ 1.4\nwaypoint 15:\n    velocity: 1.4\nwaypoint 16:\n    velocity: 1.4\nwaypoint 22:\n    velocity:\
+  \ 1.4\nwaypoint 23:\n    velocity: 1.4\nSure, I'll move a little more quickly on the way back."
+Slower at the very beginning.: "waypoint 1:\n    velocity: 1/2.0\nwaypoint 2:\n    velocity: 1/2.0\nOkay,\
+  \ I'll slow down at the start."
+The first time you come over, take it slower.: "waypoint 1:\n    velocity: 1/2.0\nwaypoint 2:\n    velocity:\
+  \ 1/2.0\nOkay, I'll take it more slowly at the start."
+At the very end, go quicker.: "waypoint 22:\n    velocity: 2.0\nwaypoint 23:\n    velocity: 2.0\nGot it,\
+  \ I'll move more quickly toward the end."
+Right at the end, take it slower.: "waypoint 17:\n    velocity: 1/2.0\nwaypoint 18:\n    velocity: 1/2.0\n\
+  waypoint 19:\n    velocity: 1/2.0\nGot it, I'll take it more slowly toward the end."
+While you're putting the spoon away, move quicker.: "waypoint 8:\n    velocity: 2.0\nwaypoint 9:\n   \
+  \ velocity: 2.0\nwaypoint 15:\n    velocity: 2.0\nwaypoint 16:\n    velocity: 2.0\nwaypoint 22:\n  \
+  \  velocity: 2.0\nwaypoint 23:\n    velocity: 2.0\nOkay, I'll pick up the pace on the way back."
+Quit prodding the spoon at my lips.: "mouth:\n    force: 1/2.0\nSure, I'll use less pressure around your\
+  \ lips."
+You're poking the cloth into my elbow, softer.: "left elbow:\n    force: 1/2.0\nOkay, I'll press more\
+  \ lightly around your elbow."
+Push the spoon on my lip a little less.: "mouth:\n    force: 1/1.4\nGot it, I'll use a little less pressure\
+  \ around your lip."
+Go slower and stop ramming the spoon into my lip.: "global:\n    velocity: 1/2.0\nmouth:\n    force: 1/2.0\n\
+  Sure, I'll go slower and be gentler around your lip."
+You're scrubbing away too hard at my elbow.: "left elbow:\n    force: 1/2.0\nI'll use less pressure around\
+  \ your elbow."
+Be ever so soft with my wrist.: "left wrist:\n    force: 1/2.0\nOkay, I'll be gentler around your wrist."
+This is ridiculously slow.: "global:\n    velocity: 3.0\nOkay, I'll move much more quickly."
+The pace is unbearably slow today.: "global:\n    velocity: 2.0\nGot it, I'll go faster."
+Softer at my wrist, it's sore where I fell on it.: "left wrist:\n    force: 1/2.0\nGot it, I'll use less\
+  \ pressure around your wrist."
+Go harder at my elbow, the skin's dry there.: "left elbow:\n    force: 2.0\nOkay, I'll use more pressure\
+  \ around your elbow."
+Quicker please, the water's dripping on the floor.: "global:\n    velocity: 2.0\nI'll go faster."
+Still too much, lower it again.: "global:\n    force: 1/2.5\nI'll be even gentler."
+Hmm, a bit much, ease off a touch.: "global:\n    velocity: 1/1.0954451150103321\nI'll take it just a\
+  \ touch more slowly."
+Too much, take it down slightly.: "global:\n    force: 1/1.1832159566199232\nSure, I'll be just a touch\
+  \ gentler."
+No, the other way, gentler.: "left wrist:\n    force: 1/3.0\nSure, I'll be gentler."
+Gentler on my neck, please.: "nape of neck:\n    force: 1/2.0\nI'll use less pressure around your neck."
+Keep a bit further from my neck.: "nape of neck:\n    attract: 1/1.4\nGot it, I'll give your neck a little\
+  \ more room."
+Slower over my left shoulder blade.: "left shoulder blade:\n    velocity: 1/2.0\nI'll go slower around\
+  \ your left shoulder blade."
+Firmer on the left shoulder, lighter on the right one.: "left shoulder blade:\n    force: 2.0\nright shoulder\
+  \ blade:\n    force: 1/2.0\nI'll press more firmly around your left shoulder and be gentler around your\
+  \ right shoulder blade."
+Lighter on the right shoulder blade and firmer on the left.: "right shoulder blade:\n    force: 1/2.0\n\
+  left shoulder blade:\n    force: 2.0\nSure, I'll use less pressure around your right shoulder blade\
+  \ and use more pressure around your left shoulder blade."
+When you're done and heading off, go faster.: "waypoint 9:\n    velocity: 2.0\nSure, I'll move more quickly\
+  \ on the way back."

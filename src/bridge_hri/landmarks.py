@@ -7,6 +7,7 @@ side ("left" / "right") resolved from the side the trajectory visits.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
@@ -52,6 +53,29 @@ OPPOSITE: Mapping[str, str] = {
     "up": "down", "down": "up", "left": "right", "right": "left", "forward": "back",
     "back": "forward",
 }
+
+
+_PART_MODIFIERS = ("inner", "outer", "upper", "lower", "top", "bottom", "front", "back", "middle",
+                   "bony", "soft", "under", "inside", "outside")
+
+
+_PART_NOUNS = ("crease", "bone", "blade", "joint", "pit", "tip", "area", "region", "fold", "pad",
+               "bump", "side", "top", "bit", "nape")
+
+
+def part_of(base: str) -> str:
+    """The part a compound landmark name sits on: "back of neck" -> "neck", "inner wrist" ->
+    "wrist", "shoulder blade" -> "shoulder"; any other name is itself ("table leg" is not a leg,
+    "hand cream" is not a hand)."""
+    m = re.search(r"\bof (?:the |my |your )?([a-z]+)$", base)
+    if m:
+        return m.group(1)
+    words = base.split()
+    if len(words) == 2 and words[0] in _PART_MODIFIERS:
+        return words[1]
+    if len(words) == 2 and words[1] in _PART_NOUNS:  # "elbow crease", "shoulder blade"
+        return words[0]
+    return base
 
 
 def split_side(name: str) -> tuple[str | None, str]:
@@ -176,6 +200,11 @@ class Landmarks:
             unsided = [n for n in hits if split_side(n)[0] is None]
             chosen = sided or unsided or (hits if side is None else [])
             out.extend(h for h in chosen if h not in out)
+        if not out:  # "neck" for "back of neck", "wrist" for "inner wrist": the part it is on
+            hits = [n for n in self.names if part_of(split_side(n)[1]) in bases]
+            sided = [n for n in hits if split_side(n)[0] == side] if side else []
+            out = sided or [n for n in hits if split_side(n)[0] is None] or (
+                hits if side is None else [])
         return out
 
     def step(self, anchor: str, direction: int) -> str | None:

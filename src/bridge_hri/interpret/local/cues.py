@@ -29,6 +29,10 @@ def polarity(prefix: str, suffix: str, sign: int, cue: str = "") -> int | None:
         flip = not flip
     if re.search(r"\bless\s+$", prefix) or re.search(r"\bless (?:a bit |so )?$", pre):
         flip = not flip
+    elif not comparative and re.match(r"\s*(?:(?:on|onto|against|into|at) )?(?:(?:the|my|your) "
+                                      r"\w+ )?(?:(?:a bit|a little|a lot|much|slightly|a tad"
+                                      r"|a touch|just) )?less\b", suffix):
+        flip = not flip  # "press the spoon against my lip a bit less"
     return -sign if flip else sign
 
 
@@ -101,6 +105,10 @@ def find_stage(clause: str, used: list[tuple[int, int]]
         if m and arrival is not None and arrival.start() <= m.start() < arrival.end():
             continue  # "when you get to my mouth" is at the mouth, not on the way there
         if m and free(m.span(), used):
+            wider = [(n, w) for n, r in pt.STAGES if n != name and (w := r.search(clause))
+                     and w.start() < m.start() and w.end() >= m.end() and free(w.span(), used)]
+            if wider:  # "the first time you come in": the whole phrase, not its "come in"
+                name, m = wider[0]
             used.append(m.span())
             return name, m.span()
     return None, None
@@ -118,10 +126,17 @@ _LAST = re.compile(r"\bat the (?:very )?end\b|\bthe (?:last|final) time\b"
                    r"|\b(?:you )?(?:finally|last) (?:leave|go|move|head|come|pull)\b")
 
 
-def first_or_last(clause: str, stage: str, wps: tuple[int, ...]) -> tuple[int, ...]:
-    """"at the start, when you first come over": only the first run of a repeated stage."""
+def first_or_last(clause: str, stage: str, wps: tuple[int, ...], lead: tuple[int, ...] = ()
+                  ) -> tuple[int, ...]:
+    """"at the start, when you first come over": only the first run of a repeated stage.
+
+    ``lead`` is the task's lead-in: when it comes before the first approach (feeding goes to the
+    bowl before it comes to the mouth), "when you first come in" is the lead-in.
+    """
     if stage in ("start", "end") or not wps:
         return wps
+    if stage == "approach" and lead and lead[-1] < wps[0] and _FIRST.search(clause):
+        return lead
     runs: list[list[int]] = []
     for w in wps:
         if runs and w == runs[-1][-1] + 1:

@@ -25,7 +25,7 @@ def last_change(context: Context) -> Modification | None:
     return None
 
 
-def _trend(mod: Modification) -> float:
+def trend(mod: Modification) -> float:
     """Sum of log multipliers (and signed shift steps): < 0 means the change reduced things."""
     s = math.log(mod.velocity) + math.log(mod.force)
     for c in mod.landmarks.values():
@@ -53,7 +53,7 @@ def reference_change(kind: str, k: float, graded: bool, last: Modification) -> M
     if kind == "less":
         # "less" after "less pressure" is more of the same (appendix example 2); after "faster"
         # it is a partial step back.
-        return last.power(p) if _trend(last) < 0 else last.power(-0.5 * p)
+        return last.power(p) if trend(last) < 0 else last.power(-0.5 * p)
     raise ValueError(kind)
 
 

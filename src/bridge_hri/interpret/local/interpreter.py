@@ -25,6 +25,7 @@ from bridge_hri.interpret.local.history import (
     move_to,
     reference_change,
     rescope,
+    trend,
 )
 from bridge_hri.interpret.local.normalize import (
     COMMON_WORDS,
@@ -130,6 +131,16 @@ def shift_distance(k: float) -> float:
     return SHIFT_STEP
 
 
+def _at_last_scope(intents: list[Intent], mod: Modification, last: Modification
+                   ) -> Modification:
+    """A correction said without a place ("no, lighter") keeps the place of the last change."""
+    if len(intents) != 1 or intents[0].where != "global" or intents[0].explicit_global \
+            or intents[0].quantity == "position":
+        return mod
+    it = intents[0]
+    return rescope(it.quantity, _clamp(it.k ** it.sign), last) or mod
+
+
 def _clamp(k: float) -> float:
     return min(max(k, lx.K_MIN), lx.K_MAX)
 
@@ -140,11 +151,8 @@ def _display(names: tuple[str, ...], p: Parse, info: SceneInfo, *, own: bool = F
     ``own``: name the landmark itself unless the person said its word ("up my leg" goes toward
     the knee, and the sentence says so).
     """
-    word = None
-    for w in p.mentioned:
-        if any(w.split()[-1] in n.lower() for n in names):
-            word = w
-            break
+    word = next((w for w in p.mentioned if any(w in n.lower() for n in names)), None) or next(
+        (w for w in p.mentioned if any(w.split()[-1] in n.lower() for n in names)), None)
     if word is None and p.mentioned and not own:  # "your face" for the mouth: the person's word
         word = p.mentioned[0]
     if word is None:
@@ -316,6 +324,17 @@ class LocalInterpreter:
         if p.alt_reference and all(it.mode == "shift" and it.direction == "back"
                                    for it in p.intents) and prior is not None:
             p.reference, p.intents = p.alt_reference, []
+        if p.alt_reference == "partial_undo" and p.intents and prior is not None and all(
+                (it.quantity == "position" and it.mode in ("step", "shift", "attract")
+                 and (it.implicit or it.mode != "attract"))
+                or (it.ambiguous and it.sign < 0) for it in p.intents) \
+                and not {it.quantity for it in p.intents if not it.ambiguous} & prior.quantities():
+            # "too much, back off slightly" / "bring it down a notch" / "ease off": take the
+            # last change partly back, not a move or a force change of its own
+            p.reference, p.intents = p.alt_reference, []
+        if p.reference == "partial_undo" and prior is not None and trend(prior) < 0 \
+                and re.search(r"\bstill\b", text):
+            p.reference = "more"  # "still too much" after "less pressure": more of the same
         if p.intents:
             intents = p.intents
             whole = set(info.person) or set(info.visited)
@@ -334,7 +353,9 @@ class LocalInterpreter:
             if not intents:
                 return self._ask(seed, conf=0.5)
             mod = build(intents)
-            last = prior if _CORRECTION.search(text) else None
+            last = prior if _CORRECTION.search(text) or p.alt_reference == "other_way" else None
+            if last is not None:  # "the other way, I meant lighter" after "harder on my elbow"
+                mod = _at_last_scope(intents, mod, last)
             fixed = correct(last, mod) if last is not None else None
             if fixed is not None:  # "no, I meant slower": the last change back, then this one
                 return (fixed.clamped(lx.K_MIN, lx.K_MAX),

@@ -77,6 +77,9 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r"|swift(?:er|ly)?|hast(?:y|ier)|zippier|sluggish|snappier|fastest|quickest", +1),
     (r"slow(?:er|ly|est)?|leisurely|unhurried|steadier|dawdl(?:e|ing)", -1),
 )
+# jabbing the spoon into the lips is too much force there (said as a complaint, also negated)
+JAB_VERBS = r"jab|pok|prod|stab|ram|jam|shov"
+JAB = r"(?:" + JAB_VERBS + r")\w* (?:the \w+ |it |that \w+ )?(?:into|against|at|in)"
 FORCE_CUES: tuple[tuple[str, int], ...] = (
     (r"(?:press|push)(?:ing)?(?: (?:a|a bit|a little|a tad|a touch|slightly|just|somewhat|much"
      r"|a lot|way|bit|little|tad|touch|notch))+ (?:more|harder|firmer|deeper)"
@@ -96,6 +99,7 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"(?= (?:the|my|your|it|that) )"
      r"|(?:press|push)(?:ing|es)? (?:it|that|the \w+) in(?! closer)"
      r"|put (?:some )?(?:more )?(?:weight|muscle|effort) (?:into|in)", +1),
+    (JAB + r"(?= (?:my|the|your) )", -1),
     (r"(?:be )?careful(?:ly)? (?:on|with|around|at|of)(?= (?:my|your) )"
      r"|ease (?:up|off)|go easy|easy (?:on|with)|back off (?:the )?(?:pressure|force)|lighten up"
      r"|let up|take (?:it|things) easy", -1),
@@ -119,7 +123,7 @@ FINAL_CUES = (r"(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|r
               r"|taking (?:forever|too long|ages|so long)|too long"
               r"|(?:press|push|scrap|scrub|rubb|grind|dig)(?:ing|es|e|s)? (?:too much|so much"
               r"|too hard|so hard|way too much)"
-              r"|like a (?:snail|turtle|tortoise)|snail pace"
+              r"|like a (?:snail|turtle|tortoise)|snail pace|" + JAB +
               r"|(?:can ?not|barely|hardly|scarcely|do not|can only just) feel"
               r" (?:(?:the|your|this|that) )?\w+")
 # Nouns that name a quantity; the direction then comes from a nearby verb/adjective.
@@ -149,14 +153,16 @@ ATTRACT = (r"closer|nearer|close|near|toward(?:s)?|approach|in closer|come in|mo
            r"|lean in|stay (?:on|with)|focus (?:on|more on)|concentrate on|more on|over to"
            r"|go to|move to|aim for|head (?:for|to)")
 REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sweep|mop|scrub)"
-         r" a?round|steer clear|away"
+         r" a?round|steer clear"
+    r"|(?<!scrubbing )(?<!rubbing )(?<!scratching )(?<!working )(?<!wiping )(?<!polishing )away"
          r"|leave (?:the|my|that|this|your) (?:\w+ ){1,2}alone|skip|miss(?: out)?(?= (?:the|my))"
          r"|pull(?:ing)? (?:\w+ ){0,2}back|short of|stop before"
          r"|further from|farther from|(?:long|good|fair|safe|decent) way (?:away )?from"
          r"|back off|back away|keep (?:your |some )?distance"
          r"|give me (?:some |more )?(?:space|room)|avoid|stay off|keep off|keep clear|clear of"
-         r"|(?:hitting|bumping|knocking|banging|bashing|poking|jabbing|prodding|catching"
+         r"|(?:hitting|bumping|knocking|banging|bashing|catching"
          r"|clipping|scraping|brushing against)(?= (?:my|the|your|into|against) )"
+         r"|(?:poking|jabbing|prodding)(?= (?:my|your) )"
          r"|crowding|crowd(?:s|ed)? (?:me|my)|in my face|on top of me|breathing down"
          r"|(?:a bit|a little|bit|quite|rather|very|really|awfully|pretty|a touch) (?:close|near)"
          r"(?= (?:to|by)\b)|(?:further|farther|more) (?:back|away) from"
@@ -259,7 +265,8 @@ UNDO = (r"undo|un do|(?:maybe|perhaps|actually|on second thoughts?),? not(?: (?:
         r"|i did not mean (?:that|it)|(?:that is|that was|it is) not what i (?:meant|wanted|said)"
         r"|let us not do that"
         r"|(?:scrap|ditch|drop|bin|cancel|undo|lose) (?:that|it|the last (?:one|change|thing)"
-        r"|what i (?:just )?said)(?= |$|,)"
+        r"|what i (?:just )?said)(?= |$|,)(?! again| down| lower| more| further| a bit| a little"
+        r"| a notch| a touch| slightly| some)"
         r"|reverse (?:that|it|the last)|put it back"
         r"|(?:go|change it|set it) back to (?:how|the way|what) it was"
         r"|(?:back to|like) (?:before|how it was|the way it was|normal)|the way it was|as it was"
@@ -282,6 +289,7 @@ OTHER_WAY = (r"(?:the )?other way(?: around| round)?|(?:the )?opposite(?: way| d
              r"|wrong (?:way|direction)|other direction|reverse direction"
              r"|i (?:meant|said) the opposite")
 PARTIAL_UNDO = (r"too much|(?:a bit|a little|slightly|just a bit) too (?:much|far)|overdid it"
+                r"|(?:a|a little|just a) bit much|a little much"
                 r"|not (?:quite )?(?:that|so|as|this) (?:much|far)|went too far|that is too far"
                 r"|too far|back a (?:little|bit)|go back (?:a little|a bit|slightly|partway)"
                 r"|(?:a bit|a little|halfway) back|tone it down|dial it (?:back|down)"
@@ -347,17 +355,17 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quit
            r"|(?:more|less) (?:comfortable|pleasant)|nicer")
 
 _COMPLAINT = re.compile(
-    r"\b(?:too|overly|way too|far too|so|excessively"
+    r"\b(?:too|overly|way too|far too|(?<!ever )so|excessively"
     r"|(?:is|are|am|feels|feel|seems|seem|was|were|going|moving|pressing|being|getting|looks)"
-    r"(?: (?:quite|very|really|pretty|kind of|kinda|a bit|a little|rather|way|sort of|awfully"
-    r"|terribly|super|incredibly))?"
+    r"(?: (?:quite|very|really|pretty|kind of|kinda|a bit|a little|rather|way|sort of|super"
+    r"|(?!(?:only|really|nearly|actually|usually|normally|finally|probably|lovely)\b)\w+ly))?"
     r"|(?<!when )(?<!while )(?<!whenever )(?<!as )(?<!if )(?<!once )(?<!before )(?<!after )"
     r"(?<!until )(?<!since )"
     r"(?:you are|you were|you have been|it is|it was) \w+ing(?: me| it| things| my \w+)?"
     r"(?: (?:quite|very|really|pretty|kind of|a bit|a little|rather|awfully))?)\s+$")
 
 
-_STRICT_COMPLAINT = re.compile(r"\b(?:too|overly|way too|far too|so|excessively)\s+$")
+_STRICT_COMPLAINT = re.compile(r"\b(?:too|overly|way too|far too|(?<!ever )so|excessively)\s+$")
 
 
 def complaint_before(prefix: str, *, strict: bool = False) -> bool:

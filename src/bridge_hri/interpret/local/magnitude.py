@@ -47,6 +47,9 @@ def distance(clause: str) -> float | None:
 def magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
                ) -> tuple[int, float, bool]:
     """(sign, k, graded) from numbers, then graded words near the cue."""
+    if "the very " in clause:  # "at the very start": which part, not how much
+        clause, prefix, suffix = (re.sub(r"\bthe very ", "the ", t)
+                                  for t in (clause, prefix, suffix))
     if re.search(r"\bhalf (?:as|the|of the|speed|pace|pressure|force)\b", clause):
         return -1, 2.0, True
     if re.search(r"\b(?:barely|hardly|almost|scarcely) (?:any|no)\b", clause):

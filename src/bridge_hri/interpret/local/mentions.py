@@ -24,9 +24,13 @@ mind word life turn fault goodness heart daughter son grandson granddaughter hus
 friend friends nurse doctor carer mum mother dad father sister brother family neighbour children
 kids grandchildren niece nephew aunt uncle partner stroke strokes pass passes wipes sweeps
 morning afternoon evening night weekend week day minute moment while corner
+trip journey ride run lap round return approach retreat descent exit
 """.split())  # noqa: SIM905
 
 
+# a side said alone, after a sided place: "softer on the left one"
+_OTHER_SIDE = re.compile(r"\b(?:on|at|near|around|by|for|to) (?:the|my|your) (left|right)"
+                         r"(?: one| side)?(?= *$| please| too| as well| though| instead)")
 _HEAD_VERB = re.compile(r" (?:back|off|over|home|out|away|for|to|toward|towards|in|on|straight"
                         r"|across|along)\b")
 
@@ -115,6 +119,16 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
             parse.missing.append(shown)
             out.append(Mention(m.start(), m.end(), (), shown))
         taken.append((m.start(), m.end()))
+    said = [n for n in parse.mentioned_names if split_side(n)[0] in ("left", "right")]
+    if said and not info.objects:
+        for m in _OTHER_SIDE.finditer(clause):
+            if any(a <= m.start(1) < b for a, b in taken):
+                continue
+            base = split_side(said[-1])[1]  # "harder on the right shoulder, softer on the left"
+            names = tuple(info.body_part(base, m.group(1)))
+            if names and names != (said[-1],):
+                _add(out, parse, m.span(1), names, f"{m.group(1)} {base}")
+                taken.append(m.span(1))
     if info.objects:
         for m in re.finditer(r"[a-z0-9]+", clause):
             w = m.group(0)

@@ -51,7 +51,14 @@ _CONTRACTIONS = (
     (r"\bits(?= (?:too|to|two|so|very|really|a bit|a little|way|much|quite|getting|going|not"
      r"|fine|good|perfect|great|okay|better|worse|still|just|kind of|hurting|painful))", "it is"),
     (r"'s(?= (?:sore|tender|itchy|sensitive|aching|achy|stiff|raw|bruised|numb|painful|hurting"
-     r"|fragile|delicate|swollen|dry|wet|cold|dirty|clean|ticklish)\b)", " is"),
+     r"|fragile|delicate|swollen|dry|wet|cold|dirty|clean|ticklish|rough|red|cracked|flaky)\b)",
+     " is"),
+    # "my hair's dripping": a verb, unlike "my daughter's wedding"
+    (r"'s(?= (?!(?:thing|something|evening|morning|ceiling|building|wedding|ring|king|wing"
+     r"|string|pudding|clothing|bedding|filling|painting|feeling|setting|ending|beginning"
+     r"|meeting|training|hearing|cooking|washing|shopping|parking|dressing|icing|lining"
+     r"|wiring|sibling|darling|during|nothing|anything|everything|stuffing|spring)\b)"
+     r"[a-z]+ing\b)", " is"),
     (r"'s(?= (?:too|to|two|so|very|really|a bit|a little|not|fine|good|way|much|quite|perfect|great"
      r"|okay|ok|better|worse|off|wrong|weird|strange|still|just|kind of|getting|going))", " is"),
     (r"'s\b", ""), (r"\bgonna\b", "going to"),

@@ -348,10 +348,14 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             parse.blocked.append(quantity)
             continue
         if stage is not None and not scope_names:
-            wps = info.stages_for(stage, stage_target, toward=pt.TOWARD.search(clause) is not None)
+            tw = pt.TOWARD.search(clause)
+            if tw and re.search(r"\b(?:back|return\w*)\b", tw.group(0)) and info.person \
+                    and stage_target and not set(stage_target) & set(info.person):
+                stage, stage_target = "retreat", ()  # "back to the bowl": the trip from the person
+            wps = info.stages_for(stage, stage_target, toward=tw is not None)
             if not wps and stage_target:  # no such stage around that place: the task's own
                 wps = info.stages_for(stage)
-            wps = first_or_last(clause, stage, wps)
+            wps = first_or_last(clause, stage, wps, info.stages.get("start", ()))
             if quantity == "force" and wps and all(info.f[w - 1] <= 0 for w in wps):
                 wps = _landing(info, wps, stage)  # force in the air: where it touches down
             if wps:
@@ -508,7 +512,11 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                 it.where == "global" and not it.explicit_global and it.quantity != "position"
                 for it in got) and not {it.quantity for it in got} & {
                 it.quantity for it in groups[i + 1][1]} \
-                and not re.search(r"\b\w{3,}ing$", c):  # "gentler scooping" says its own when
+                and not re.search(r"\b\w{3,}ing$", c) \
+                and not re.search(r"\b(?:push|press|dig|" + lx.JAB_VERBS + r")\w* (?:the \w+ |it )?"
+                                  r"(?:into|against|at)\b", groups[i + 1][0]):
+            # ("gentler scooping" says its own when; "slow down and don't push the spoon against
+            # my lip": the lip is where the pushing is, not where to slow down)
             ref = nxt[0]
             groups[i] = (c, [replace(it, where=ref.where, names=ref.names, stage=ref.stage,
                                      waypoints=ref.waypoints) for it in got])

@@ -51,6 +51,7 @@ ATTRACT_STRONG = rx(r"closer|nearer|toward(?:s)?|approach|in closer|more on|more
                     r"(?<!am )(?<!were )right|directly"
                     r"|exactly|squarely|bang|smack) (?:on|over|at|onto)"
                     r"(?= (?:the|my|your|that|this) )"
+                    r"(?! the (?:very )?(?:end|start|beginning|finish|moment|time|last|first)\b)"
                     r"|(?:missed|missing|skipped|left) (?:a bit|a spot|some|a patch|a streak|bits"
                     r"|spots)(?= (?:by|near|around|next to|at|over by|beside|in front of) )")
 ATTRACT_WEAK = rx(r"near|close to|on|at|to|around|over|across|onto|on top of")
@@ -114,13 +115,17 @@ STAGES = (
                    r"|withdraw(?:s|ing)?|(?:are )?done|com(?:e|es|ing) off|mov(?:e|es|ing) off"
                    r"|(?:are )?all done|finish(?:ed)?"
                    r"|lift(?:s|ing)? (?:off|up)"
-                   r"|(?:tak|bring|brought|pull|draw|lift|mov|carr|swing)\w* (?:it|that|the \w+"
+                   r"|(?:tak|bring|brought|pull|draw|lift|mov|carr|swing|put|tuck)\w*"
+                   r" (?:it|that|the \w+"
                    r"|your \w+)(?: back)? (?:away|back|out|off)"
                    r"|(?:are|get|is|have got) (?:off|clear)(?= |$))"
                    r"(?: (?:from|out of|off of|off|away from) (?:me|my \w+|the \w+))?"
                    r"|on the way (?:back|out|away)|(?:on|during) (?:the |your )?(?:way back|return"
                    r"|retreat|withdrawal)|going back|moving away from me|away from me after"
                    r"|on your way (?:back|out)"
+                   r"|(?:on|during|for) (?:the|your|each) (?:trip|journey|ride|run) (?:back|home)"
+                   r"|(?:whip|tak|bring|swing|carr|mov|zip|pull|send|whisk)\w* (?:it|the \w+) back"
+                   r"(?= (?:down |over )?to )"
                    r"|after (?:the |each |every |your )?(?:touching|feeding|wiping"
                    r"|scratching|washing|scrubbing|cleaning|rubbing|dusting|polishing)"
                    r"|after (?:each|every|the)(?: (?:last|final))? (?:wipe|stroke|bite|pass"
@@ -191,7 +196,9 @@ STAGES = (
                  r"(?: of (?:it|the \w+|each \w+))?|at first|to begin with|first part|early on"
                  r"|(?:when|as|while|once) (?:you )?(?:start|begin)(?:s|ing)?(?! to)"
                  r"|(?:on|at|during) (?:the |your )?(?:first|opening) (?:part|bit|stretch|move)"
-                 r"|^(?:the|your) (?:very )?(?:start|beginning|first (?:part|bit)|opening)")),
+                 r"|^(?:the|your) (?:very )?(?:start|beginning|first (?:part|bit)|opening)"
+                 r"|(?:the )?(?:very )?first time (?:you |it )?(?:come|go|move|head|get|approach"
+                 r"|reach|bring)\w*(?: (?:over|in|up|near|here|to me|toward me))?")),
     ("end", rx(r"(?:at|in|near|towards?|for) (?:the )?(?:very )?end(?: of (?:it|the \w+))?"
                r"|last part|at the finish|when (?:you are )?finishing|final part"
                r"|(?:on|at|during) (?:the |your )?(?:last|final|closing)"
@@ -214,7 +221,7 @@ THERE = rx(r"there|there too|in there|at that (?:spot|place|part)|as well|same (
            r"|(?<=[a-z] )too$")
 ARRIVAL = rx(r"(?:when|once|as soon as|whenever|after|if|as|while|just as|right as|each time"
              r"|every time|any time)"
-             r" (?:you |it |the \w+ )?(?:get|gets|got|come back|comes back|get back|go back"
+             r" (?:you |it |the \w+ )?(?:get|gets|got|come back|comes back|get back"
              r"|return|returns"
              r"|reach|reaches|arrive|arrives|are|is|come|comes) (?:to |at |near |up to |close to "
              r"|closer to |near to |right up to |really close to |right by |by |next to "
@@ -223,7 +230,8 @@ ARRIVAL = rx(r"(?:when|once|as soon as|whenever|after|if|as|while|just as|right 
 # a clause that only says when ("while you're coming toward me, go slower")
 STAGE_LEAD = re.compile(r"^(?:and |but |so |then )?(?:just |right |only |even |especially )?"
                         r"(?:when|while|as|whenever|once|before|after|each time|every time"
-                        r"|any time|anytime|the moment|as soon as"
+                        r"|any time|anytime|the moment|as soon as|(?:the )?(?:very )?first time"
+                        r"|the (?:next|last|second) time"
                         r"|on the way|on your way|during|in between|between|at the (?:start"
                         r"|end|beginning|finish)|at first|to begin with"
                         r"|(?:coming|heading|moving|going|getting|bringing|carrying|pulling"
@@ -237,13 +245,15 @@ DISCOMFORT = rx(_SORE + r"|itch(?:y|es)?")
 # after a change, why it is wanted ("less pressure on my wrist, it's tender"): no change of its own
 REASON = re.compile(r"^(?:because |as |since |cause |cos |coz )?"
                     r"(?:it|they|that|this|my \w+(?: \w+)?|the skin|the skin \w+ \w+)"
-                    r" (?:is|are|feels|feel|gets|get|has been|have been|was|seems)(?: getting)?"
+                    r"(?: (?:is|are|feels|feel|gets|get|has been|have been|was|seems)"
+                    r"(?: getting)?)?"
                     r"(?: (?:a bit|a little|really|very|so|quite|rather|pretty|kind of|still|all))*"
                     r" (?:" + _SORE + r"|itchy"
                     r"|arthritic|fragile|delicate|painful|hurting|ticklish|swollen|sunburnt"
                     r"|sunburned|healing|weak|injured|broken|bad|not great|dry|flaky|cracked"
                     r"|scaly|grubby|sticky|greasy|rough(?= there| here$))(?: there| here| now"
-                    r"| today| at the moment)?$"
+                    r"| today| at the moment)?"
+                    r"(?: (?:where|since|after|from|ever since|because|when) [a-z ]+)?$"
                     r"|^(?:because |as |since )?(?:it|that|this|they) (?:hurts|hurt|stings|aches)"
                     r"(?: a bit| a little| a lot)?$")
 # before a contact verb, a warning: the contact is to avoid ("you'll hit the vase")
@@ -251,8 +261,8 @@ WARNING = rx(r"you will|you are going to|you are about to|you (?:almost|nearly|j
              r"|you are|you might|you could|careful|watch out|mind|do not want|be careful")
 STILL = rx(r"still (?:too far(?: away)?|not (?:close|near) enough|too (?:slow|fast|hard|soft|gentle"
            r"|rough|weak|strong)|not enough)")
-TOWARD = rx(r"(?:way|going|heading|coming|moving|go|back) (?:back )?(?:down |up |over )?"
-            r"(?:to|toward|towards)")
+TOWARD = rx(r"(?:way|going|heading|coming|moving|go|back|return|returning|trip|journey)"
+            r" (?:back )?(?:down |up |over )?(?:to|toward|towards)")
 GLOBAL = rx(r"overall|everywhere|in general|generally|the whole (?:time|way|thing|trajectory)"
             r"|all (?:the time|over|the way|along)|throughout|elsewhere|otherwise|the rest"
             r"|everywhere else|in total|on the whole|across the board")
@@ -260,7 +270,10 @@ GRADES = tuple((rx(p), k) for p, k in lx.GRADES)
 NEG = rx(r"not|never|stop|quit|nor|without|do not|can not|avoid|no more|no need(?: to)?"
          r"|no reason to|need not|no point")
 ENOUGH = rx(r"enough")
-SPLIT = re.compile(r"\s*(?:,|;|\band\b(?! a half)|(?<!everywhere )(?<!everything )\bbut\b"
+# ("when you have finished and are moving away" is one stage, not two clauses)
+SPLIT = re.compile(r"\s*(?:,|;|\band\b(?! a half)(?! (?:are |you are |you |it is |it )?(?:moving"
+                   r"|going|pulling|coming|heading|backing|lifting|getting) (?:away|off|back|out"
+                   r"|clear)\b)|(?<!everywhere )(?<!everything )\bbut\b"
                    r"|\balso\b|\bplus\b|\bthen\b"
                    r"|\bas well as\b"
                    r"|\bwhile also\b|\band also\b)\s*")

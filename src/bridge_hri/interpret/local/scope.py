@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from bridge_hri.interpret.local.lexicon import BODY_WORDS, LIMB_BASES, OBJECT_SYNONYMS
-from bridge_hri.landmarks import CHAINS, GROUPS, Landmarks, split_side
+from bridge_hri.landmarks import CHAINS, GROUPS, Landmarks, part_of, split_side
 from bridge_hri.scene import Scene
 
 _BODY_BASES = frozenset({b for chain in CHAINS for b in chain} | set(GROUPS) | {"lips", "cheek"})
@@ -24,7 +24,8 @@ _STOP = frozenset({"the", "a", "an", "of", "my", "your", "and", "on", "in", "wit
 
 def is_body(name: str) -> bool:
     """True for a body landmark ("left wrist", "mouth"), False for an object ("coffee mug")."""
-    return split_side(name)[1] in _BODY_BASES
+    base = split_side(name)[1]
+    return base in _BODY_BASES or part_of(base) in _BODY_BASES
 
 
 def _plurals(word: str) -> set[str]:
@@ -159,7 +160,9 @@ def _stages(labels: Sequence[str | None], x: np.ndarray, f: np.ndarray,
                 approach.add(k)
                 k -= 1
     cont = tuple(i + 1 for i in idx)
-    start = tuple(range(1, idx[0] + 1)) if idx and idx[0] > 0 else tuple(range(1, min(n, 3) + 1))
+    # the start is the lead-in before anything is touched or reached (the bowl, in feeding)
+    first = min([i for i in range(n) if labels[i] is not None or f[i] > 0] + idx[:1], default=0)
+    start = tuple(range(1, first + 1)) if first > 0 else tuple(range(1, min(n, 3) + 1))
     end = tuple(range(idx[-1] + 2, n + 1)) if idx and idx[-1] < n - 1 else \
         tuple(range(max(1, n - 2), n + 1))
     return {"approach": tuple(sorted(i + 1 for i in approach)),

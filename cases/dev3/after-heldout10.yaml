@@ -1,0 +1,83 @@
+# cases/dev3: phenomena seen in the failures of the demoted heldout3-heldout10, in the tuner's own words
+cases:
+  # feeding: "back to the bowl" is the trip back from the mouth, the last one included
+  - {id: stage-feed-return-trip, trajectory: feeding, utterance: "Could you hurry on the return to the bowl?",
+     expect: {outcome: change, velocity: {at: [8, 15, 22], factor: up, unchanged: [7, 14, 21, 6, 13, 20]}}}
+  - {id: stage-feed-journey-back, trajectory: feeding, utterance: "On your journey back to the bowl, go slower.",
+     expect: {outcome: change, velocity: {at: [8, 15, 22], factor: down, unchanged: [3, 4, 7, 14, 21]}}}
+  - {id: stage-feed-carry-back, trajectory: feeding, utterance: "Carry the spoon back to the bowl a bit quicker.",
+     expect: {outcome: change, velocity: {at: [8, 15, 22], factor: [1.05, 1.6], unchanged: [7, 14, 21]}}}
+  # the lead-in before anything is reached; "the very" says which part, not how much
+  - {id: stage-feed-very-beginning, trajectory: feeding, utterance: "Slower at the very beginning.",
+     expect: {outcome: change, velocity: {at: [1, 2], factor: [0.45, 0.55], unchanged: [3, 4, 7]}}}
+  - {id: stage-feed-first-time, trajectory: feeding, utterance: "The first time you come over, take it slower.",
+     expect: {outcome: change, velocity: {at: [1, 2], factor: down, unchanged: [7, 14]}}}
+  - {id: stage-feed-very-end, trajectory: feeding, utterance: "At the very end, go quicker.",
+     expect: {outcome: change, velocity: {at: [23], factor: [1.9, 2.1], unchanged: [7, 14, 21]}}}
+  - {id: stage-bath-right-at-end, trajectory: bathing, utterance: "Right at the end, take it slower.",
+     expect: {outcome: change, velocity: {at: [19], factor: down, unchanged: [3, 4, 15, 16]}}}
+  - {id: stage-feed-put-away, trajectory: feeding, utterance: "While you're putting the spoon away, move quicker.",
+     expect: {outcome: change, velocity: {at: [22], factor: up, unchanged: [7, 14, 21]}}}
+  # jabbing / prodding / pushing a tool into a place: too much force there
+  - {id: frc-feed-prodding, trajectory: feeding, utterance: "Quit prodding the spoon at my lips.",
+     expect: {outcome: change, force: {at: {near: mouth}, factor: down, unchanged: {near: bowl}}}}
+  - {id: frc-bath-poking-cloth, trajectory: bathing, utterance: "You're poking the cloth into my elbow, softer.",
+     expect: {outcome: change, force: {at: {near: left elbow}, factor: down, unchanged: {near: left wrist}}}}
+  - {id: frc-feed-push-less, trajectory: feeding, utterance: "Push the spoon on my lip a little less.",
+     expect: {outcome: change, force: {at: {near: mouth}, factor: [0.6, 0.95], unchanged: {near: bowl}}}}
+  - {id: multi-feed-ram-and-slow, trajectory: feeding, utterance: "Go slower and stop ramming the spoon into my lip.",
+     expect: {outcome: change, velocity: {at: all, factor: down}, force: {at: {near: mouth}, factor: down, unchanged: {near: bowl}}}}
+  - {id: frc-bath-scrubbing-away, trajectory: bathing, utterance: "You're scrubbing away too hard at my elbow.",
+     expect: {outcome: change, force: {at: {near: left elbow}, factor: down, unchanged: {near: left wrist}}}}
+  # "ever so" asks, it does not complain; an adverb before a speed word complains
+  - {id: frc-bath-ever-so-careful, trajectory: bathing, utterance: "Be ever so soft with my wrist.",
+     expect: {outcome: change, force: {at: {near: left wrist}, factor: down, unchanged: {near: left elbow}}}}
+  - {id: vel-bath-ridiculously-slow, trajectory: bathing, utterance: "This is ridiculously slow.",
+     expect: {outcome: change, velocity: {at: all, factor: up}}}
+  - {id: vel-scr-unbearably, trajectory: scratching, utterance: "The pace is unbearably slow today.",
+     expect: {outcome: change, velocity: {at: all, factor: up}}}
+  # reasons said after the change ("it's sore where I fell on it", "the skin's dry there")
+  - {id: frc-bath-sore-where, trajectory: bathing, utterance: "Softer at my wrist, it's sore where I fell on it.",
+     expect: {outcome: change, force: {at: {near: left wrist}, factor: down, unchanged: {near: left elbow}}}}
+  - {id: frc-bath-skin-dry-there, trajectory: bathing, utterance: "Go harder at my elbow, the skin's dry there.",
+     expect: {outcome: change, force: {at: {near: left elbow}, factor: up, unchanged: {near: left wrist}}}}
+  - {id: vel-bath-water-dripping, trajectory: bathing, utterance: "Quicker please, the water's dripping on the floor.",
+     expect: {outcome: change, velocity: {at: all, factor: up}}}
+  # "too much" after a change takes it partly back; "still too much" after less asks for less again
+  - id: hist-bath-still-too-much-lower
+    trajectory: bathing
+    history:
+      - {utterance: "Less pressure please.", reply: "global:\n    force: 1/2.0\nI'll use less pressure."}
+    utterance: "Still too much, lower it again."
+    expect: {outcome: change, force: {at: all, factor: down}}
+  - id: hist-scr-bit-much-rein
+    trajectory: scratching
+    history:
+      - {utterance: "Speed up.", reply: "global:\n    velocity: 2.0\nI'll go faster."}
+    utterance: "Hmm, a bit much, ease off a touch."
+    expect: {outcome: change, velocity: {at: all, factor: [0.6, 0.95]}}
+  - id: hist-bath-too-much-down-slightly
+    trajectory: bathing
+    history:
+      - {utterance: "Press firmer.", reply: "global:\n    force: 2.0\nI'll press more firmly."}
+    utterance: "Too much, take it down slightly."
+    expect: {outcome: change, force: {at: all, factor: [0.6, 0.95]}}
+  - id: hist-bath-other-way-keeps-place
+    trajectory: bathing
+    history:
+      - {utterance: "Harder near my wrist.", reply: "left wrist:\n    force: 2.0\nI'll press harder around your wrist."}
+    utterance: "No, the other way, gentler."
+    expect: {outcome: change, force: {at: {near: left wrist}, factor: down, unchanged: {near: left elbow}}}
+  # compound body landmark names: "shoulder blade", "nape of neck", "small of back"
+  - {id: frc-ub-neck, trajectory: scenes/upper-back.yaml, utterance: "Gentler on my neck, please.",
+     expect: {outcome: change, force: {at: {near: nape of neck}, factor: down, unchanged: {near: small of back}}}}
+  - {id: pos-ub-away-neck, trajectory: scenes/upper-back.yaml, utterance: "Keep a bit further from my neck.",
+     expect: {outcome: change, position: {at: {near: nape of neck}, away_from: nape of neck}}}
+  - {id: vel-ub-shoulder-blade, trajectory: scenes/upper-back.yaml, utterance: "Slower over my left shoulder blade.",
+     expect: {outcome: change, velocity: {at: {near: left shoulder blade}, factor: down, unchanged: [7]}}}
+  - {id: multi-ub-sides, trajectory: scenes/upper-back.yaml, utterance: "Firmer on the left shoulder, lighter on the right one.",
+     expect: {outcome: change, force: {at: [3], factor: up}}}
+  - {id: multi-ub-sides-force-right, trajectory: scenes/upper-back.yaml, utterance: "Lighter on the right shoulder blade and firmer on the left.",
+     expect: {outcome: change, force: {at: [5], factor: down}}}
+  - {id: stage-ub-done-and-going, trajectory: scenes/upper-back.yaml, utterance: "When you're done and heading off, go faster.",
+     expect: {outcome: change, velocity: {at: [9], factor: up, unchanged: [3, 4, 5, 6, 7]}}}

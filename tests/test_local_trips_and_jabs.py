@@ -1,0 +1,96 @@
+"""Phenomena of the demoted heldout3-heldout10 failures, each with phrasings of our own.
+
+The trip back to the bowl, the lead-in, "the very start", jabbing a tool into a place, "ever so",
+"-ly" complaints, "too much" after a change, corrections that keep the last place, and compound
+body landmark names. Expectations are on the modification's structure.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from test_local_generalise import effects
+from test_local_helpers import ask
+
+UPPER_BACK = "cases/dev3/scenes/upper-back.yaml"
+BACK_TRIP = "8,9,15,16,22,23"  # feeding: every trip back from the mouth, the last one included
+
+
+@pytest.mark.parametrize("utterance", [
+    "Speed up going back to the bowl.",
+    "Faster when you head back to the bowl.",
+    "Whisk the spoon back to the bowl quicker.",
+    "On the trip back to the bowl you can go faster.",
+])
+def test_back_to_the_bowl_is_the_trip_back_from_the_mouth(utterance: str) -> None:
+    assert effects(ask("feeding", utterance)) == {"wp.velocity": BACK_TRIP,
+                                                  "wp.velocity.dir": "up"}
+
+
+@pytest.mark.parametrize("utterance", ["Slower at the start.", "Slower at the very start.",
+                                       "The first time you come in, go slower."])
+def test_the_start_is_the_lead_in_before_the_bowl(utterance: str) -> None:
+    reply = ask("feeding", utterance)
+    assert effects(reply) == {"wp.velocity": "1,2", "wp.velocity.dir": "down"}
+    assert reply.modification.waypoints[1].velocity == pytest.approx(0.5)  # "very" is no grade
+
+
+@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+    ("feeding", "Stop jabbing the spoon into my mouth.", {"mouth.force": "down"}),
+    ("feeding", "You keep prodding the spoon against my lip, gentler.", {"mouth.force": "down"}),
+    ("feeding", "Press the spoon against my lips a little less.", {"mouth.force": "down"}),
+    ("bathing", "Quit scrubbing away so hard at my wrist.", {"left wrist.force": "down"}),
+    # hitting or bumping is still being too close
+    ("feeding", "You keep bumping my lip.", {"mouth.attract": "down"}),
+])
+def test_pushing_a_tool_into_a_place_is_force_there(scene: str, utterance: str,
+                                                    expected: dict[str, str]) -> None:
+    assert effects(ask(scene, utterance)) == expected
+
+
+def test_the_other_change_keeps_its_own_place() -> None:
+    got = effects(ask("feeding", "Slow down and stop jabbing the spoon into my lips."))
+    assert got == {"velocity": "down", "mouth.force": "down"}
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("Be ever so light on my wrist.", {"left wrist.force": "down"}),
+    ("This is painfully slow.", {"velocity": "up"}),
+    ("Gentler on my wrist, it's tender since the operation.", {"left wrist.force": "down"}),
+])
+def test_ever_so_and_ly_adverbs(utterance: str, expected: dict[str, str]) -> None:
+    assert effects(ask("bathing", utterance)) == expected
+
+
+HARDER = ("Press harder.", "global:\n    force: 2.0\nI'll press harder.")
+LIGHTER = ("Lighter.", "global:\n    force: 1/2.0\nI'll be gentler.")
+FASTER = ("Faster.", "global:\n    velocity: 2.0\nI'll go faster.")
+WRIST_HARDER = ("Harder on my wrist.", "left wrist:\n    force: 2.0\nI'll press harder there.")
+
+
+@pytest.mark.parametrize(("utterance", "before", "quantity", "low", "high"), [
+    ("Too much, bring it down a touch.", HARDER, "force", 0.6, 0.99),
+    ("Ooh, too much, back off a little.", HARDER, "force", 0.6, 0.99),
+    ("That's a bit much, ease off slightly.", FASTER, "velocity", 0.6, 0.99),
+    ("Still too much, drop it again.", LIGHTER, "force", 0.2, 0.55),
+])
+def test_too_much_after_a_change_takes_it_back(utterance: str, before: tuple[str, str],
+                                               quantity: str, low: float, high: float) -> None:
+    mod = ask("bathing", utterance, (before,)).modification
+    assert low <= getattr(mod, quantity) <= high
+    assert not mod.landmarks
+
+
+def test_a_correction_without_a_place_keeps_the_last_place() -> None:
+    got = effects(ask("bathing", "The other way, softer.", (WRIST_HARDER,)))
+    assert got == {"left wrist.force": "down"}
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("Lighter on my neck.", {"nape of neck.force": "down"}),
+    ("Slower over my shoulder blade.", {"left shoulder blade.velocity": "down"}),
+    ("Firmer on the left shoulder blade, softer on the right one.",
+     {"left shoulder blade.force": "up", "right shoulder blade.force": "down"}),
+])
+def test_compound_body_landmark_names(utterance: str, expected: dict[str, str]) -> None:
+    assert effects(ask(UPPER_BACK, utterance)) == expected
