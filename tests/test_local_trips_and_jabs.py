@@ -94,3 +94,37 @@ def test_a_correction_without_a_place_keeps_the_last_place() -> None:
 ])
 def test_compound_body_landmark_names(utterance: str, expected: dict[str, str]) -> None:
     assert effects(ask(UPPER_BACK, utterance)) == expected
+
+
+@pytest.mark.parametrize(("utterance", "expected"), [
+    ("Softer on the back of my neck.", {"nape of neck.force": "down"}),
+    ("gentler on the back of my neg", {"nape of neck.force": "down"}),  # heard for "neck"
+    ("Faster at the bottom of my back.", {"small of back.velocity": "up"}),
+])
+def test_the_back_of_the_neck_and_the_bottom_of_the_back(utterance: str,
+                                                          expected: dict[str, str]) -> None:
+    assert effects(ask(UPPER_BACK, utterance)) == expected
+
+
+@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+    ("bathing", "A little slower down my arm.", {"velocity": "down"}),  # the stroke, no move
+    ("bathing", "Move down my arm a bit.", {"left wrist.attract": "up"}),  # a move
+    ("bathing", "jen taller on my elbow", {"left elbow.force": "down"}),  # a split word
+    ("table-wiping", "keep a way from the laptop", {"laptop.attract": "down"}),
+    ("bathing", "Careful when you come away, there's no hurry.",
+     {"wp.velocity": "5,9,13,17,18,19", "wp.velocity.dir": "down"}),
+])
+def test_strokes_split_words_and_careful_stages(scene: str, utterance: str,
+                                                expected: dict[str, str]) -> None:
+    assert effects(ask(scene, utterance)) == expected
+
+
+@pytest.mark.parametrize("utterance", ["It doesn't sit right with me.",
+                                       "Hmm, that does not sit well."])
+def test_not_sitting_right_is_asked_about(utterance: str) -> None:
+    assert ask("bathing", utterance).modification.clarification
+
+
+def test_a_described_manner_is_a_reason_not_a_change() -> None:
+    got = effects(ask("bathing", "Lighter at my elbow, it marks easily."))
+    assert got == {"left elbow.force": "down"}

@@ -81,3 +81,25 @@ cases:
      expect: {outcome: change, force: {at: [5], factor: down}}}
   - {id: stage-ub-done-and-going, trajectory: scenes/upper-back.yaml, utterance: "When you're done and heading off, go faster.",
      expect: {outcome: change, velocity: {at: [9], factor: up, unchanged: [3, 4, 5, 6, 7]}}}
+  # round nine, second batch: the back of the neck, the bottom of the back, strokes "down my arm"
+  - {id: frc-ub-back-of-neck, trajectory: scenes/upper-back.yaml, utterance: "Go lighter round the back of my neck.",
+     expect: {outcome: change, force: {at: {near: nape of neck}, factor: down, unchanged: {near: small of back}}}}
+  - {id: asr-ub-back-of-nick, trajectory: scenes/upper-back.yaml, utterance: "go softer on the back of my nick",
+     expect: {outcome: change, force: {at: {near: nape of neck}, factor: down, unchanged: {near: small of back}}}}
+  - {id: vel-ub-base-of-back, trajectory: scenes/upper-back.yaml, utterance: "Slower at the base of my back.",
+     expect: {outcome: change, velocity: {at: {near: small of back}, factor: down, unchanged: {near: nape of neck}}}}
+  - {id: vel-bath-quick-down-arm, trajectory: bathing, utterance: "You're moving a bit quick down my arm.",
+     expect: {outcome: change, velocity: {at: all, factor: [0.6, 0.95]}}}
+  - {id: asr-bath-jen-taller-elbow, trajectory: bathing, utterance: "much jen taller near my elbow",
+     expect: {outcome: change, force: {at: {near: left elbow}, factor: down, unchanged: {near: left wrist}}}}
+  - {id: asr-tw-a-way-plate, trajectory: table-wiping, utterance: "stay a way from the plate",
+     expect: {outcome: change, position: {at: {near: plate}, away_from: plate}}}
+  - {id: stage-scr-careful-pull-away, trajectory: scratching, utterance: "Be careful as you pull away, no need to hurry.",
+     expect: {outcome: change, velocity: {at: [13, 14], factor: down, unchanged: [3, 4, 5, 6]}}}
+  - {id: stage-bath-come-away, trajectory: bathing, utterance: "As you come away from my arm, go faster.",
+     expect: {outcome: change, velocity: {at: [5, 9, 13, 17], factor: up, unchanged: [3, 4, 7, 8]}}}
+  - {id: stage-feed-very-beginning-startles, trajectory: feeding, utterance: "Go slower at the very beginning, it startles me.",
+     expect: {outcome: change, velocity: {at: [1, 2], factor: down, unchanged: [3, 4, 7]}}}
+  - {id: clar-tw-sit-well, trajectory: table-wiping, utterance: "That doesn't sit well with me.", expect: {outcome: clarify}}
+  - {id: frc-bath-bruises-easily, trajectory: bathing, utterance: "Gentler on my wrist, it bruises easily.",
+     expect: {outcome: change, force: {at: {near: left wrist}, factor: down, unchanged: {near: left elbow}}}}

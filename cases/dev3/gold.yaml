@@ -336,3 +336,23 @@ Lighter on the right shoulder blade and firmer on the left.: "right shoulder bla
   \ and use more pressure around your left shoulder blade."
 When you're done and heading off, go faster.: "waypoint 9:\n    velocity: 2.0\nSure, I'll move more quickly\
   \ on the way back."
+go softer on the back of my nick: "nape of neck:\n    force: 1/2.0\nSure, I'll press more lightly around\
+  \ your neck."
+Slower at the base of my back.: "small of back:\n    velocity: 1/2.0\nOkay, I'll go slower around your\
+  \ lower back."
+You're moving a bit quick down my arm.: "global:\n    velocity: 1/1.4\nI'll go a little slower."
+much jen taller near my elbow: "left elbow:\n    force: 1/2.5\nSure, I'll use a lot less pressure around\
+  \ your elbow."
+stay a way from the plate: "plate:\n    attract: 1/2.0\nI'll keep further away from the plate."
+Be careful as you pull away, no need to hurry.: "waypoint 13:\n    velocity: 1/2.0\nwaypoint 14:\n   \
+  \ velocity: 1/2.0\nSure, I'll slow down on the way back."
+As you come away from my arm, go faster.: "waypoint 5:\n    velocity: 2.0\nwaypoint 9:\n    velocity:\
+  \ 2.0\nwaypoint 13:\n    velocity: 2.0\nwaypoint 17:\n    velocity: 2.0\nwaypoint 18:\n    velocity:\
+  \ 2.0\nwaypoint 19:\n    velocity: 2.0\nI'll go faster on the way back."
+Go slower at the very beginning, it startles me.: "waypoint 1:\n    velocity: 1/2.0\nwaypoint 2:\n   \
+  \ velocity: 1/2.0\nGot it, I'll go slower at the start."
+That doesn't sit well with me.: "global:\n    clarification: true\nWhat should I do differently?"
+Gentler on my wrist, it bruises easily.: "left wrist:\n    force: 1/2.0\nI'll press more lightly around\
+  \ your wrist."
+Go lighter round the back of my neck.: "nape of neck:\n    force: 1/2.0\nOkay, I'll press more lightly\
+  \ around your neck."

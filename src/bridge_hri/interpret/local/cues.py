@@ -106,7 +106,8 @@ def find_stage(clause: str, used: list[tuple[int, int]]
             continue  # "when you get to my mouth" is at the mouth, not on the way there
         if m and free(m.span(), used):
             wider = [(n, w) for n, r in pt.STAGES if n != name and (w := r.search(clause))
-                     and w.start() < m.start() and w.end() >= m.end() and free(w.span(), used)]
+                     and w.start() <= m.start() and w.end() >= m.end()
+                     and w.end() - w.start() > m.end() - m.start() and free(w.span(), used)]
             if wider:  # "the first time you come in": the whole phrase, not its "come in"
                 name, m = wider[0]
             used.append(m.span())

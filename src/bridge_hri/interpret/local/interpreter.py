@@ -162,6 +162,9 @@ def _display(names: tuple[str, ...], p: Parse, info: SceneInfo, *, own: bool = F
     body = any(is_body(n) for n in names) or word in lx.BODY_WORDS
     if not body:
         return f"the {names[0]}" if len(names) == 1 else f"the {word}"
+    compound = re.fullmatch(r"(.+) of (?:the |my |your )?(\w+)", word)
+    if compound:  # "the back of your neck", not "your back of the neck"
+        return f"the {compound.group(1)} of your {compound.group(2)}"
     return f"your {word}"
 
 

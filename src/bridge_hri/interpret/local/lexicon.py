@@ -314,6 +314,7 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quit
            r"|unusual|not normal)"
            r"|something about .* (?:is|feels|seems) (?:a bit )?(?:off|wrong|not right|weird|odd)"
            r"|(?:coming|turning) out (?:how|the way) i"
+           r"|(?:does not|do not|not|did not) sit (?:right|well)(?: with me)?"
            r"|(?:does not|do not|not|did not) (?:feel|look|seem|sound)"
            r" (?:so |very |quite |at all )?"
            r"(?:good|right|great|nice|okay|ok|correct)|uncomfortable"

@@ -9,11 +9,17 @@ from bridge_hri.interpret.local import patterns as pt
 from bridge_hri.interpret.local.intent import Mention, Parse
 from bridge_hri.interpret.local.normalize import phonetic, similarity
 from bridge_hri.interpret.local.scope import MATERIALS, SceneInfo
-from bridge_hri.landmarks import GROUPS, split_side
+from bridge_hri.landmarks import GROUPS, part_of, split_side
 
 _PLACE_PREP = re.compile(r"\b(?:near|around|round|by|next to|close to|closer to|away from|from"
-                         r"|toward|towards|on|over|at|beside|along|past) (?:the|my|your|that|this)"
-                         r" ([a-z]+)")
+                         r"|toward|towards|on|over|at|beside|along|past)"
+                         r" (?:the|my|your|that|this) ([a-z]+)")
+_PART_PREP = re.compile(r"\b(?:back|top|side|front|base|bottom|nape) of (?:the|my|your) ([a-z]+)")
+# "the bottom of my back" is the lower back, "the top of my arm" the upper arm
+_END_OF = re.compile(r"\b(?:the )?(bottom|base|small|top|lower part|upper part)"
+                     r" of (?:my|the|your) $")
+_END_NAMES = {"bottom": "lower", "base": "lower", "small": "lower", "lower part": "lower",
+              "top": "upper", "upper part": "upper"}
 _NOT_PLACES = frozenset("""
 end start beginning way top bottom middle moment time same rest edge side corner area spot place
 front left right back first last whole other start finish next part table counter shelf motion
@@ -24,7 +30,7 @@ mind word life turn fault goodness heart daughter son grandson granddaughter hus
 friend friends nurse doctor carer mum mother dad father sister brother family neighbour children
 kids grandchildren niece nephew aunt uncle partner stroke strokes pass passes wipes sweeps
 morning afternoon evening night weekend week day minute moment while corner
-trip journey ride run lap round return approach retreat descent exit
+trip journey ride run lap round return approach retreat descent exit very
 """.split())  # noqa: SIM905
 
 
@@ -41,18 +47,32 @@ iron cloth spoon brush sponge towel rag scratcher razor comb duster mop wipe hos
 """.split())  # noqa: SIM905
 
 
+_END_WORDS = {"lower": ("lower", "small", "bottom", "base"), "upper": ("upper", "top")}
+
+
+def _end_part(info: SceneInfo, end: str, base: str) -> tuple[str, ...]:
+    """The landmark at one end of a part: "lower back", "small of back", "top of arm"."""
+    exact = info.body_part(f"{end} {base}", None)
+    if exact:
+        return tuple(exact)
+    return tuple(n for n in info.person if part_of(split_side(n)[1]) == base
+                 and any(w in n.split() for w in _END_WORDS[end]))
+
+
 def _sounds_like(word: str, info: SceneInfo) -> tuple[str, ...]:
     """The scene's body landmarks a word not in the scene was probably heard for ("press harder
     on my chin" washing a shin, "not so hard on my need" at the knee), or ()."""
     key = phonetic(word)
     best: tuple[float, tuple[str, ...]] = (0.0, ())
     for name in info.person:
-        base = split_side(name)[1]
-        k = phonetic(base)
-        sim = similarity(word, base)
-        if (k == key or ((key.startswith(k) or k.startswith(key)) and sim >= 0.5)) \
-                and sim > best[0] and word[0] in (base[0], "c", "k", "s", "n"):
-            best = (sim, tuple(n for n in info.person if split_side(n)[1] == base))
+        whole = split_side(name)[1]
+        for base in dict.fromkeys((whole, part_of(whole))):  # "lower back", and its "back"
+            k = phonetic(base)
+            sim = similarity(word, base)
+            if (k == key or ((key.startswith(k) or k.startswith(key)) and sim >= 0.5)) \
+                    and sim > best[0] and word[0] in (base[0], "c", "k", "s", "n"):
+                best = (sim, tuple(n for n in info.person
+                                   if base in (split_side(n)[1], part_of(split_side(n)[1]))))
     return best[1]
 
 
@@ -67,7 +87,7 @@ def _add(out: list[Mention], parse: Parse, span: tuple[int, int], names: tuple[s
 def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
     out: list[Mention] = []
     taken: list[tuple[int, int]] = []
-    for m in _PLACE_PREP.finditer(clause):
+    for m in (*_PLACE_PREP.finditer(clause), *_PART_PREP.finditer(clause)):
         w = m.group(1)
         if w in lx.BODY_WORDS or w in info.objects or len(w) < 3 or w in info.surface \
                 or (w in MATERIALS and bool(info.objects)):
@@ -104,6 +124,11 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                 and clause[:m.start()].endswith("your "):
             continue  # "your arm is too fast": the robot's arm, not a place on the person
         base = lx.BODY_WORDS[word]
+        end = _END_OF.search(clause[:m.start()])
+        if end and not side and (part := _end_part(info, _END_NAMES[end.group(1)], base)):
+            _add(out, parse, m.span(), part, f"{_END_NAMES[end.group(1)]} {word}")
+            taken.append((m.start(), m.end()))
+            continue
         if not side and (word in info.task or base in info.task) and base in GROUPS \
                 and len(info.person) > 1:  # (a group word: "back", "leg", not "knee")
             continue  # "scrub my back harder" washing the back: the whole task, not one place

@@ -253,6 +253,7 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b(?:step on it|put your foot down|chop chop|get cracking|shake a leg|look lively)\b",
      "faster"),
     (r"\b(?:mover|moove|moover|mov) (?=a?way\b)", "move "),
+    (r"\b(keep|stay|move|go|get|steer|back|pull|come) a way from\b", r"\1 away from"),
     (r"(?<!\bthe )(?<!\blong )(?<!\bsome )(?<!\bbit )(?<!\bfar )(?<!\ball )"
      r"(?<!\bany )(?<!\bno )(?<!\bone )(?<!\bthis )(?<!\bthat )(?<!\bwhich )\bway from\b",
      "away from"),  # heard "mover way from", "move way from"
@@ -377,7 +378,8 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
                     and toks[i + 1] not in targets:
                 joined = tok + toks[i + 1]
                 cand = _best(joined, words, keys, scene, named_here)
-                long_half = len(toks[i + 1]) > 4 and toks[i + 1] not in _FRAGMENTS
+                long_half = len(toks[i + 1]) > 4 and toks[i + 1] not in _FRAGMENTS \
+                    and tok in COMMON_ENGLISH  # ("jen taller": a first half that is no word)
                 if cand is not None and (tok not in protected or toks[i + 1] in _FRAGMENTS
                                          or (named_here and cand in scene)) \
                         and cand != tok and not (long_half and cand not in scene):

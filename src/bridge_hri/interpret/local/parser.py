@@ -30,7 +30,7 @@ from bridge_hri.interpret.local.magnitude import (
     magnitude,
 )
 from bridge_hri.interpret.local.mentions import find_mentions, has_place, own_scope
-from bridge_hri.interpret.local.scope import SceneInfo
+from bridge_hri.interpret.local.scope import SceneInfo, body_word_pattern
 
 __all__ = ["GRADE_ONLY", "Intent", "Parse", "grade", "log_power", "parse"]
 
@@ -47,6 +47,9 @@ def _landing(info: SceneInfo, wps: tuple[int, ...], stage: str) -> tuple[int, ..
         if 0 <= i < info.n:
             out.add(i + 1)
     return tuple(sorted(out))
+
+
+_ALONG_BODY = re.compile(r" (?:my|the|your) (?:whole )?(?:" + body_word_pattern() + r")\b")
 
 
 def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> list[Intent]:
@@ -81,7 +84,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         return []
     out: list[Intent] = []
     cues = find_cues(clause, used)
-    if stage is not None and not cues and stage_span in used:
+    if stage is not None and not cues and stage_span in used and not (
+            re.match(r"(?:when|while|as|once|whenever|each time|every time)\b",
+                     clause[stage_span[0]:]) and stage_span[0] > 0):
         # no speed or force word: the stage words are a place or a move ("move toward my elbow")
         for sp in stage_spans:
             if sp in used:
@@ -190,6 +195,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 continue  # "firmer down by the handle"; "the dog hair isn't coming up"
             if m.group(0) in ("up", "down") and re.match(r" (?:there|here)\b", clause[m.end():]):
                 continue  # "while you're up there": where it is, not a move
+            if m.group(0) in ("up", "down") and any(c[2] < m.start() for c in cues) \
+                    and _ALONG_BODY.match(clause, m.end()):
+                continue  # "a bit fast down my back": the way the stroke goes, not a move
             if re.match(r" (?:by|at|near|around|beside|next to|on|in|to) (?:my|the|your) ",
                         clause[m.end():]) and re.search(
                     r"\b(?:when|while|once|whenever|as|if)(?: \w+){1,3} $", clause[:m.start()]):
@@ -322,6 +330,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 and other.group(1) not in lx.BODY_WORDS and other.group(1) not in info.objects \
                 and other.group(1) not in info.surface and other.group(1) not in lx.QUANTITY_NOUNS:
             continue  # "the traffic was slow this morning", "life moves so fast"
+        if re.search(r"ly$", clause[a:b]) and re.fullmatch(
+                r"(?:it|that|this|they|the \w+|my \w+) (?!(?:is|was|goes|moves|comes|feels|seems"
+                r"|gets|keeps|needs|has|does)\b)[a-z]+s ", prefix):
+            continue  # "it chips easily", "my skin bruises easily": what it is like, no request
         if re.search(r"\b(?:a|an)\s+$", prefix) and not re.search(r"(?:er|ly)$", clause[a:b]) \
                 and re.match(r" (?!(?:touch|stroke|strokes|pressure|hand|grip|pace|speed|rub"
                              r"|scrub|wipe|scratch|motion|push|press|bit|little|lot|tad|go"
@@ -537,9 +549,18 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                    for it in intents]
     if any(it.ambiguous for it in intents) and not pt.FORCE_TALK.search(text) \
             and pt.EASIER.search(text):
-        # "take it easier, you're going too fast": the easing is the slowing down
+        # "take it easier, you're going too fast": the easing is the slowing down (and where it
+        # was said, "be careful as you come off the wall, there's no rush", is where to slow)
         slow = {it.sign for it in intents if it.quantity == "velocity"}
+        placed = [it for it in intents if it.ambiguous and it.sign in slow and it.where != "global"]
         intents = [it for it in intents if not (it.ambiguous and it.sign in slow)]
+        if placed:
+            ref = placed[0]
+            intents = [replace(it, where=ref.where, names=ref.names, stage=ref.stage,
+                               waypoints=ref.waypoints)
+                       if it.quantity == "velocity" and it.where == "global"
+                       and not it.explicit_global and it.sign == ref.sign else it
+                       for it in intents]
     if any(it.mode == "attract" and it.sign > 0 and not it.implicit for it in intents):
         # "too far down, go back up toward my elbow": the named target says where the move goes
         steps = [it for it in intents if it.mode == "step" and it.graded]
