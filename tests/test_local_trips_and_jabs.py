@@ -128,3 +128,32 @@ def test_not_sitting_right_is_asked_about(utterance: str) -> None:
 def test_a_described_manner_is_a_reason_not_a_change() -> None:
     got = effects(ask("bathing", "Lighter at my elbow, it marks easily."))
     assert got == {"left elbow.force": "down"}
+
+
+@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+    # what some other thing does is a reason, not a stage ("isn't coming up")
+    ("bathing", "Press harder, the soap isn't coming off.", {"force": "up"}),
+    # "... and slower there": there is the place the move went to
+    ("table-wiping", "Move nearer the plate and be gentler there.",
+     {"plate.attract": "up", "plate.force": "down"}),
+    # a task that is not the motion changes nothing
+    ("feeding", "Put some more gravy on the spoon.", {}),
+    # "when you get over to my elbow" says where, not a move toward it
+    ("bathing", "Go gentler when you get over to my elbow.", {"left elbow.force": "down"}),
+    ("scratching", "Just the scratching part a bit slower.",
+     {"wp.velocity": "3,4,5,6,7,8,9,10,11,12", "wp.velocity.dir": "down"}),
+])
+def test_reasons_there_tasks_arrivals_and_the_work_itself(scene: str, utterance: str,
+                                                          expected: dict[str, str]) -> None:
+    assert effects(ask(scene, utterance)) == expected
+
+
+def test_a_height_with_a_distance_is_the_frames_up() -> None:
+    mod = ask("bathing", "About 2 cm higher, please.").modification
+    assert mod.shift and mod.shift.get("up") == pytest.approx(0.02)
+
+
+def test_mostly_somewhere_adds_the_last_change_there() -> None:
+    before = ("It's too hard.", "global:\n    force: 1/2.0\nI'll use less pressure.")
+    got = effects(ask("table-wiping", "Mostly near the laptop.", (before,)))
+    assert got == {"laptop.force": "down"}

@@ -103,3 +103,25 @@ cases:
   - {id: clar-tw-sit-well, trajectory: table-wiping, utterance: "That doesn't sit well with me.", expect: {outcome: clarify}}
   - {id: frc-bath-bruises-easily, trajectory: bathing, utterance: "Gentler on my wrist, it bruises easily.",
      expect: {outcome: change, force: {at: {near: left wrist}, factor: down, unchanged: {near: left elbow}}}}
+  # round nine, third batch
+  - {id: frc-bath-dirt-not-coming-off, trajectory: bathing, utterance: "Scrub harder, the dirt isn't coming off.",
+     expect: {outcome: change, force: {at: all, factor: up}}}
+  - {id: multi-tw-closer-slower-there, trajectory: table-wiping, utterance: "Get closer to the laptop and go slower there.",
+     expect: {outcome: change, position: {at: {near: laptop}, toward: laptop}, velocity: {at: {near: laptop}, factor: down, unchanged: {near: flower vase}}}}
+  - {id: ign-bath-skin-getting-better, trajectory: bathing, utterance: "My nurse says my skin is getting better.", expect: {outcome: ignore}}
+  - id: hist-tw-mostly-round
+    trajectory: table-wiping
+    history:
+      - {utterance: "Something's off.", reply: "global:\n    clarification: true\nWhat would you like me to change?"}
+      - {utterance: "It's pressing too hard.", reply: "global:\n    force: 1/2.0\nI'll use less pressure."}
+    utterance: "Mainly around the vase."
+    expect: {outcome: change, force: {at: {near: flower vase}, factor: down, unchanged: {near: laptop}}}
+  - {id: imp-bath-put-cream, trajectory: bathing, utterance: "Put some more soap on my arm.", expect: {outcome: no_change}}
+  - {id: pos-bath-lift-cm, trajectory: bathing, utterance: "Lift it about 3 cm higher.",
+     expect: {outcome: change, position: {at: [1], direction: up}}}
+  - {id: stage-scr-scratching-bit, trajectory: scratching, utterance: "Only the scratching bit should be quicker.",
+     expect: {outcome: change, velocity: {at: [3, 4, 5, 6], factor: up, unchanged: [1, 2, 13, 14]}}}
+  - {id: frc-bath-get-over-to, trajectory: bathing, utterance: "Ease off once you get over to my elbow.",
+     expect: {outcome: change, force: {at: {near: left elbow}, factor: down, unchanged: {near: left wrist}}}}
+  - {id: pos-bath-bony-part, trajectory: bathing, utterance: "Keep off the bony part of my wrist.",
+     expect: {outcome: change, position: {at: {near: left wrist}, away_from: left wrist}}}

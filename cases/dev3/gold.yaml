@@ -356,3 +356,19 @@ Gentler on my wrist, it bruises easily.: "left wrist:\n    force: 1/2.0\nI'll pr
   \ your wrist."
 Go lighter round the back of my neck.: "nape of neck:\n    force: 1/2.0\nOkay, I'll press more lightly\
   \ around your neck."
+Scrub harder, the dirt isn't coming off.: "global:\n    force: 2.0\nOkay, I'll use more pressure."
+Get closer to the laptop and go slower there.: "laptop:\n    attract: 2.0\n    velocity: 1/2.0\nI'll stay\
+  \ closer to the laptop and go slower there."
+My nurse says my skin is getting better.: ''
+Mainly around the vase.: "flower vase:\n    force: 1/2.0\nSure, I'll press more lightly around the flower\
+  \ vase."
+Put some more soap on my arm.: ''
+Lift it about 3 cm higher.: "global:\n    shift:\n        up: 0.03\nSure, I'll move up."
+Only the scratching bit should be quicker.: "waypoint 3:\n    velocity: 1.4\nwaypoint 4:\n    velocity:\
+  \ 1.4\nwaypoint 5:\n    velocity: 1.4\nwaypoint 6:\n    velocity: 1.4\nwaypoint 7:\n    velocity: 1.4\n\
+  waypoint 8:\n    velocity: 1.4\nwaypoint 9:\n    velocity: 1.4\nwaypoint 10:\n    velocity: 1.4\nwaypoint\
+  \ 11:\n    velocity: 1.4\nwaypoint 12:\n    velocity: 1.4\nSure, I'll go a little faster while I'm working."
+Ease off once you get over to my elbow.: "left elbow:\n    force: 1/2.0\nGot it, I'll be gentler around\
+  \ your elbow."
+Keep off the bony part of my wrist.: "left wrist:\n    attract: 1/2.0\nGot it, I'll give your wrist more\
+  \ room."

@@ -91,6 +91,10 @@ _CORRECTION = re.compile(r"^(?:oh )?(?:(?:no|nope|nah|wrong|oops|sorry|not that|
                          r"|not (?:my|the|your) \w+(?: \w+)?,)"
                          r"|\bi (?:meant|said|wanted|asked for|was talking about)\b"
                          r"|\b(?:wrong|other) (?:place|spot|one|side)\b")
+# "mostly round where the remote is" after a change: more of that change, there
+_MOSTLY = re.compile(r"^(?:well,? |oh,? |yes,? |yeah,? |erm,? |um,? )*(?:mostly|mainly|especially"
+                     r"|particularly|just|only)(?: just)? (?:round|around|at|near|by|on|over|where"
+                     r"|the|my)\b")
 # "Jenny, could you ...": a name said first, then a comma, speaks to someone else in the room
 _VOCATIVE = re.compile(r"^\s*(?:(?:hey|oh|um|er|so|and|okay|ok) )?([A-Z][a-z]{2,})\s*,")
 _NOT_NAMES = frozenset("""
@@ -403,6 +407,12 @@ class LocalInterpreter:
             said = _said_mod(mod, info)
             return mod, assurance(said, seed, self.verbosity, even=even and not undo,
                                   undo=p.reference == "undo"), min(conf, 0.9)
+        if prior is not None and _MOSTLY.match(text) and p.mentioned_names and not p.missing:
+            named = tuple(p.mentioned_names)  # "mostly round the vase": more of it there
+            there = extend(prior, named)
+            if there is not None:
+                return (there.clamped(lx.K_MIN, lx.K_MAX),
+                        assurance(_said_mod(there, info), seed, self.verbosity), min(conf, 0.85))
         last = prior if _CORRECTION.search(text) and p.mentioned_names \
             and not p.missing else None
         if last is not None:

@@ -7,7 +7,7 @@ import re
 from bridge_hri.interpret.local import lexicon as lx
 from bridge_hri.interpret.local import patterns as pt
 from bridge_hri.interpret.local.intent import Mention, Parse
-from bridge_hri.interpret.local.normalize import phonetic, similarity
+from bridge_hri.interpret.local.normalize import FUNCTION_WORDS, phonetic, similarity
 from bridge_hri.interpret.local.scope import MATERIALS, SceneInfo
 from bridge_hri.landmarks import GROUPS, part_of, split_side
 
@@ -93,11 +93,15 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                 or (w in MATERIALS and bool(info.objects)):
             continue
         heard = _sounds_like(w, info) if not info.objects else ()
+        if w in FUNCTION_WORDS and not heard:
+            continue  # "away from the for to frame": a word the recogniser broke up
         if w in _NOT_PLACES and not (heard and clause[m.start(1) - 3:m.start(1)] == "my "):
             continue  # (but "on my next" is heard for "on my neck" where a neck is worked on)
         after = clause[m.end(1):].split(maxsplit=1)
         if after and after[0] in info.objects:
             continue  # a modifier of a name said next ("the desk lamp")
+        if re.match(r" (?:bit|part|side|end|top|edge|area|spot|patch) of\b", clause[m.end(1):]):
+            continue  # "on the bony bit of my elbow": the place is said after "of"
         if heard:
             _add(out, parse, (m.start(1), m.end(1)), heard, split_side(heard[0])[1])
         else:
@@ -165,13 +169,17 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                     out[-1] = Mention(prev.start, m.end(), tuple(
                         n for n in prev.names if n in info.objects[w]), f"{prev.word} {w}")
                     continue
-                names = info.objects[w]
+                onames = info.objects[w]
+                prv = clause[:m.start()].split()[-1:]
+                bigram = tuple(n for n in onames if prv and f"{prv[0]} {w}" in n.lower())
+                if bigram and len(bigram) < len(onames):
+                    onames = bigram  # "the door handle", not the freezer drawer's handle
                 nxt = clause[m.end():].split(maxsplit=1)
-                whole = [n for n in names if nxt and f"{w} {nxt[0]}" in n.lower()]
-                heads = {n.lower().split()[-1] for n in names}
+                whole = [n for n in onames if nxt and f"{w} {nxt[0]}" in n.lower()]
+                heads = {n.lower().split()[-1] for n in onames}
                 if not whole and w not in heads and (w in lx.SHIFT_DIRS or w in _TOOLS):
                     continue  # "to the left" is not the "left cuff"; "the iron" is the tool
-                out.append(Mention(m.start(), m.end(), tuple(names), w))
+                out.append(Mention(m.start(), m.end(), onames, w))
         for mm in out:
             if mm.names and mm.word not in parse.mentioned:
                 parse.mentioned.append(mm.word)

@@ -49,6 +49,12 @@ def _landing(info: SceneInfo, wps: tuple[int, ...], stage: str) -> tuple[int, ..
     return tuple(sorted(out))
 
 
+_PUT_ON = re.compile(r"\bput (?:(?:some|more|a bit|a little|a bit more|a little more|extra|a dab"
+                     r"|a drop|a blob|a spot|plenty)(?: of)? )?"
+                     r"(?:(?!pressure|weight|force|effort|muscle|elbow|it\b|that\b|this\b)[a-z]+ )?"
+                     r"(?:on|onto|in|into) (?:the|my|your|a) ")
+_SUBJECT = re.compile(r"^(?:the|our|this|that) ([a-z]+)(?: \w+)? (?:is|are|was|were|keeps|goes"
+                      r"|gets|is not|are not|isn't)\b")
 _ALONG_BODY = re.compile(r" (?:my|the|your) (?:whole )?(?:" + body_word_pattern() + r")\b")
 
 
@@ -84,6 +90,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         return []
     out: list[Intent] = []
     cues = find_cues(clause, used)
+    if not cues and _PUT_ON.search(clause):
+        return []  # "put some starch on the collar", "a bit more on the spoon": not the motion
     if stage is not None and not cues and stage_span in used and not (
             re.match(r"(?:when|while|as|once|whenever|each time|every time)\b",
                      clause[stage_span[0]:]) and stage_span[0] > 0):
@@ -99,16 +107,18 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         stage = None
         stage_target = ()
     # a clause about some other thing ("the water is going cold on my back") moves nothing
-    subject = re.match(r"^(?:the|our|this|that) ([a-z]+)(?: \w+)? (?:is|are|was|were|keeps|goes"
-                       r"|gets|is not|are not|isn't)\b", clause)
+    subject = _SUBJECT.match(clause)
     position_targets: set[int] = set()
     # position: attract / repel with a named target
     pos: list[Intent] = []
     neg_clause = bool(pt.NEG.search(clause))
+    arrival = pt.ARRIVAL.search(clause)
     for rx, sign in ((pt.FAR, 2), (pt.REPEL, -1), (pt.ATTRACT_STRONG, 1)):
         for m in rx.finditer(clause):
             if not free(m.span(), [u for u in used if u not in mention_spans]):
                 continue  # a place may sit inside the cue ("give my elbow more room")
+            if sign == 1 and cues and arrival and arrival.start() <= m.start() < arrival.end():
+                continue  # "ease off once you get over to my elbow": where, not a move
             if stage is not None and not mentions and cues and re.fullmatch(
                     r"(?:\w+ )?(?:away|back|out|closer|nearer|in|in closer)", m.group(0)):
                 continue  # "when you're done, move away faster": the stage, said twice
@@ -195,9 +205,11 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 continue  # "firmer down by the handle"; "the dog hair isn't coming up"
             if m.group(0) in ("up", "down") and re.match(r" (?:there|here)\b", clause[m.end():]):
                 continue  # "while you're up there": where it is, not a move
-            if m.group(0) in ("up", "down") and any(c[2] < m.start() for c in cues) \
-                    and _ALONG_BODY.match(clause, m.end()):
-                continue  # "a bit fast down my back": the way the stroke goes, not a move
+            along = re.match(r" (?:the|my|your) (\w+)(?: (\w+))?", clause[m.end():])
+            if m.group(0) in ("up", "down") and any(c[2] < m.start() for c in cues) and along \
+                    and (_ALONG_BODY.match(clause, m.end())
+                         or any(g in info.objects for g in along.groups() if g)):
+                continue  # "a bit fast down my back / the gap": the way the stroke goes
             if re.match(r" (?:by|at|near|around|beside|next to|on|in|to) (?:my|the|your) ",
                         clause[m.end():]) and re.search(
                     r"\b(?:when|while|once|whenever|as|if)(?: \w+){1,3} $", clause[:m.start()]):
@@ -240,7 +252,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 pos.append(Intent("position", s_t, k, graded, "landmark", targeted[0].names,
                                   mode="attract"))
                 break
-            if (limb_words or info.anchor_is_limb()) and anchor is not None:
+            vertical = measured is not None and ("up" if sign > 0 else "down") in info.frame_dirs \
+                and m.group(0) in ("higher", "lower", "up", "down") and not limb_words
+            if (limb_words or info.anchor_is_limb()) and anchor is not None and not vertical:
+                # ("2 cm higher" is a height: the frame's up, not the next place up the leg)
                 # past the end of the chain ("down" from the wrist, no hand; "up" from the knee,
                 # no thigh): toward the anchor, the visited landmark furthest that way
                 target = info.landmarks.step(anchor, sign) or anchor
@@ -460,9 +475,12 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             last = groups[-1][1][-1]
             groups[-1][1][-1] = replace(last, k=k, graded=True)  # "faster, a little"
             continue
+        about = _SUBJECT.match(c)
         if not got and pending_scope == "" and groups and groups[-1][1] and (
                 (has_place(c, info) and (pt.PLACE_PHRASE.match(c) or len(c.split()) <= 2))
-                or any(rx.search(c) for _, rx in pt.STAGES)):
+                or any(rx.search(c) for _, rx in pt.STAGES)) and not (
+                about and about.group(1) not in pt.MOTION_SUBJECTS):
+            # (not "the dog hair isn't coming up": what some other thing does)
             last = groups[-1][1][-1]
             mm = re.match(r"^(?:and |but |then |a (?:bit|little|lot) |much |way |a touch )*"
                           r"(more|less)\b(?! so)", c)
@@ -504,6 +522,10 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         c, got = groups[i]
         prev = [it for it in groups[i - 1][1] if it.quantity != "position"
                 and it.where in ("landmark", "stage")]
+        if not prev and pt.THERE.search(c):  # "go nearer the dispenser and slower there"
+            prev = [replace(it, quantity="velocity", mode="") for it in groups[i - 1][1]
+                    if it.quantity == "position" and it.mode == "attract" and it.names
+                    and not it.implicit]
         same = bool(prev) and all(any(it.quantity == q.quantity and it.sign == q.sign
                                           for q in prev) for it in got)
         if not got or not prev or own_scope(c, info) or not (

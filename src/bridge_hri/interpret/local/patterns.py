@@ -104,7 +104,11 @@ STAGES = (
     # one run of the contact ("on the last pass"): first_or_last picks which
     ("contact", rx(r"(?:on|during|for|in|with) (?:the|your|each) (?:very )?(?:first|last|final"
                    r"|second|opening|closing) (?:pass|stroke|wipe|go|round|sweep|scratch|row|run"
-                   r"|lap|swipe)(?:es|s)?")),
+                   r"|lap|swipe)(?:es|s)?"
+                   # "the rubbing part itself", "just the washing bit": the work, not the moves
+                   r"|the (?:actual |real )?(?:rubbing|washing|scrubbing|wiping|scratching"
+                   r"|cleaning|massaging|drying|polishing|dusting|brushing|creaming|shaving"
+                   r"|touching|working) (?:part|bit|stage|itself)")),
     ("retreat", rx(r"on the way back from (?:my|the|your) \w+"
                    r"|(?:when|while|as|whenever|once|if|after|where)"
                    r" (?:you are |you have |you |it is "
@@ -222,7 +226,8 @@ THERE = rx(r"there|there too|in there|at that (?:spot|place|part)|as well|same (
            r"|(?<=[a-z] )too$")
 ARRIVAL = rx(r"(?:when|once|as soon as|whenever|after|if|as|while|just as|right as|each time"
              r"|every time|any time)"
-             r" (?:you |it |the \w+ )?(?:get|gets|got|come back|comes back|get back"
+             r" (?:you |it |the \w+ )?(?:get(?:s)? (?:round|around|over)|get|gets|got|come back"
+             r"|comes back|get back"
              r"|return|returns"
              r"|reach|reaches|arrive|arrives|are|is|come|comes) (?:to |at |near |up to |close to "
              r"|closer to |near to |right up to |really close to |right by |by |next to "

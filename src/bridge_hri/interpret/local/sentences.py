@@ -121,6 +121,8 @@ def assurance(said: Sequence[Said], seed: str, verbosity: str = "full", *, even:
             main = (f"{_phrase(replace(first, where=''), even, seed)} and "
                     f"{_phrase(replace(second, where=''), even, seed + '+')} {first.where}")
         else:
+            if first.target and second.where == f"around {first.target}":
+                second = replace(second, where="there")  # "closer to the mug and slower there"
             main += " and " + _phrase(second, even, seed + "+")
     if undo:
         return pick((f"Okay, undoing that: I'll {main}.", f"Sure, I'll {main} to undo that.",
