@@ -68,14 +68,19 @@ SETS = {
                                                       "heldout2", "heldout3", "heldout4",
                                                       "heldout5", "heldout6", "heldout7",
                                                       "heldout8", "heldout9", "heldout10")),
+    # dev4: tuning cases written by three helpers (adventurous phrasing), never held back
+    "dev4": Spec(300, 0.2, objects=100, earlier=("dev", "dev2", "dev3", "heldout", "heldout2",
+                                                 "heldout3", "heldout4", "heldout5", "heldout6",
+                                                 "heldout7", "heldout8", "heldout9", "heldout10",
+                                                 "heldout11")),
 }
 # exactly one gold reply per utterance (heldout6 has one utterance twice, with the same reply)
 ONE_REPLY = ("heldout2", "heldout3", "heldout4", "heldout5", "heldout7", "heldout8",
-             "heldout9", "heldout10", "heldout11")
+             "heldout9", "heldout10", "heldout11", "dev4")
 # gold written to the strict parser; heldout4's ignore replies carry a sentence (its writers' brief
 # allowed one), which the lenient parser reads as no change
 STRICT = ("heldout2", "heldout3", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9",
-          "heldout10", "heldout11")
+          "heldout10", "heldout11", "dev4")
 
 
 @cache
