@@ -79,10 +79,14 @@ def part_of(base: str) -> str:
 
 
 def split_side(name: str) -> tuple[str | None, str]:
-    """("left", "wrist") for "left wrist"; (None, "mouth") for "mouth"."""
+    """("left", "wrist") for "left wrist"; (None, "mouth") for "mouth"; ("right", "inside of the
+    elbow") for "inside of the right elbow"."""
     words = name.strip().lower().split()
     if len(words) > 1 and words[0] in SIDES:
         return words[0], " ".join(words[1:])
+    inner = [i for i, w in enumerate(words) if w in SIDES and 0 < i < len(words) - 1]
+    if len(inner) == 1 and "of" in words[:inner[0]]:
+        return words[inner[0]], " ".join(w for i, w in enumerate(words) if i != inner[0])
     return None, " ".join(words)
 
 
@@ -201,7 +205,9 @@ class Landmarks:
             chosen = sided or unsided or (hits if side is None else [])
             out.extend(h for h in chosen if h not in out)
         if not out:  # "neck" for "back of neck", "wrist" for "inner wrist": the part it is on
-            hits = [n for n in self.names if part_of(split_side(n)[1]) in bases]
+            hits = [n for n in self.names if part_of(split_side(n)[1]) in bases] or [
+                n for n in self.names if len(base) >= 5 and " " not in split_side(n)[1]
+                and split_side(n)[1].startswith(base.rstrip("s"))]  # "fingers": "fingertips"
             sided = [n for n in hits if split_side(n)[0] == side] if side else []
             out = sided or [n for n in hits if split_side(n)[0] is None] or (
                 hits if side is None else [])

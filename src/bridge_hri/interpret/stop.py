@@ -20,6 +20,7 @@ _LEAD = (r"(?:(?:please|robot|hey|ok|okay|no|oh|wait|ow|ouch|ah|just|whoa|woah|h
          r"|i need it to|make it|please make it|i'd like you to|i'd like to)[\s,!.]*)*")
 _TAIL = (r"(?:please|now|right now|immediately|at once|stop|it|this instant|thanks|thank you"
          r"|right there"  # the idiom for halting ("stop (right) here" is a place)
+         r"|hang on|hold on|wait|hold it|hang about|just a (?:second|moment|minute|sec)"
          r"|for now|(?:for )?(?:a|one) (?:second|moment|bit|minute|sec|mo|tick))")
 # "stop <task verb>ing": the task itself, not one of its qualities (those are changes).
 _TASK = (r"(?:(?:scratching|wiping|washing|bathing|cleaning|scrubbing|rubbing|feeding|drying"

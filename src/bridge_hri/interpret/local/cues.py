@@ -25,8 +25,9 @@ def polarity(prefix: str, suffix: str, sign: int, cue: str = "") -> int | None:
         return -sign  # "still a bit slow", "kind of rough": what is wrong, not what to do
     if comparative and re.search(r"\bnot (?:too |that |so )?(?:much|a lot|way|far) $", prefix):
         return sign  # "not much slower, just a little": a small change, not the opposite
-    if pt.NEG.search(pre) or lx.complaint_before(prefix, strict=comparative):
-        flip = not flip
+    plain = re.sub(r"\bso\s+$", "", prefix) if " " in cue.strip() else prefix
+    if pt.NEG.search(pre) or lx.complaint_before(plain, strict=comparative):
+        flip = not flip  # (not "so lean on it a bit more": "so" before a verb is "therefore")
     if re.search(r"\bless\s+$", prefix) or re.search(r"\bless (?:a bit |so )?$", pre):
         flip = not flip
     elif not comparative and re.match(r"\s*(?:(?:on|onto|against|into|at) )?(?:(?:the|my|your) "

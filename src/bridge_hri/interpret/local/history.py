@@ -90,7 +90,7 @@ def extend(last: Modification, names: tuple[str, ...], waypoints: tuple[int, ...
     return Modification(landmarks={n: LandmarkChange(**factors) for n in names})
 
 
-def _direction(mod: Modification, quantity: str) -> int:
+def direction(mod: Modification, quantity: str) -> int:
     """+1 / -1 / 0: which way ``mod`` changes ``quantity`` ("attract" for position)."""
     logs = [math.log(c.attract) for c in mod.landmarks.values()] if quantity == "attract" else [
         math.log(getattr(mod, quantity)),
@@ -107,7 +107,7 @@ def correct(last: Modification, new: Modification) -> Modification | None:
     new change simply adds to it (None).
     """
     for q in ("velocity", "force", "attract"):
-        a, b = _direction(last, q), _direction(new, q)
+        a, b = direction(last, q), direction(new, q)
         if a and b and a != b:
             return last.inverse().then(new)
     return None

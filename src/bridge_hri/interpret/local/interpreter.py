@@ -20,6 +20,7 @@ from bridge_hri.interpret.local import patterns as pt
 from bridge_hri.interpret.local.cues import has_cue
 from bridge_hri.interpret.local.history import (
     correct,
+    direction,
     extend,
     last_change,
     move_to,
@@ -333,9 +334,10 @@ class LocalInterpreter:
             p.reference, p.intents = p.alt_reference, []
         if p.alt_reference == "partial_undo" and p.intents and prior is not None and all(
                 (it.quantity == "position" and it.mode in ("step", "shift", "attract")
-                 and (it.implicit or it.mode != "attract"))
-                or (it.ambiguous and it.sign < 0) for it in p.intents) \
-                and not {it.quantity for it in p.intents if not it.ambiguous} & prior.quantities():
+                 and (it.implicit or it.mode != "attract") and "position" not in prior.quantities())
+                or (it.ambiguous and it.sign < 0 and it.quantity not in prior.quantities())
+                or (it.quantity in ("velocity", "force")  # "too slow now, somewhere in between"
+                    and direction(prior, it.quantity) == -it.sign) for it in p.intents):
             # "too much, back off slightly" / "bring it down a notch" / "ease off": take the
             # last change partly back, not a move or a force change of its own
             p.reference, p.intents = p.alt_reference, []

@@ -213,6 +213,8 @@ BODY_WORDS: Mapping[str, str] = {
     "palms": "hand", "armpit": "shoulder", "collarbone": "shoulder", "temple": "forehead",
     "brow": "forehead", "eyebrows": "eyes", "nostrils": "nose", "chins": "chin",
     "lower lip": "mouth", "upper lip": "mouth", "tongue": "mouth", "gums": "mouth",
+    "fingertips": "fingers", "fingertip": "fingers", "upper arms": "upper arm", "ear": "ear",
+    "ears": "ear", "earlobe": "ear", "scalp": "head", "hairline": "forehead", "nape": "neck",
 }
 LIMB_BASES = frozenset({"fingers", "hand", "wrist", "forearm", "elbow", "upper arm", "shoulder",
                         "toes", "foot", "ankle", "shin", "calf", "knee", "thigh", "hip", "arm",
@@ -295,6 +297,8 @@ PARTIAL_UNDO = (r"too much|(?:a bit|a little|slightly|just a bit) too (?:much|fa
                 r"|(?:a bit|a little|halfway) back|tone it down|dial it (?:back|down)"
                 r"|back it (?:off|down)|rein it in"
                 r"|(?:somewhere |something )?in between(?: the two)?$"
+                r"|(?:somewhere|something) in between|in between the two"
+                r"|(?:go )?back up (?:a touch|a bit|a little|slightly|a tad)"
                 r"|halfway|half way|middle ground|meet (?:me )?(?:in the middle|halfway)"
                 r"|halve (?:it|that|this)|half (?:of )?that")
 MORE = (r"(?:a bit |a little |bit |some )?more (?:over )?(?:that way|in that direction)"
@@ -367,7 +371,8 @@ _COMPLAINT = re.compile(
     r"(?: (?:quite|very|really|pretty|kind of|a bit|a little|rather|awfully))?)\s+$")
 
 
-_STRICT_COMPLAINT = re.compile(r"\b(?:too|overly|way too|far too|(?<!ever )so|excessively)\s+$")
+# ("so" before a comparative is "therefore": "my left is the bad one, so lighter on that side")
+_STRICT_COMPLAINT = re.compile(r"\b(?:too|overly|way too|far too|excessively)\s+$")
 
 
 def complaint_before(prefix: str, *, strict: bool = False) -> bool:

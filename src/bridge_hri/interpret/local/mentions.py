@@ -34,6 +34,7 @@ trip journey ride run lap round return approach retreat descent exit very
 """.split())  # noqa: SIM905
 
 
+_LOCATOR = re.compile(r" (?:on|of|in) (?:this|that|my|the|your) (?:left |right )?")
 # a side said alone, after a sided place: "softer on the left one"
 _OTHER_SIDE = re.compile(r"\b(?:on|at|near|around|by|for|to) (?:the|my|your) (left|right)"
                          r"(?: one| side)?(?= *$| please| too| as well| though| instead)")
@@ -133,10 +134,11 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
             _add(out, parse, m.span(), part, f"{_END_NAMES[end.group(1)]} {word}")
             taken.append((m.start(), m.end()))
             continue
-        if not side and (word in info.task or base in info.task) and base in GROUPS \
+        lit = info.body_part(word, side) if word != base and word not in GROUPS else []
+        if not side and not lit and (word in info.task or base in info.task) and base in GROUPS \
                 and len(info.person) > 1:  # (a group word: "back", "leg", not "knee")
             continue  # "scrub my back harder" washing the back: the whole task, not one place
-        names = tuple(info.body_part(base, side))
+        names = tuple(lit or info.body_part(base, side))  # "thumb": the thumb, if it is one
         if names and base in GROUPS and len(info.person) > 1 and set(info.person) <= set(names):
             continue  # "on my arm" while washing the arm: every place worked on, i.e. global
         shown = f"{side} {word}" if side and side != "other" else word
@@ -148,6 +150,10 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
             parse.missing.append(shown)
             out.append(Mention(m.start(), m.end(), (), shown))
         taken.append((m.start(), m.end()))
+    out = [mm for j, mm in enumerate(out) if not (
+        j and mm.names and lx.BODY_WORDS.get(mm.word.split()[-1], "") in GROUPS
+        and out[j - 1].names and _LOCATOR.fullmatch(clause, out[j - 1].end, mm.start))]
+    # ("the fingertips on this right hand": the hand says where the fingertips are)
     said = [n for n in parse.mentioned_names if split_side(n)[0] in ("left", "right")]
     if said and not info.objects:
         for m in _OTHER_SIDE.finditer(clause):

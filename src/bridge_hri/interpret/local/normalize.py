@@ -250,8 +250,13 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\bunder (?:a lot of |so much |some |too much |a bit of |a great deal of )?pressure\b",
      "stressed"),  # "I'm under a lot of pressure at work"
     (r"\b(slow|speed|calm|ease|settle|turn) (?:her|him|them) (down|up|off)\b", r"\1 it \2"),
-    (r"\b(?:step on it|put your foot down|chop chop|get cracking|shake a leg|look lively)\b",
-     "faster"),
+    (r"\b(?:step on it|put your foot down|chop chop|get cracking|shake a leg|look lively"
+     r"|get on with it|get a (?:shift|move|wiggle|spurt) on|look sharp)\b", "faster"),
+    (r"\b(?:gently|lightly|softly|carefully) does it\b", "be gentler"),
+    (r"\bslowly does it\b", "go slower"),
+    (r"\bdriving me (?:up the wall|round the bend|mad|crazy|nuts|bonkers|potty)\b", "annoying"),
+    (r"\bkeep(?:s|ing)? an eye on\b", "watching"),
+    (r"\bacross the board\b", "overall"),
     (r"\b(?:mover|moove|moover|mov) (?=a?way\b)", "move "),
     (r"\b(keep|stay|move|go|get|steer|back|pull|come) a way from\b", r"\1 away from"),
     (r"(?<!\bthe )(?<!\blong )(?<!\bsome )(?<!\bbit )(?<!\bfar )(?<!\ball )"

@@ -49,6 +49,12 @@ def _landing(info: SceneInfo, wps: tuple[int, ...], stage: str) -> tuple[int, ..
     return tuple(sorted(out))
 
 
+_ON_IT = re.compile(r"\b(?:on|at|around|round|near|by|over|off|onto) (?:it|them)\b")
+_SELF_FIX_ONLY = re.compile(r"(?:(?:no|nope|sorry|hang on|wait|actually|oops|i mean|i meant)"
+                            r"\s*)+")
+_SELF_FIX = re.compile(r"^(?:(?:no|nope)(?: no)*(?:$| sorry| wait| i mean| i meant| hang on"
+                       r"| actually)|sorry|i mean|i meant|hang on|wait|actually|or rather"
+                       r"|make that|oops|scratch that)\b")
 _PUT_ON = re.compile(r"\bput (?:(?:some|more|a bit|a little|a bit more|a little more|extra|a dab"
                      r"|a drop|a blob|a spot|plenty)(?: of)? )?"
                      r"(?:(?!pressure|weight|force|effort|muscle|elbow|it\b|that\b|this\b)[a-z]+ )?"
@@ -438,7 +444,21 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     groups: list[tuple[str, list[Intent]]] = []
     comma_after: list[bool] = []
     leads: list[bool] = []  # the group's scope was said first ("near my elbow, go slower")
+    marks: list[int] = []  # where the person corrected themselves ("faster, no, I mean slower")
     for i, c in enumerate(clauses):
+        if groups and _SELF_FIX.match(c):
+            marks.append(len(groups))
+            if _SELF_FIX_ONLY.fullmatch(c):
+                continue  # "no", "sorry", "hang on": the fix itself comes next
+        fixing = bool(marks) and marks[-1] == len(groups)
+        if fixing:
+            side = re.fullmatch(r"(?:to )?(?:my|the|your) (left|right)(?: side)?", c)
+            shifts = [it for it in groups[-1][1] if it.mode == "shift"]
+            if side and shifts and side.group(1) in info.frame_dirs:
+                groups.append((c, [replace(shifts[0], direction=side.group(1))]))
+                comma_after.append(commas[i])
+                leads.append(False)
+                continue  # "a bit to my left, no, sorry, my right"
         if groups and pt.EXCEPT_LEAD.match(c) and not has_cue(c) and has_place(c, info) \
                 and not re.search(r"\bnot (?:quite |really )?(?:so|too|that|as) (?:close|near)"
                                   r"|\b(?:away|distance"
@@ -466,7 +486,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         if not pending_scope and any(g for _, g in groups) and pt.REASON.match(c):
             continue  # "less pressure on my wrist, it's tender": the reason, not a new change
         got = _clause(pending_scope + c, info, p, raw_question)
-        if not got and i + 1 < len(clauses) and own_scope(c, info) \
+        if not got and i + 1 < len(clauses) and own_scope(c, info) and not fixing \
                 and (not pt.UNCLEAR.search(c) or has_cue(clauses[i + 1])):
             pending_scope += c + " "  # "near my wrist, go slower"; "at the end, when you leave"
             continue
@@ -477,7 +497,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             continue
         about = _SUBJECT.match(c)
         if not got and pending_scope == "" and groups and groups[-1][1] and (
-                (has_place(c, info) and (pt.PLACE_PHRASE.match(c) or len(c.split()) <= 2))
+                (has_place(c, info) and (pt.PLACE_PHRASE.match(c) or len(c.split()) <= 2
+                                         or fixing))
                 or any(rx.search(c) for _, rx in pt.STAGES)) and not (
                 about and about.group(1) not in pt.MOTION_SUBJECTS):
             # (not "the dog hair isn't coming up": what some other thing does)
@@ -500,8 +521,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                 probe = Parse()
                 find_mentions(c, info, probe)
                 add = tuple(n for n in probe.mentioned_names if n not in last.names)
-                if add and not probe.missing:
-                    groups[-1][1][-1] = replace(last, names=last.names + add)
+                if add and not probe.missing:  # (after "no, sorry": instead, not as well)
+                    groups[-1][1][-1] = replace(last, names=add if fixing else last.names + add)
                     p.mentioned.extend(probe.mentioned)
                     continue
             if last.where == "global" and last.quantity != "position" \
@@ -516,6 +537,10 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         pending_scope = ""
         groups.append((c, got))
         comma_after.append(commas[i])
+    for mk in marks:  # what is said after "no, sorry" replaces what was said before it
+        later = {(it.quantity, it.mode) for _, got in groups[mk:] for it in got}
+        groups[:mk] = [(c, [it for it in got if (it.quantity, it.mode) not in later])
+                       for c, got in groups[:mk]]
     # "near my elbow go slower and press more gently" / "... and faster there": a later bare
     # change shares the place said first (or pointed back to with "there")
     for i in range(1, len(groups)):
@@ -529,7 +554,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         same = bool(prev) and all(any(it.quantity == q.quantity and it.sign == q.sign
                                           for q in prev) for it in got)
         if not got or not prev or own_scope(c, info) or not (
-                leads[i - 1] or pt.THERE.search(c) or same) or not all(
+                leads[i - 1] or pt.THERE.search(c) or same or _ON_IT.search(c)) or not all(
                 it.where == "global" and not it.explicit_global and it.quantity != "position"
                 for it in got):
             continue
@@ -596,6 +621,12 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                    if it.quantity == "position" and it.mode == "attract" and it.implicit
                    and (not it.names or set(it.names) == set(info.person)) else it
                    for it in intents]
+        if (_ON_IT.search(text) or re.search(r"\bthere\b", text)) \
+                and not any(it.where != "global" for it in intents):
+            # "the sound bar is sticky, so lean on it a bit more there": at the place said
+            intents = [replace(it, where="landmark", names=said)
+                       if it.quantity != "position" and not it.explicit_global else it
+                       for it in intents]
     if intents and pt.NOT_RIGHT.search(text) and not has_cue(text) \
             and not pt.ATTRACT_STRONG.search(text) and not pt.FAR.search(text) \
             and not pt.REPEL.search(text) and all(

@@ -270,7 +270,8 @@ STILL = rx(r"still (?:too far(?: away)?|not (?:close|near) enough|too (?:slow|fa
 TOWARD = rx(r"(?:way|going|heading|coming|moving|go|back|return|returning|trip|journey)"
             r" (?:back )?(?:down |up |over )?(?:to|toward|towards)")
 GLOBAL = rx(r"overall|everywhere|in general|generally|the whole (?:time|way|thing|trajectory)"
-            r"|all (?:the time|over|the way|along)|throughout|elsewhere|otherwise|the rest"
+            r"|all (?:the time|over(?! (?:it|them|the|my|your|that|this)\b)|the way|along)"
+            r"|throughout|elsewhere|otherwise|the rest"
             r"|everywhere else|in total|on the whole|across the board")
 GRADES = tuple((rx(p), k) for p, k in lx.GRADES)
 NEG = rx(r"not|never|stop|quit|nor|without|do not|can not|avoid|no more|no need(?: to)?"

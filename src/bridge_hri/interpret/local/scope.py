@@ -25,7 +25,8 @@ _STOP = frozenset({"the", "a", "an", "of", "my", "your", "and", "on", "in", "wit
 def is_body(name: str) -> bool:
     """True for a body landmark ("left wrist", "mouth"), False for an object ("coffee mug")."""
     base = split_side(name)[1]
-    return base in _BODY_BASES or part_of(base) in _BODY_BASES
+    part = part_of(base)
+    return base in _BODY_BASES or part in _BODY_BASES or part in BODY_WORDS
 
 
 def _plurals(word: str) -> set[str]:
