@@ -26,6 +26,8 @@ def polarity(prefix: str, suffix: str, sign: int, cue: str = "") -> int | None:
     if comparative and re.search(r"\bnot (?:too |that |so )?(?:much|a lot|way|far) $", prefix):
         return sign  # "not much slower, just a little": a small change, not the opposite
     plain = re.sub(r"\bso\s+$", "", prefix) if " " in cue.strip() else prefix
+    if re.search(r"\b(?:you|it|this|that) (?:\w+ ){1,2}ever so\s*$", prefix):
+        plain = prefix[:prefix.rindex("ever so")] + "so "  # "you come in ever so fast"
     if pt.NEG.search(pre) or lx.complaint_before(plain, strict=comparative):
         flip = not flip  # (not "so lean on it a bit more": "so" before a verb is "therefore")
     if re.search(r"\bless\s+$", prefix) or re.search(r"\bless (?:a bit |so )?$", pre):

@@ -80,6 +80,9 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
 # jabbing the spoon into the lips is too much force there (said as a complaint, also negated)
 JAB_VERBS = r"jab|pok|prod|stab|ram|jam|shov"
 JAB = r"(?:" + JAB_VERBS + r")\w* (?:the \w+ |it |that \w+ )?(?:into|against|at|in)"
+# mashing a thumb, yanking a sock over a heel: too much force there
+MASH = (r"(?:mash|squash|squish|crush|yank|wrench)(?:es|ed|ing|s)?(?: (?:it|that|the \w+))?"
+        r"(?: (?:over|onto|on|into|against))?(?= (?:my|the|your) )")
 FORCE_CUES: tuple[tuple[str, int], ...] = (
     (r"(?:press|push)(?:ing)?(?: (?:a|a bit|a little|a tad|a touch|slightly|just|somewhat|much"
      r"|a lot|way|bit|little|tad|touch|notch))+ (?:more|harder|firmer|deeper)"
@@ -94,13 +97,16 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"|dig(?:ging|s)? in(?:to)?|b(?:ear|ears|earing|ore) down|(?:press|push)(?:ing)? into"
      r"|(?:really|properly|thoroughly|vigorously) (?:scrub|rub|scour|work at|go at|get into)"
      r"|(?:a )?(?:proper|good|real|thorough|decent) (?:scrub|rub|clean|going over)"
-     r"|lean(?:ing)? (?:on|into|onto) (?:it|that|this|there)|(?:really|properly) lean"
+     r"|lean(?:ing|s)? (?:on|into|onto) (?:it|that|this|there)|(?:really|properly) lean"
+     r"|lean(?:ing|s)? (?:on|into|onto)(?= (?:my|the|your) )"
+     r"|(?:a )?(?:proper|good|firm|real|decent|big) (?:tug|pull|yank|push|squeeze)"
      r"|(?:press|push)(?:ing|es)? (?:it |the \w+ |that )?(?:on|onto|against|down on|into)"
      r"(?= (?:the|my|your|it|that) )"
      r"|(?:press|push)(?:ing|es)? (?:it|that|the \w+) in(?! closer)"
      r"|put (?:some )?(?:more )?(?:weight|muscle|effort) (?:into|in)", +1),
     (JAB + r"(?= (?:my|the|your) )", -1),
-    (r"(?:be )?careful(?:ly)? (?:on|with|around|at|of)(?= (?:my|your) )"
+    (MASH, -1),
+    (r"(?:be )?careful(?:ly)? (?:on|with|around|at|of)(?= (?:my|your|me)\b)"
      r"|ease (?:up|off)|go easy|easy (?:on|with)|back off (?:the )?(?:pressure|force)|lighten up"
      r"|let up|take (?:it|things) easy", -1),
     (r"hard(?:er)?|firm(?:er|ly)?|strong(?:er|ly)?|deep(?:er|ly)?|heav(?:ier|y|ily)"
@@ -123,7 +129,7 @@ FINAL_CUES = (r"(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|r
               r"|taking (?:forever|too long|ages|so long)|too long"
               r"|(?:press|push|scrap|scrub|rubb|grind|dig)(?:ing|es|e|s)? (?:too much|so much"
               r"|too hard|so hard|way too much)"
-              r"|like a (?:snail|turtle|tortoise)|snail pace|" + JAB +
+              r"|like a (?:snail|turtle|tortoise)|snail pace|" + JAB + "|" + MASH +
               r"|(?:can ?not|barely|hardly|scarcely|do not|can only just) feel"
               r" (?:(?:the|your|this|that) )?\w+")
 # Nouns that name a quantity; the direction then comes from a nearby verb/adjective.
@@ -214,7 +220,8 @@ BODY_WORDS: Mapping[str, str] = {
     "brow": "forehead", "eyebrows": "eyes", "nostrils": "nose", "chins": "chin",
     "lower lip": "mouth", "upper lip": "mouth", "tongue": "mouth", "gums": "mouth",
     "fingertips": "fingers", "fingertip": "fingers", "upper arms": "upper arm", "ear": "ear",
-    "ears": "ear", "earlobe": "ear", "scalp": "head", "hairline": "forehead", "nape": "neck",
+    "ears": "ear", "earlobe": "ear", "ankle bone": "ankle", "anklebone": "ankle",
+    "scalp": "head", "hairline": "forehead", "nape": "neck",
 }
 LIMB_BASES = frozenset({"fingers", "hand", "wrist", "forearm", "elbow", "upper arm", "shoulder",
                         "toes", "foot", "ankle", "shin", "calf", "knee", "thigh", "hip", "arm",
@@ -319,6 +326,7 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quit
            r"|something about .* (?:is|feels|seems) (?:a bit )?(?:off|wrong|not right|weird|odd)"
            r"|(?:coming|turning) out (?:how|the way) i"
            r"|(?:does not|do not|not|did not) sit (?:right|well)(?: with me)?"
+           r"|(?:is not|are not|not) sitting (?:right|well)|not quite it\b"
            r"|(?:does not|do not|not|did not) (?:feel|look|seem|sound)"
            r" (?:so |very |quite |at all )?"
            r"(?:good|right|great|nice|okay|ok|correct)|uncomfortable"
@@ -363,7 +371,7 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quit
 _COMPLAINT = re.compile(
     r"\b(?:too|overly|way too|far too|(?<!ever )so|excessively"
     r"|(?:is|are|am|feels|feel|seems|seem|was|were|going|moving|pressing|being|getting|looks)"
-    r"(?: (?:quite|very|really|pretty|kind of|kinda|a bit|a little|rather|way|sort of|super"
+    r"(?: (?:quite|very|really|pretty|kind of|kinda|a bit|a little|rather|way|sort of|super|that"
     r"|(?!(?:only|really|nearly|actually|usually|normally|finally|probably|lovely)\b)\w+ly))?"
     r"|(?<!when )(?<!while )(?<!whenever )(?<!as )(?<!if )(?<!once )(?<!before )(?<!after )"
     r"(?<!until )(?<!since )"

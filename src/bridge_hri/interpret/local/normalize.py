@@ -155,7 +155,8 @@ CONFUSIONS = {
 # Real words that are damage only where a quantity noun goes ("too much precious on my elbow",
 # not "the vase is precious").
 CONTEXT_CONFUSIONS = {"precious": "pressure", "fresher": "pressure", "forced": "force",
-                      "forces": "force", "speeds": "speed", "paced": "pace"}
+                      "forces": "force", "speeds": "speed", "paced": "pace", "farmer": "firmer",
+                      "former": "firmer", "faster's": "faster"}
 _QUANTITY_LEAD = frozenset({"much", "more", "less", "the", "some", "of", "little", "bit", "any",
                             "no", "your", "that", "this", "lighter", "softer", "harder", "firmer",
                             "extra", "lower", "higher", "enough"})
@@ -210,11 +211,14 @@ def phonetic(word: str) -> str:
     return re.sub(r"(.)\1+", r"\1", key)
 
 
+_BODY_KEYS_S: dict[str, str] = {}  # the same, with "sh" heard as "s"
 _BODY_ORDER = tuple(sorted((w for w in _BODY if " " not in w),
                            key=lambda w: (w not in DOMAIN_WORDS, w)))
 for _w in sorted(BODY_WORDS, key=len):  # the shortest body word for each sound
     if " " not in _w and BODY_WORDS[_w] != "skin":
         _BODY_KEYS.setdefault(phonetic(_w), _w)
+        if phonetic(_w).startswith("ks"):
+            _BODY_KEYS_S.setdefault(phonetic(_w)[1:], _w)
 
 
 _TOO_RE = re.compile(r"(?:^|(?<=\bis )|(?<=\bare )|(?<=\bam )|(?<=\bwas )|(?<=\bwere )|(?<=ing )"
@@ -240,7 +244,8 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\bkeep (?:it|that) up\b(?! (?:my|the|your|toward|towards|near|to|higher|further))",
      "that is good"),
     (r"\bkid gloves\b", "gently"),
-    (r"\bslowdown\b", "slow down"), (r"\bspeedup\b", "speed up"),
+    (r"\bslowdown\b", "slow down"),
+    (r"\bthe (?:pam|parm|palms?) of (my|your) hand", r"my palm"), (r"\bspeedup\b", "speed up"),
     (r"\blesson (?=(?:the|my|your|that|this)\b)", "less on "),
     (r"\bmoron (?=(?:the|my|your|that|this)\b)", "more on "),
     # "nice and slowly": one word, not two clauses
@@ -258,7 +263,10 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\bkeep(?:s|ing)? an eye on\b", "watching"),
     (r"\bacross the board\b", "overall"),
     (r"\b(?:mover|moove|moover|mov) (?=a?way\b)", "move "),
-    (r"\b(keep|stay|move|go|get|steer|back|pull|come) a way from\b", r"\1 away from"),
+    (r"\b(keep|stay|move|go|get|steer|back|pull|come) a (?:way|weigh|whey) from\b",
+     r"\1 away from"),
+    (r"\blike a bull (?:at|in) a (?:gate|china shop)\b", "too fast"),
+    (r"\boff you (?:pop|go|trot)\b", "when you leave"),
     (r"(?<!\bthe )(?<!\blong )(?<!\bsome )(?<!\bbit )(?<!\bfar )(?<!\ball )"
      r"(?<!\bany )(?<!\bno )(?<!\bone )(?<!\bthis )(?<!\bthat )(?<!\bwhich )\bway from\b",
      "away from"),  # heard "mover way from", "move way from"
@@ -403,7 +411,8 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
         if possessive and tok not in _BODY and tok not in FUNCTION_WORDS and len(tok) >= 3 \
                 and tok not in targets and tok not in known_set \
                 and not (known_rx is not None and known_rx.fullmatch(tok)):
-            body = _BODY_KEYS.get(phonetic(tok))  # "my rest" -> "my wrist", "my mouf" -> mouth
+            body = _BODY_KEYS.get(phonetic(tok)) or _BODY_KEYS_S.get(phonetic(tok))
+            # ("my rest" -> "my wrist", "my mouf" -> mouth, "my soldiers" -> shoulders)
             if body is None:  # "my mout" -> "my mouth": one edit of a body word
                 body = next((b for b in _BODY_ORDER if b[0] == tok[0] and " " not in b
                              and similarity(tok, b) >= 0.75), None)

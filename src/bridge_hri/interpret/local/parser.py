@@ -49,12 +49,23 @@ def _landing(info: SceneInfo, wps: tuple[int, ...], stage: str) -> tuple[int, ..
     return tuple(sorted(out))
 
 
+def _me_next(rest: str) -> bool:
+    """True when the words after a move name the person ("closer to me", "toward you")."""
+    return pt.ME.match(re.sub(r"^\s*(?:(?:to|towards?|at|by|from|near|into|onto|over to|up to)"
+                              r"\s+)?(?:the\s+)?", "", rest)) is not None
+
+
 _ON_IT = re.compile(r"\b(?:on|at|around|round|near|by|over|off|onto) (?:it|them)\b")
 _SELF_FIX_ONLY = re.compile(r"(?:(?:no|nope|sorry|hang on|wait|actually|oops|i mean|i meant)"
                             r"\s*)+")
 _SELF_FIX = re.compile(r"^(?:(?:no|nope)(?: no)*(?:$| sorry| wait| i mean| i meant| hang on"
                        r"| actually)|sorry|i mean|i meant|hang on|wait|actually|or rather"
                        r"|make that|oops|scratch that)\b")
+_KEEP = re.compile(r"^(?:but |and )?(?:it is |that is )?(?:just |only )?the \w+ (?:bit|part)"
+                   r" (?:that )?(?:i|you) (?:want|like|need|prefer)(?: it| them| kept)?"
+                   r" (?:slow|gentle|soft|firm|hard|fast|quick|light|steady)$"
+                   r"|^(?:the )?[a-z]+(?: [a-z]+){0,4} (?:is|are) (?:fine|okay|all right|alright"
+                   r"|good|perfect|great|lovely)(?: (?:speed wise|as it is|as is|as they are))?$")
 _PUT_ON = re.compile(r"\bput (?:(?:some|more|a bit|a little|a bit more|a little more|extra|a dab"
                      r"|a drop|a blob|a spot|plenty)(?: of)? )?"
                      r"(?:(?!pressure|weight|force|effort|muscle|elbow|it\b|that\b|this\b)[a-z]+ )?"
@@ -95,6 +106,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         parse.stop_here = True
         return []
     out: list[Intent] = []
+    if _KEEP.search(clause):
+        return []  # "it's the rubbing bit I want slow", "coming back down the arm is fine"
     cues = find_cues(clause, used)
     if not cues and _PUT_ON.search(clause):
         return []  # "put some starch on the collar", "a bit more on the spoon": not the motion
@@ -125,6 +138,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 continue  # a place may sit inside the cue ("give my elbow more room")
             if sign == 1 and cues and arrival and arrival.start() <= m.start() < arrival.end():
                 continue  # "ease off once you get over to my elbow": where, not a move
+            if sign == 1 and cues and m.group(0) in ("come in", "move in") and re.match(
+                    r" (?:a (?:bit|little|touch|lot) |much |more |even |that )?(?:\w+er|\w+ly)\b",
+                    clause[m.end():]):
+                continue  # "could you come in slower": how it comes in, not closer
             if stage is not None and not mentions and cues and re.fullmatch(
                     r"(?:\w+ )?(?:away|back|out|closer|nearer|in|in closer)", m.group(0)):
                 continue  # "when you're done, move away faster": the stage, said twice
@@ -135,7 +152,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                     r"\b(?:rush|hurry|race|dash|zoom|speed|charge|fly|whizz|zip|shoot|creep"
                     r"|crawl|dawdle)\w*(?: \w+)? $", clause[:m.start()]):
                 continue  # "don't rush over to me": how fast it comes, not a move
-            if sign == 1 and not mentions and not pt.ME.search(clause[m.end():]):
+            if sign == 1 and not mentions and not _me_next(clause[m.end():]):
                 sm = pt.SHIFT.search(clause)
                 word = next((g for g in sm.groups() if g), None) if sm else None
                 if word and lx.SHIFT_DIRS.get(word) in info.frame_dirs:
@@ -160,15 +177,15 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 names = mentions[i].names
                 if not names:
                     continue
-            elif pt.ME.search(clause[m.end():]) or not mentions:
+            elif _me_next(clause[m.end():]) or not mentions:
                 names = info.person
                 if not names:  # an object scene: "closer to me" names no landmark
-                    if pt.ME.search(clause[m.end():]) and "back" in info.frame_dirs:
+                    if _me_next(clause[m.end():]) and "back" in info.frame_dirs:
                         # the frame is the speaker's: toward me = back, away from me = forward
                         pos.append(Intent("position", 1, k, graded, "global", mode="shift",
                                           direction="back" if s > 0 else "forward",
                                           distance=measured))
-                    elif pt.ME.search(clause[m.end():]):
+                    elif _me_next(clause[m.end():]):
                         parse.blocked.append("position")
                     elif s < 0:  # "keep your distance": from the place asked about, if any
                         pos.append(Intent("position", s, k, graded, "landmark", (),
@@ -191,6 +208,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             if (m.group(0) in ("up", "down") and re.search(
                     r"\b(?:turn|speed|hurry|pick|ease|slow|let|lighten|calm|give|tone|dial|scoop\w*"
                     r"|fluff\w*|plump\w*|puff\w*|fold\w*|shake|roll|zip|button|sweep\w*"
+                    r"|knot\w*|bunch\w*|swell\w*|swoll\w*|ruck\w*|crumpl\w*|heap\w*|tens\w*"
+                    r"|seiz\w*|bung\w*|clog\w*|tangl\w*|twist\w*|screw\w*"
+                    r"|(?:it|that) (?:has |is )?come"
+                    r"|came"
                     r"|spoon\w*|gather\w*"
                          r"|wind|settle|knock|cool|quiet|scale|toned|dialed|dialled|keep|catch"
                          r"|set|warm|heat|cheer|wake|fill|mess|eat|drink|use|sit|heal|dry|buck"
@@ -446,6 +467,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     leads: list[bool] = []  # the group's scope was said first ("near my elbow, go slower")
     marks: list[int] = []  # where the person corrected themselves ("faster, no, I mean slower")
     for i, c in enumerate(clauses):
+        if _KEEP.search(c):
+            continue  # "coming back down the arm is fine": nothing to change there
         if groups and _SELF_FIX.match(c):
             marks.append(len(groups))
             if _SELF_FIX_ONLY.fullmatch(c):

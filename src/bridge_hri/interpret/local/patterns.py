@@ -54,7 +54,8 @@ ATTRACT_STRONG = rx(r"closer|nearer|toward(?:s)?|approach|in closer|more on|more
                     r"(?! the (?:very )?(?:end|start|beginning|finish|moment|time|last|first)\b)"
                     r"|(?:missed|missing|skipped|left) (?:a bit|a spot|some|a patch|a streak|bits"
                     r"|spots)(?= (?:by|near|around|next to|at|over by|beside|in front of) )")
-ATTRACT_WEAK = rx(r"near|close to|on|at|to|around|over|across|onto|on top of")
+ATTRACT_WEAK = rx(r"near|close to|on|at|to|around|over|across|onto|on top of"
+                  r"|round(?= (?:my|the|your) )")
 FAR = rx(r"(?:too|so|very|a bit too|a little too|way too) far (?:away|off|from)(?: from)?"
          r"|(?:it|you|that|this|they|spoon|cloth|brush|sponge|towel) (?:does|do|can|could|will|is"
          r"|are|have|has) not (?:quite |really |properly |fully |even |actually |yet )?"
@@ -137,8 +138,11 @@ STAGES = (
                    r"|scratch|spoonful|mouthful|touch|row|one)"
                    r"|^(?:and |then |now |please )?(?:head|come) back(?= (?:a (?:bit|little|lot) "
                    r"|much |more |less )?(?:\w+er|\w+ly|more|less)\b)"
-                   r"|after (?:i |you )?(?:take|have|get|finish|eat|swallow)\w* (?:a |the |each "
+                   r"|after (?:i |you )?(?:take|have|get|finish|eat|swallow)\w*"
+                   r"(?: (?:had|taken|got|eaten|swallowed|finished))? (?:a |the |each "
                    r"|my |every )?(?:bite|spoonful|mouthful|taste)"
+                   r"|once (?:you )?(?:have )?let go(?: of (?:the|my|your) \w+)?"
+                   r"|(?:till|until) (?:you are |you get )?back where you (?:started|began)"
                    r"|after (?:i|you) (?:eat|chew|swallow|have eaten|finish eating)\w*"
                    r"|on (?:the|your) way up|(?:coming|going|moving|lifting) (?:back )?up"
                    r"|(?:going|moving|heading|pulling|backing) (?:out|away|off)(?! from)"
@@ -188,10 +192,14 @@ STAGES = (
                     r"|on (?:the|your) way down|(?:coming|going|moving) down (?:onto|to)"
                     r"|^(?:please |now |just |and )?approach(?:es|ing)?(?= |$)"
                     r"|(?<=[a-z] )(?:toward|towards) (?:me|my \w+|your \w+)"
-                    r"|(?:the|your|on the|on your|for the) approach")),
+                    r"|(?:the|your|on the|on your|for the) approach"
+                    r"|(?:the (?:bit|part) )?where you (?:come|swoop|move|head|sweep)\w*"
+                    r"(?: (?:swooping|sweeping|rushing|flying))? in"
+                    r"|(?:com|swoop|mov)\w* in to land")),
     ("between", rx(r"(?:in )?between (?:strokes|wipes|bites|passes|rows|scratches|spoonfuls"
                    r"|mouthfuls|sweeps|laps|goes|rounds"
                    r"|each \w+|them|touches)|when (?:you are )?not touching (?:me|my \w+)"
+                   r"|(?:the )?coming and going|to-?ing and fro-?ing|the moves in and out"
                    r"(?: me| my \w+)?|on your way (?:in|to me|over)")),
     ("contact", rx(r"(?:when|while|as|whenever) (?:you are |you |it is )?"
                    r"(?:touch(?:es|ing)? me|in contact|on my \w+|(?:wip|scrub|wash|scratch|rubb|"
@@ -202,6 +210,9 @@ STAGES = (
                  r"|(?:when|as|while|once) (?:you )?(?:start|begin)(?:s|ing)?(?! to)"
                  r"|(?:on|at|during) (?:the |your )?(?:first|opening) (?:part|bit|stretch|move)"
                  r"|^(?:the|your) (?:very )?(?:start|beginning|first (?:part|bit)|opening)"
+                 r"|to start (?:off )?with|to start off|for starters"
+                 r"|(?:when|as|while) (?:you are |you )?(?:reach|lean|com|mov|head)\w*"
+                 r"(?: over| in| across)? to (?:start|begin)"
                  r"|(?:the )?(?:very )?first time (?:you |it )?(?:come|go|move|head|get|approach"
                  r"|reach|bring)\w*(?: (?:over|in|up|near|here|to me|toward me))?")),
     ("end", rx(r"(?:at|in|near|towards?|for) (?:the )?(?:very )?end(?: of (?:it|the \w+))?"
@@ -260,6 +271,9 @@ REASON = re.compile(r"^(?:because |as |since |cause |cos |coz )?"
                     r"|scaly|grubby|sticky|greasy|rough(?= there| here$))(?: there| here| now"
                     r"| today| at the moment)?"
                     r"(?: (?:where|since|after|from|ever since|because|when) [a-z ]+)?$"
+                    r"|^(?:because |as |since |cos )?(?:it|that|this|you|they) (?:makes?|made"
+                    r"|gives?|gave|startles?|startled|scares?|scared|frightens?) me\b"
+                    r"(?! (?:want|need)\b).*$"
                     r"|^(?:because |as |since )?(?:it|that|this|they) (?:hurts|hurt|stings|aches)"
                     r"(?: a bit| a little| a lot)?$")
 # before a contact verb, a warning: the contact is to avoid ("you'll hit the vase")
