@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import pytest
 
+from bridge_hri.landmarks import OPPOSITE
 from test_local_generalise import effects
 from test_local_helpers import ask
 
@@ -157,3 +158,57 @@ def test_mostly_somewhere_adds_the_last_change_there() -> None:
     before = ("It's too hard.", "global:\n    force: 1/2.0\nI'll use less pressure.")
     got = effects(ask("table-wiping", "Mostly near the laptop.", (before,)))
     assert got == {"laptop.force": "down"}
+
+
+HAND = "cases/dev4/scenes/hand-massage.yaml"
+SOCK = "cases/dev4/scenes/sock-on.yaml"
+SINK = "cases/dev4/scenes/sink-surround.yaml"
+TV = "cases/dev4/scenes/tv-unit-dusting.yaml"
+
+
+@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+    # said and corrected in one breath: the correction wins
+    ("bathing", "Slower, no, sorry, I mean faster.", {"velocity": "up"}),
+    (SINK, "Slower by the mixer tap, no, sorry, the nail brush.", {"nail brush.velocity": "down"}),
+    (HAND, "A bit to my right, no, my left.", {"shift": "left"}),
+    # a landmark's own word before its group; sides said inside a name
+    (HAND, "Gentler on my thumb.", {"right thumb.force": "down"}),
+    (HAND, "Slower round my fingers.", {"right fingertips.velocity": "down"}),
+    (HAND, "Softer near my elbow.", {"inside of the right elbow.force": "down"}),
+    (SOCK, "Lighter on the top of my foot.", {"top of the left foot.force": "down"}),
+    # object names: a word of the name's synonyms, the head of a two-word name
+    (TV, "Keep away from the speaker bar.", {"sound bar.attract": "down"}),
+    (TV, "Closer to the clicker.", {"remote control.attract": "up"}),
+    # "towards the wall" on a worktop is the frame's forward; drifting off one way is a complaint
+    (SINK, "Go a little further towards the wall.", {"shift": "forward"}),
+    (HAND, "You keep drifting to the left.", {"shift": "right"}),
+    # "so" before a verb or a comparative is "therefore"; "lean on it" presses
+    (TV, "The photo frame is dusty, so lean on it a bit more there.",
+     {"photo frame.force": "up"}),
+])
+def test_round_nine_dev4_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
+    got = effects(ask(scene, utterance))
+    if "shift" in expected:  # (a shift may be stored as its opposite, negative)
+        shift = ask(scene, utterance).modification.shift
+        d = expected["shift"]
+        assert shift.get(d, 0.0) > 0 or shift.get(OPPOSITE[d], 0.0) < 0, shift
+        return
+    assert got == expected
+
+
+@pytest.mark.parametrize("utterance", ["stop stop hang on", "Stop, wait a second."])
+def test_a_stop_followed_by_hang_on_stops(utterance: str) -> None:
+    assert ask("bathing", utterance).modification.stop
+
+
+def test_too_slow_now_somewhere_in_between_takes_the_last_change_partly_back() -> None:
+    slower = ("Slow down.", "global:\n    velocity: 1/2.0\nI'll slow down.")
+    v = ask("bathing", "That's too slow now, somewhere in between.", (slower,)).modification
+    assert 1.1 < v.velocity < 1.8
+
+
+def test_i_meant_the_other_side_moves_the_last_change() -> None:
+    left = ("Gentler on my left wrist.", "left wrist:\n    force: 1/2.0\nI'll be gentler there.")
+    mod = ask("feeding", "Sorry, I meant my right one.", (left,)).modification
+    assert mod.landmarks["right wrist"].force == pytest.approx(0.5)
+    assert mod.landmarks["left wrist"].force == pytest.approx(2.0)  # the left taken back

@@ -44,6 +44,7 @@ from bridge_hri.interpret.local.sentences import (
     question,
 )
 from bridge_hri.interpret.stop import is_explicit_stop
+from bridge_hri.landmarks import split_side
 from bridge_hri.modification import (
     LandmarkChange,
     Modification,
@@ -415,6 +416,13 @@ class LocalInterpreter:
             if there is not None:
                 return (there.clamped(lx.K_MIN, lx.K_MAX),
                         assurance(_said_mod(there, info), seed, self.verbosity), min(conf, 0.85))
+        side = re.search(r"\b(?:my|the) (left|right)(?: one| side)?\b", text)
+        if prior is not None and _CORRECTION.search(text) and side and not p.mentioned_names:
+            flipped = tuple(dict.fromkeys(  # "I meant my right one" after "... my left shoulder"
+                n for name in prior.landmarks if split_side(name)[0] not in (None, side.group(1))
+                for n in info.body_part(split_side(name)[1], side.group(1))))
+            if flipped:
+                p.mentioned_names = list(flipped)
         last = prior if _CORRECTION.search(text) and p.mentioned_names \
             and not p.missing else None
         if last is not None:

@@ -139,13 +139,14 @@ QUANTITY_NOUNS: Mapping[str, str] = {
     "weight": "force", "pressing": "force", "pushing": "force", "vigour": "force",
     "vigor": "force", "effort": "force", "nail": "force", "nails": "force",
 }
-NOUN_UP = (r"twice|too little|too (?:low|weak|small|light|soft|gentle|slow)|not enough"
+NOUN_UP = (r"twice|(?:one and a half|\d+(?:\.\d+)?|two|three) times"
+           r"|too little|too (?:low|weak|small|light|soft|gentle|slow)|not enough"
            r"|(?:is|are|seems|feels) (?:\w+ ){0,2}(?:low|weak)|(?:could|can) (?:not|barely) feel"
            r"|increase|increasing"
            r"|raise"
            r"|more|higher|boost|up|add|bump|crank|extra|greater"
            r"|double|triple|turn up|bring up|pump")
-NOUN_DOWN = (r"half|halve|a third of|third|quarter"
+NOUN_DOWN = (r"(?<!and a )half|halve|a third of|third|quarter"
              r"|too much|hardly any|barely any|very little|almost no"
              r"|not (?:so|as|that|quite so|quite as) much|not (?:so|as|that) (?:strong|hard|firm)"
              r"|minimal|too (?:strong|high|big|intense|hard|heavy|fast|quick)"
@@ -165,7 +166,13 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sw
          r"|pull(?:ing)? (?:\w+ ){0,2}back|short of|stop before"
          r"|further from|farther from|(?:long|good|fair|safe|decent) way (?:away )?from"
          r"|back off|back away|keep (?:your |some )?distance"
-         r"|give me (?:some |more )?(?:space|room)|avoid|stay off|keep off|keep clear|clear of"
+         r"|give me (?:some |more )?(?:space|room)|avoid|keep clear|clear of"
+         r"|(?:stay|keep|get|move|come)(?: (?:it|that|the \w+))?"
+         r"(?: (?:a bit|a little|well|right|further|farther|even))? off(?= (?:the|my|your|of) )"
+         r"|stay off|keep off"
+         r"|(?:barg|bash|blund|crash|bump|knock|shov|nudg|push)\w*(?: into| against)?"
+         r"(?= (?:the|my|your) \w+(?: \w+)? (?:about|around|over|aside|out of the way)\b)"
+         r"|barg\w* into|blunder\w* into|crash\w* into"
          r"|(?:hitting|bumping|knocking|banging|bashing|catching"
          r"|clipping|scraping|brushing against)(?= (?:my|the|your|into|against) )"
          r"|(?:poking|jabbing|prodding)(?= (?:my|your) )"
@@ -255,7 +262,8 @@ OBJECT_SYNONYMS: Mapping[str, tuple[str, ...]] = {
     "remote": ("controller", "clicker"), "picture": ("photo", "painting", "frame"),
     "photo": ("picture", "photograph"), "painting": ("picture",),
     "hook": ("peg", "hanger"), "switch": ("button",), "button": ("switch",),
-    "dispenser": ("pump",), "bin": ("trash", "rubbish", "garbage"), "trash": ("bin",),
+    "dispenser": ("pump",),
+    "soap": ("dispenser", "pump"), "bin": ("trash", "rubbish", "garbage"), "trash": ("bin",),
     "box": ("container", "crate"), "container": ("box", "tub"), "tin": ("can",), "can": ("tin",),
     "jar": ("pot",), "sticker": ("decal", "label"), "label": ("sticker",),
     "vise": ("vice", "clamp"), "vice": ("vise", "clamp"), "clamp": ("vise", "vice"),

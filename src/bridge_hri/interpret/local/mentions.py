@@ -51,6 +51,15 @@ iron cloth spoon brush sponge towel rag scratcher razor comb duster mop wipe hos
 _END_WORDS = {"lower": ("lower", "small", "bottom", "base"), "upper": ("upper", "top")}
 
 
+def _named_part(info: SceneInfo, head: str, word: str, side: str | None) -> tuple[str, ...]:
+    """Landmarks named "<head> of the <word>" ("ball of the left foot"), on ``side`` if said."""
+    want = {f"{head} of {w}" for w in (word, word.rstrip("s"), lx.BODY_WORDS.get(word, word))}
+    hits = [n for n in info.landmarks.names
+            if re.sub(r"\b(?:the|my|your) ", "", split_side(n)[1]) in want]
+    sided = [n for n in hits if side is None or split_side(n)[0] == side]
+    return tuple(sided or hits)
+
+
 def _end_part(info: SceneInfo, end: str, base: str) -> tuple[str, ...]:
     """The landmark at one end of a part: "lower back", "small of back", "top of arm"."""
     exact = info.body_part(f"{end} {base}", None)
@@ -93,6 +102,9 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
         if w in lx.BODY_WORDS or w in info.objects or len(w) < 3 or w in info.surface \
                 or (w in MATERIALS and bool(info.objects)):
             continue
+        if w == "wall" and "forward" in info.frame_dirs and re.search(
+                r"(?:towards?|nearer|closer to|up to|over to) the $", clause[:m.start(1)]):
+            continue  # "towards the wall" on a worktop: the far side (the frame's forward)
         heard = _sounds_like(w, info) if not info.objects else ()
         if w in FUNCTION_WORDS and not heard:
             continue  # "away from the for to frame": a word the recogniser broke up
@@ -129,6 +141,12 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                 and clause[:m.start()].endswith("your "):
             continue  # "your arm is too fast": the robot's arm, not a place on the person
         base = lx.BODY_WORDS[word]
+        of = re.search(r"\b([a-z]+) of (?:my|the|your) $", clause[:m.start()])
+        part = _named_part(info, of.group(1), word, side) if of else ()
+        if of and part:  # "the ball of my foot": that landmark, not the whole foot
+            _add(out, parse, (of.start(), m.end()), part, f"{of.group(1)} of {word}")
+            taken.append((of.start(), m.end()))
+            continue
         end = _END_OF.search(clause[:m.start()])
         if end and not side and (part := _end_part(info, _END_NAMES[end.group(1)], base)):
             _add(out, parse, m.span(), part, f"{_END_NAMES[end.group(1)]} {word}")
@@ -185,6 +203,11 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                 heads = {n.lower().split()[-1] for n in onames}
                 if not whole and w not in heads and (w in lx.SHIFT_DIRS or w in _TOOLS):
                     continue  # "to the left" is not the "left cuff"; "the iron" is the tool
+                if out and out[-1].end == m.start() - 1 and out[-1].names and not whole \
+                        and not set(out[-1].names) & set(onames) and w in heads:
+                    prev = out.pop()  # "the speaker bar": a bar, named after a speaker
+                    out.append(Mention(prev.start, m.end(), onames, f"{prev.word} {w}"))
+                    continue
                 out.append(Mention(m.start(), m.end(), onames, w))
         for mm in out:
             if mm.names and mm.word not in parse.mentioned:

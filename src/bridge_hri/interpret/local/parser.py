@@ -31,6 +31,7 @@ from bridge_hri.interpret.local.magnitude import (
 )
 from bridge_hri.interpret.local.mentions import find_mentions, has_place, own_scope
 from bridge_hri.interpret.local.scope import SceneInfo, body_word_pattern
+from bridge_hri.landmarks import OPPOSITE
 
 __all__ = ["GRADE_ONLY", "Intent", "Parse", "grade", "log_power", "parse"]
 
@@ -55,6 +56,9 @@ def _me_next(rest: str) -> bool:
                               r"\s+)?(?:the\s+)?", "", rest)) is not None
 
 
+_DRIFT = re.compile(r"\b(?:wander|drift|stray|veer|creep|slid|slip)\w*\b")
+_TO_WALL = re.compile(r"\b(?:towards?|nearer|closer to|up to|right up to|over to) the (?:wall|back)"
+                      r"(?! of)\b")
 _ON_IT = re.compile(r"\b(?:on|at|around|round|near|by|over|off|onto) (?:it|them)\b")
 _SELF_FIX_ONLY = re.compile(r"(?:(?:no|nope|sorry|hang on|wait|actually|oops|i mean|i meant)"
                             r"\s*)+")
@@ -136,6 +140,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         for m in rx.finditer(clause):
             if not free(m.span(), [u for u in used if u not in mention_spans]):
                 continue  # a place may sit inside the cue ("give my elbow more room")
+            if sign == 1 and _TO_WALL.match(clause, m.start()) and "forward" in info.frame_dirs \
+                    and "wall" not in info.objects and "wall" not in info.surface:
+                continue  # "towards the wall": the frame's forward (below), not a place
             if sign == 1 and cues and arrival and arrival.start() <= m.start() < arrival.end():
                 continue  # "ease off once you get over to my elbow": where, not a move
             if sign == 1 and cues and m.group(0) in ("come in", "move in") and re.match(
@@ -161,6 +168,11 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             targets = [i for i, mm in enumerate(mentions) if mm.start >= m.start()
                        and i not in position_targets] or [
                 i for i, mm in enumerate(mentions) if i not in position_targets]
+            thing = re.match(r" (?:the|that|this) ([a-z]+)", clause[m.end():])
+            if sign == -1 and not targets and thing and thing.group(1) not in info.objects \
+                    and thing.group(1) not in lx.BODY_WORDS \
+                    and not (info.objects and thing.group(1) in info.surface):
+                continue  # "you're catching the cushion underneath": a thing not in the scene
             if not targets and re.match(r"(?:skip|miss|leave)\b", m.group(0)):
                 used.remove(m.span())
                 continue  # "skip lunch today": nothing here named to keep off
@@ -279,8 +291,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 pos.append(Intent("position", s_t, k, graded, "landmark", targeted[0].names,
                                   mode="attract"))
                 break
-            vertical = measured is not None and ("up" if sign > 0 else "down") in info.frame_dirs \
+            vertical = (measured is not None or bool(re.search(r"\b(?:lift|rais)\w*\b", clause))) \
+                and ("up" if sign > 0 else "down") in info.frame_dirs \
                 and m.group(0) in ("higher", "lower", "up", "down") and not limb_words
+            # ("lift up a fraction higher", "2 cm lower": a height, the frame's up or down)
             if (limb_words or info.anchor_is_limb()) and anchor is not None and not vertical:
                 # ("2 cm higher" is a height: the frame's up, not the next place up the leg)
                 # past the end of the chain ("down" from the wrist, no hand; "up" from the knee,
@@ -334,6 +348,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             elif not re.match(r"\s*(?:wrist|elbow|shoulder|arm|hand|side of (?:my|your))",
                               clause[m.end():m.end() + 20]):
                 d = lx.SHIFT_DIRS[word]
+                if _DRIFT.search(clause[:m.end()]) and OPPOSITE.get(d) in info.frame_dirs:
+                    d = OPPOSITE[d]  # "you're wandering off to the right": come back left
                 used.append(m.span())
                 _, k, graded = magnitude(clause, clause[:m.end()], clause[m.end():], 1)
                 if d in info.frame_dirs:
@@ -341,6 +357,13 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                                       direction=d, distance=measured))
                 else:
                     parse.blocked.append(d)
+        wall = _TO_WALL.search(clause)
+        if not pos and wall and free(wall.span(), used) and "forward" in info.frame_dirs \
+                and "wall" not in info.surface and "wall" not in info.objects:
+            used.append(wall.span())  # "go further towards the wall": the far side, forward
+            _, k, graded = magnitude(clause, clause[:wall.end()], clause[wall.end():], 1)
+            pos.append(Intent("position", 1, k, graded, "global", mode="shift",
+                              direction="forward", distance=measured))
     # velocity / force
     ex = pt.EXCEPT.search(clause)
     excluded = tuple(n for i, mm in enumerate(mentions) if ex is not None and mm.start >= ex.end()
@@ -637,6 +660,11 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         intents = [it if not (steps and it.mode == "attract" and it.sign > 0 and not it.graded)
                    else replace(it, k=steps[0].k, graded=True)
                    for it in intents if it.mode != "step"]  # "down a bit, closer to my wrist"
+    if any(it.mode == "attract" and it.sign > 0 and it.names and not it.implicit
+           for it in intents) and re.search(r"\bnot (?:right |directly |exactly |just )?on "
+                                            r"(?:my|the|your) \w+$", text):
+        # "more up towards the elbow, not right on the wrist": where to go, not a second move
+        intents = [it for it in intents if not (it.mode == "attract" and it.sign < 0)]
     if p.mentioned_names and re.search(r"\b(?:it|them|there|that one|those)\b", text):
         # "softer by the frame, and keep away from it too": "it" is the place said before
         said = tuple(dict.fromkeys(p.mentioned_names))
