@@ -49,6 +49,9 @@ NEGATIONS = ("not", "never", "stop", "quit", "without", "nor")
 # Quantity cues: (regex, quantity, sign). sign +1 means "more of it" (faster, harder, closer,
 # up), -1 "less of it". Complaint words ("too fast") flip the sign in the parser.
 VELOCITY_CUES: tuple[tuple[str, int], ...] = (
+    # "stop at the bowl a bit longer", "take longer over it": more time there, i.e. slower
+    (r"(?:a (?:bit|little|touch|tad|moment|second) |much |a lot |a few seconds )?longer"
+     r"(?! than| strokes?| sweeps?| way| distance)", -1),
     (r"(?:there is |there are |there will be )?(?:in )?no (?:rush|hurry|need to (?:rush|hurry))",
      -1),
     (r"speed (?:it |things |this )?(?:up|along)|(?:zip|zipping|whizz|whizzing|zoom|zooming|race"

@@ -56,6 +56,17 @@ def _me_next(rest: str) -> bool:
                               r"\s+)?(?:the\s+)?", "", rest)) is not None
 
 
+# what may come just before a bare "up" / "down" that is a move: a motion verb, a grade, a
+# complaint ("a bit up", "too far down", "move it up", "go back up")
+_MOVED = re.compile(r"(?:\b(?:move|moving|moved|go|going|goes|went|come|coming|came|shift\w*"
+                    r"|slid\w*|get|getting|bring\w*|brought|take|taking|work\w*|head\w*|lift\w*|rais\w*"
+                    r"|lower\w*|put|keep|stay|aim\w*|reach\w*|start\w*|finish\w*|wip\w*|scrub\w*"
+                    r"|rub\w*|scratch\w*|brush\w*|wash\w*|dry\w*|dried|stroke\w*|push\w*|carr\w*|hold\w*"
+                    r"|stretch\w*|edg\w*|inch\w*|creep\w*|nudg\w*|sweep\w*|clean\w*|do|doing|apply\w*"
+                    r"|pat\w*|further|farther|bit|little"
+                    r"|touch|tad|more|slightly|way|right|much|far|back|a lot|lots|fraction"
+                    r"|smidge|notch|inch|centimetres?|cm|mm|bit more|little more|spot)\b"
+                    r"(?: \w+){0,3}\s*$|^\s*$)")
 _DRIFT = re.compile(r"\b(?:wander|drift|stray|veer|creep|slid|slip)\w*\b")
 _TO_WALL = re.compile(r"\b(?:towards?|nearer|closer to|up to|right up to|over to) the (?:wall|back)"
                       r"(?! of)\b")
@@ -242,8 +253,12 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                                            and re.search(r"\b(?:coming|going|getting|moving"
                                                          r"|lifting|rising|come|go)\b", clause))):
                 continue  # "firmer down by the handle"; "the dog hair isn't coming up"
-            if m.group(0) in ("up", "down") and re.match(r" (?:there|here)\b", clause[m.end():]):
+            if m.group(0) in ("up", "down") and re.match(r" (?:there|here|until|till|to when)\b",
+                                                         clause[m.end():]):
                 continue  # "while you're up there": where it is, not a move
+            if m.group(0) in ("up", "down") and not _MOVED.search(clause[:m.start()]) \
+                    and not _ALONG_BODY.match(clause, m.end()) and clause[:m.start()].strip():
+                continue  # "cut the bits up", "it fills up", "right up until I was eighty"
             along = re.match(r" (?:the|my|your) (\w+)(?: (\w+))?", clause[m.end():])
             if m.group(0) in ("up", "down") and any(c[2] < m.start() for c in cues) and along \
                     and (_ALONG_BODY.match(clause, m.end())

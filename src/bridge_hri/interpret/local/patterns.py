@@ -288,7 +288,8 @@ GLOBAL = rx(r"overall|everywhere|in general|generally|the whole (?:time|way|thin
             r"|throughout|elsewhere|otherwise|the rest"
             r"|everywhere else|in total|on the whole|across the board")
 GRADES = tuple((rx(p), k) for p, k in lx.GRADES)
-NEG = rx(r"not|never|stop|quit|nor|without|do not|can not|avoid|no more|no need(?: to)?"
+NEG = rx(r"not|never|stop(?! (?:at|by|on|in|there|here|for|over)\b)|quit|nor|without|do not|can not"
+         r"|avoid|no more|no need(?: to)?"
          r"|no reason to|need not|no point")
 ENOUGH = rx(r"enough")
 # ("when you have finished and are moving away" is one stage, not two clauses)
