@@ -212,3 +212,43 @@ def test_i_meant_the_other_side_moves_the_last_change() -> None:
     mod = ask("feeding", "Sorry, I meant my right one.", (left,)).modification
     assert mod.landmarks["right wrist"].force == pytest.approx(0.5)
     assert mod.landmarks["left wrist"].force == pytest.approx(2.0)  # the left taken back
+
+
+HAIR = "cases/dev5/scenes/brushing-long-hair.yaml"
+TOWEL = "cases/dev5/scenes/towel-drying-right-arm.yaml"
+TRAY = "cases/dev5/scenes/wheelchair-lap-tray.yaml"
+
+
+@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+    # a bare "up" / "down" that belongs to another verb moves nothing
+    ("feeding", "Could you chop the meat up smaller?", {}),
+    ("feeding", "Some gravy has run down my chin.", {}),
+    ("bathing", "Move it up a bit.", {"left shoulder.attract": "up"}),
+    # more time at a place is slower there ("stop at" is no negation)
+    ("feeding", "Stay at the bowl a little longer.", {"bowl.velocity": "down"}),
+    # a correction of the quantity itself
+    ("bathing", "Quicker, actually no, forget the speed, just softer.", {"force": "down"}),
+    ("bathing", "Go easy, slower I mean.", {"velocity": "down"}),
+    ("bathing", "Faster, but don't press any harder than you are.", {"velocity": "up"}),
+    # "under my arm" is the armpit; "keep out of" repels
+    (TOWEL, "Keep out of my armpit.", {"right armpit.attract": "down"}),
+    (TOWEL, "Gentler under my arm.", {"right armpit.force": "down"}),
+    # idioms for too slow; a timid scratch
+    (HAIR, "This is like watching paint dry.", {"velocity": "up"}),
+    ("scratching", "Don't be so timid, give it a proper scratch.", {"force": "up"}),
+    # a synonym of one word of the name
+    (TRAY, "Stay clear of the controller.", {"joystick.attract": "down"}),
+])
+def test_round_nine_dev5_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
+    assert effects(ask(scene, utterance)) == expected
+
+
+@pytest.mark.parametrize("utterance", ["Ooh, that's an odd feeling.",
+                                       "It's just, I don't know, funny."])
+def test_odd_feelings_are_asked_about(utterance: str) -> None:
+    assert ask("bathing", utterance).modification.clarification
+
+
+def test_three_quarters_of_the_speed() -> None:
+    v = ask(TRAY, "About three quarters of the speed, please.").modification.velocity
+    assert v == pytest.approx(0.75)

@@ -50,6 +50,9 @@ _VERB = re.compile(r"\b(?:go|move|be|press|scratch|wipe|take|keep|stay|make|do|g
 def described(prefix: str, cue: str, suffix: str = "") -> bool:
     """A bare adjective after a grade and no verb describes the motion ("still a bit slow")."""
     pre = prefix if prefix.endswith(" ") or not prefix else prefix + " "
+    if _BASE_ADJ.fullmatch(cue) and re.fullmatch(r"\s*bit\s*", prefix) \
+            and not _REQUEST.search(suffix):
+        return True  # "bit rough, that"
     return bool(_BASE_ADJ.fullmatch(cue) and _GRADED_TAIL.search(" " + pre)
                 and not _VERB.search(prefix) and not _REQUEST.search(prefix + " " + suffix))
 

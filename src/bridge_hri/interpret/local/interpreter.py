@@ -83,7 +83,7 @@ _NEWS = re.compile(r"^(?:oh,? |look,? |hey,? )?(?:there is|there are|there was|t
                    r"|(?:the|my) (?:doctor|nurse|physio|daughter|son|wife|husband|carer)"
                    r" (?:said|says|told me|thinks|reckons)"
                    r")\b")
-_PAST = re.compile(r"\b(?:last (?:night|week|weekend|year|month)|yesterday|the other day"
+_PAST = re.compile(r"\b(?:last (?:night|week|weekend|year|month)|yesterday|the other day|^i used to"
                    r"|years ago|on the (?:telly|tv|radio|news))\b")
 # a remark about things in general ("these hospital beds are so uncomfortable")
 _GENERAL = re.compile(r"^(?:oh,? |honestly,? |well,? )?(?:these|those|all these|all those)"

@@ -18,7 +18,8 @@ K_MIN = 1.0 / 3.0
 GRADES: tuple[tuple[str, float], ...] = (
     (r"(?:a |the )?(?:tiny|teeny|wee|little tiny|tiniest|smallest|slightest|teeniest)"
      r" (?:little )?(?:bit|touch|amount)", 1.15),
-    (r"a (?:hair|smidge|smidgen|tad|touch|notch|fraction)|a tad|tad|a hair's breadth", 1.2),
+    (r"a (?:hair|smidge|smidgen|tad|touch|notch|fraction|shade|whisker)|a tad|tad"
+     r"|a hair's breadth", 1.2),
     (r"ever so slightly|(?:just )?barely|marginally|very slightly", 1.15),
     (r"(?:quite |rather )?a lot|lots|loads|a great deal|a ton|tons|heaps", 2.5),
     (r"fastest|quickest|slowest|hardest|softest|gentlest|lightest|firmest|strongest|weakest"
@@ -84,7 +85,8 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
 JAB_VERBS = r"jab|pok|prod|stab|ram|jam|shov"
 JAB = r"(?:" + JAB_VERBS + r")\w* (?:the \w+ |it |that \w+ )?(?:into|against|at|in)"
 # mashing a thumb, yanking a sock over a heel: too much force there
-MASH = (r"(?:mash|squash|squish|crush|yank|wrench)(?:es|ed|ing|s)?(?: (?:it|that|the \w+))?"
+MASH = (r"(?:mash|squash|squish|crush|yank|wrench|tug)(?:es|ed|ing|s|g|ged|ging)?"
+        r"(?: (?:it|that|the \w+))?"
         r"(?: (?:over|onto|on|into|against))?(?= (?:my|the|your) )")
 FORCE_CUES: tuple[tuple[str, int], ...] = (
     (r"(?:press|push)(?:ing)?(?: (?:a|a bit|a little|a tad|a touch|slightly|just|somewhat|much"
@@ -102,7 +104,8 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"|(?:a )?(?:proper|good|real|thorough|decent) (?:scrub|rub|clean|going over)"
      r"|lean(?:ing|s)? (?:on|into|onto) (?:it|that|this|there)|(?:really|properly) lean"
      r"|lean(?:ing|s)? (?:on|into|onto)(?= (?:my|the|your) )"
-     r"|(?:a )?(?:proper|good|firm|real|decent|big) (?:tug|pull|yank|push|squeeze)"
+     r"|(?:a )?(?:proper|good|firm|real|decent|big) (?:tug|pull|yank|push|squeeze|scratch)"
+     r"|(?:press|push)(?:ing|es)? down (?:into|on|onto)(?= (?:the|my|your|it) )"
      r"|(?:press|push)(?:ing|es)? (?:it |the \w+ |that )?(?:on|onto|against|down on|into)"
      r"(?= (?:the|my|your|it|that) )"
      r"|(?:press|push)(?:ing|es)? (?:it|that|the \w+) in(?! closer)"
@@ -115,7 +118,7 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
     (r"hard(?:er)?|firm(?:er|ly)?|strong(?:er|ly)?|deep(?:er|ly)?|heav(?:ier|y|ily)"
      r"|rough(?:er|ly)?|intense|vigorous(?:ly)?|tight(?:er|ly)?|forceful(?:ly)?|brutal"
      r"|hardest|firmest|strongest|deepest", +1),
-    (r"gentl(?:e|er|y|est)|soft(?:er|ly|est)?|light(?:er|ly|est)?|weak(?:er)?|tender(?:ly)?|eas(?:ier|ily)"
+    (r"timid(?:ly)?|tentative(?:ly)?|gentl(?:e|er|y|est)|soft(?:er|ly|est)?|light(?:er|ly|est)?|weak(?:er)?|tender(?:ly)?|eas(?:ier|ily)"
      r"|delicate(?:ly)?|feather(?:y)?|softl?i?er|smoother", -1),
     (r"(?:barely|hardly|scarcely|not really|not even) touch(?:ing|es)?(?: me| it| my \w+)?", +1),
     (r"(?:can ?not|barely|hardly|scarcely|do not|can only just) feel (?:it|that|anything|you"
@@ -149,7 +152,7 @@ NOUN_UP = (r"twice|(?:one and a half|\d+(?:\.\d+)?|two|three) times"
            r"|raise"
            r"|more|higher|boost|up|add|bump|crank|extra|greater"
            r"|double|triple|turn up|bring up|pump")
-NOUN_DOWN = (r"(?<!and a )half|halve|a third of|third|quarter"
+NOUN_DOWN = (r"(?<!and a )half|halve|a third of|thirds?|quarters?"
              r"|too much|hardly any|barely any|very little|almost no"
              r"|not (?:so|as|that|quite so|quite as) much|not (?:so|as|that) (?:strong|hard|firm)"
              r"|minimal|too (?:strong|high|big|intense|hard|heavy|fast|quick)"
@@ -170,6 +173,7 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sw
          r"|further from|farther from|(?:long|good|fair|safe|decent) way (?:away )?from"
          r"|back off|back away|keep (?:your |some )?distance"
          r"|give me (?:some |more )?(?:space|room)|avoid|keep clear|clear of"
+         r"|(?:keep|stay|get) (?:it )?out of(?= (?:the|my|your) )"
          r"|(?:stay|keep|get|move|come)(?: (?:it|that|the \w+))?"
          r"(?: (?:a bit|a little|well|right|further|farther|even))? off(?= (?:the|my|your|of) )"
          r"|stay off|keep off"
@@ -265,7 +269,7 @@ OBJECT_SYNONYMS: Mapping[str, tuple[str, ...]] = {
     "remote": ("controller", "clicker"), "picture": ("photo", "painting", "frame"),
     "photo": ("picture", "photograph"), "painting": ("picture",),
     "hook": ("peg", "hanger"), "switch": ("button",), "button": ("switch",),
-    "dispenser": ("pump",),
+    "dispenser": ("pump",), "joystick": ("controller", "control", "stick", "controls"),
     "soap": ("dispenser", "pump"), "bin": ("trash", "rubbish", "garbage"), "trash": ("bin",),
     "box": ("container", "crate"), "container": ("box", "tub"), "tin": ("can",), "can": ("tin",),
     "jar": ("pot",), "sticker": ("decal", "label"), "label": ("sticker",),
@@ -338,6 +342,10 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quit
            r"|(?:coming|turning) out (?:how|the way) i"
            r"|(?:does not|do not|not|did not) sit (?:right|well)(?: with me)?"
            r"|(?:is not|are not|not) sitting (?:right|well)|not quite it\b"
+           r"|(?:funny|odd|strange|weird|peculiar) (?:feeling|sensation)"
+           r"|not doing (?:anything|much|it) for me"
+           r"|i do not know(?:,)? (?:it is )?(?:funny|odd|weird)"
+           r"|it is (?:just )?(?:funny|odd|weird)$|(?:a bit|just),? i do not know\b"
            r"|(?:does not|do not|not|did not) (?:feel|look|seem|sound)"
            r" (?:so |very |quite |at all )?"
            r"(?:good|right|great|nice|okay|ok|correct)|uncomfortable"

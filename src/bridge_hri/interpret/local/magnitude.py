@@ -65,7 +65,7 @@ def magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
         if sign > 0:
             return sign, min(1.0 + p, lx.K_MAX), True
         return sign, lx.K_MAX if p >= 1 - lx.K_MIN else 1.0 / (1.0 - p), True
-    m = re.search(r"\b(a|one|two|three) (third|quarter)s? (?:as|the)\b", clause)
+    m = re.search(r"\b(a|one|two|three) (third|quarter)s?(?: of)? (?:as|the)\b", clause)
     if m:  # "a third as fast": a factor below one
         frac = {"a": 1, "one": 1, "two": 2, "three": 3}[m.group(1)] / (
             3.0 if m.group(2) == "third" else 4.0)

@@ -30,7 +30,8 @@ mind word life turn fault goodness heart daughter son grandson granddaughter hus
 friend friends nurse doctor carer mum mother dad father sister brother family neighbour children
 kids grandchildren niece nephew aunt uncle partner stroke strokes pass passes wipes sweeps
 morning afternoon evening night weekend week day minute moment while corner
-trip journey ride run lap round return approach retreat descent exit very
+trip journey ride run lap round return approach retreat descent exit very hairdresser hairdressers
+dentist doctors surgery shops shop clinic chemist pharmacy church pub market bank library
 """.split())  # noqa: SIM905
 
 
@@ -123,6 +124,8 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
         taken.append((m.start(1), m.end(1)))
     for m in pt.BODY.finditer(clause):
         side, word = m.group(1), m.group(2)
+        if word == "back" and info.objects and not info.person:
+            continue  # "right into the back by the tiles": the far side of the surface
         if word == "skin" or (word == "back" and not (
                 re.search(r"\b(?:my|your|his|her|the|whole|entire)\s+$", clause[:m.start()])
                 and not re.match(r" (?:of|to|toward|towards|up|down|off|away|out|in|there"
@@ -153,6 +156,9 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
             taken.append((m.start(), m.end()))
             continue
         lit = info.body_part(word, side) if word != base and word not in GROUPS else []
+        if word in ("arm", "arms") and re.search(r"\bunder(?:neath)? (?:my|the|your) $",
+                                                   clause[:m.start()]):
+            lit = info.body_part("armpit", side)  # "under my arm": the armpit, if it is one
         if not side and not lit and (word in info.task or base in info.task) and base in GROUPS \
                 and len(info.person) > 1:  # (a group word: "back", "leg", not "knee")
             continue  # "scrub my back harder" washing the back: the whole task, not one place

@@ -266,6 +266,11 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b(keep|stay|move|go|get|steer|back|pull|come) a (?:way|weigh|whey) from\b",
      r"\1 away from"),
     (r"\blike a bull (?:at|in) a (?:gate|china shop)\b", "too fast"),
+    (r"\b(?:it is |this is |that is )?(?:like )?watching paint dry\b", "too slow"),
+    (r"\b(?:at this rate )?(?:we will|we are going to) be here (?:all day|all night|till christmas"
+     r"|until christmas|forever|for ever|till doomsday|all week)\b", "too slow"),
+    (r"^(?:oof|ooh|oops|eek|yikes|argh|aargh|crikey|blimey),? ", ""),
+    (r"\bon my account\b", ""),
     (r"\boff you (?:pop|go|trot)\b", "when you leave"),
     (r"(?<!\bthe )(?<!\blong )(?<!\bsome )(?<!\bbit )(?<!\bfar )(?<!\ball )"
      r"(?<!\bany )(?<!\bno )(?<!\bone )(?<!\bthis )(?<!\bthat )(?<!\bwhich )\bway from\b",

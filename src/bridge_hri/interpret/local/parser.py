@@ -59,7 +59,7 @@ def _me_next(rest: str) -> bool:
 # what may come just before a bare "up" / "down" that is a move: a motion verb, a grade, a
 # complaint ("a bit up", "too far down", "move it up", "go back up")
 _MOVED = re.compile(r"(?:\b(?:move|moving|moved|go|going|goes|went|come|coming|came|shift\w*"
-                    r"|slid\w*|get|getting|bring\w*|brought|take|taking|work\w*|head\w*|lift\w*|rais\w*"
+                    r"|slid\w*|pull\w*|get|getting|bring\w*|brought|take|taking|work\w*|head\w*|lift\w*|rais\w*"
                     r"|lower\w*|put|keep|stay|aim\w*|reach\w*|start\w*|finish\w*|wip\w*|scrub\w*"
                     r"|rub\w*|scratch\w*|brush\w*|wash\w*|dry\w*|dried|stroke\w*|push\w*|carr\w*|hold\w*"
                     r"|stretch\w*|edg\w*|inch\w*|creep\w*|nudg\w*|sweep\w*|clean\w*|do|doing|apply\w*"
@@ -70,6 +70,8 @@ _MOVED = re.compile(r"(?:\b(?:move|moving|moved|go|going|goes|went|come|coming|c
 _DRIFT = re.compile(r"\b(?:wander|drift|stray|veer|creep|slid|slip)\w*\b")
 _TO_WALL = re.compile(r"\b(?:towards?|nearer|closer to|up to|right up to|over to) the (?:wall|back)"
                       r"(?! of)\b")
+_FORGET = re.compile(r"^(?:just )?(?:forget|never mind|scrap|ignore|leave) (?:about )?(?:the )?"
+                     r"(speed|pace|pressure|force)\b")
 _ON_IT = re.compile(r"\b(?:on|at|around|round|near|by|over|off|onto) (?:it|them)\b")
 _SELF_FIX_ONLY = re.compile(r"(?:(?:no|nope|sorry|hang on|wait|actually|oops|i mean|i meant)"
                             r"\s*)+")
@@ -80,7 +82,8 @@ _KEEP = re.compile(r"^(?:but |and )?(?:it is |that is )?(?:just |only )?the \w+ 
                    r" (?:that )?(?:i|you) (?:want|like|need|prefer)(?: it| them| kept)?"
                    r" (?:slow|gentle|soft|firm|hard|fast|quick|light|steady)$"
                    r"|^(?:the )?[a-z]+(?: [a-z]+){0,4} (?:is|are) (?:fine|okay|all right|alright"
-                   r"|good|perfect|great|lovely)(?: (?:speed wise|as it is|as is|as they are))?$")
+                   r"|good|perfect|great|lovely)(?: (?:speed wise|as it is|as is|as they are))?$"
+                   r"|^(?:but )?(?:it is|that is) (?:only|just) .* that (?:i|it|wants|needs)\b")
 _PUT_ON = re.compile(r"\bput (?:(?:some|more|a bit|a little|a bit more|a little more|extra|a dab"
                      r"|a drop|a blob|a spot|plenty)(?: of)? )?"
                      r"(?:(?!pressure|weight|force|effort|muscle|elbow|it\b|that\b|this\b)[a-z]+ )?"
@@ -256,8 +259,12 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             if m.group(0) in ("up", "down") and re.match(r" (?:there|here|until|till|to when)\b",
                                                          clause[m.end():]):
                 continue  # "while you're up there": where it is, not a move
+            told = re.match(r"^(?:some|the|my|a|an|this|that|his|her) (?:\w+ )?(?:has|have|had|is"
+                            r"|are|was|were|keeps|went|ran|run|dripped|dribbled|came|come)\b",
+                            clause)  # ("some gravy has run down my chin": told, not asked)
             if m.group(0) in ("up", "down") and not _MOVED.search(clause[:m.start()]) \
-                    and not _ALONG_BODY.match(clause, m.end()) and clause[:m.start()].strip():
+                    and (not _ALONG_BODY.match(clause, m.end()) or told) \
+                    and clause[:m.start()].strip():
                 continue  # "cut the bits up", "it fills up", "right up until I was eighty"
             along = re.match(r" (?:the|my|your) (\w+)(?: (\w+))?", clause[m.end():])
             if m.group(0) in ("up", "down") and any(c[2] < m.start() for c in cues) and along \
@@ -423,6 +430,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 or (not noun and re.search(
                     r"(?:^|\b(?:but|just|please|so|and|now) )(?:no|not any)\s+$", prefix)):
             continue  # "neither faster nor slower", "no faster than this": keep it as it is
+        if re.search(r"\bnot (?:\w+ )?any\s+$", prefix) and re.fullmatch(r"\w+er", clause[a:b]):
+            continue  # "don't press any harder than you are": as it is
         if noun and re.search(r"\b(?:no|not any|no need for|without) (?:more|extra|additional)\s+$",
                               prefix):
             continue  # "no more pressure": not an increase (and not said to be less)
@@ -507,6 +516,14 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     for i, c in enumerate(clauses):
         if _KEEP.search(c):
             continue  # "coming back down the arm is fine": nothing to change there
+        drop = _FORGET.match(c)
+        if drop and groups:  # "faster, actually no, forget the speed, just lighter"
+            q = "velocity" if drop.group(1) in ("speed", "pace") else "force"
+            groups = [(gc, [it for it in got if it.quantity != q]) for gc, got in groups]
+            continue
+        if groups and re.search(r"\bi mean(?:t)?$", c):
+            marks.append(len(groups))  # "go gently, slower I mean": this instead of that
+            groups[-1] = (groups[-1][0], [])
         if groups and _SELF_FIX.match(c):
             marks.append(len(groups))
             if _SELF_FIX_ONLY.fullmatch(c):

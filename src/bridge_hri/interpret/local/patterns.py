@@ -37,7 +37,9 @@ FINAL = re.compile(lx.FINAL_CUES)
 NOUN = rx("|".join(lx.QUANTITY_NOUNS))
 NOUN_UP = rx(lx.NOUN_UP)
 NOUN_DOWN = rx(lx.NOUN_DOWN)
-ATTRACT_STRONG = rx(r"closer|nearer|toward(?:s)?|approach|in closer|more on|more to(?:ward|wards)?"
+ATTRACT_STRONG = rx(r"(?<=itch is )(?:more |further |more like )?(?:over |up |down )?(?:by|near"
+                    r"|at|on|round|around|towards?)"
+                    r"|closer|nearer|toward(?:s)?|approach|in closer|more on|more to(?:ward|wards)?"
                     r"|focus(?: more)? on"
                     r"|concentrate (?:more )?(?:on|near|around|at)"
                     r"|focus (?:more )?(?:near|around|at)"
@@ -195,7 +197,8 @@ STAGES = (
                     r"|(?:the|your|on the|on your|for the) approach"
                     r"|(?:the (?:bit|part) )?where you (?:come|swoop|move|head|sweep)\w*"
                     r"(?: (?:swooping|sweeping|rushing|flying))? in"
-                    r"|(?:com|swoop|mov)\w* in to land")),
+                    r"|(?:com|swoop|mov)\w* in to land"
+                    r"|\bcome over(?= (?:a bit |a little |much |a lot )?(?:\w+er|\w+ly)\b)")),
     ("between", rx(r"(?:in )?between (?:strokes|wipes|bites|passes|rows|scratches|spoonfuls"
                    r"|mouthfuls|sweeps|laps|goes|rounds"
                    r"|each \w+|them|touches)|when (?:you are )?not touching (?:me|my \w+)"
