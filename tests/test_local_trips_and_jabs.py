@@ -252,3 +252,22 @@ def test_odd_feelings_are_asked_about(utterance: str) -> None:
 def test_three_quarters_of_the_speed() -> None:
     v = ask(TRAY, "About three quarters of the speed, please.").modification.velocity
     assert v == pytest.approx(0.75)
+
+
+@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+    # a discourse word before a comma is no name of someone else in the room
+    ("bathing", "Honestly, too slow.", {"velocity": "up"}),
+    ("bathing", "Oof, lighter on my wrist.", {"left wrist.force": "down"}),
+    # "stop yanking", "tugging at": force, said as a complaint
+    (HAIR, "Stop yanking my hair about.", {"force": "down"}),
+    (HAIR, "It's tugging at the back of my head.", {"back of the head.force": "down"}),
+    # where the places worked on are mostly not a limb, up and down are the frame's
+    (HAIR, "A bit lower down, please.", {"shift": "down"}),
+])
+def test_round_nine_dev5_second_batch(scene: str, utterance: str, expected: dict[str, str]) -> None:
+    if "shift" in expected:
+        shift = ask(scene, utterance).modification.shift
+        assert shift.get(expected["shift"], 0.0) > 0 or shift.get(
+            OPPOSITE[expected["shift"]], 0.0) < 0, shift
+        return
+    assert effects(ask(scene, utterance)) == expected

@@ -105,6 +105,8 @@ wow gosh jeez blimey crikey oi yo sorry excuse wait listen look well actually ok
 yes yeah yep no nope nah please now so then also and but robot hello hi thanks cheers careful
 gosh goodness lord god heavens dear ooo aye ah ha
 mate buddy pal love darling sweetheart friend machine sir madam honey
+honestly seriously frankly really truly basically personally obviously clearly anyway oof ugh meh
+bless cripes golly goodness gracious heck drat
 """.split())  # noqa: SIM905
 
 

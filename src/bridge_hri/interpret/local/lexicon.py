@@ -87,7 +87,7 @@ JAB = r"(?:" + JAB_VERBS + r")\w* (?:the \w+ |it |that \w+ )?(?:into|against|at|
 # mashing a thumb, yanking a sock over a heel: too much force there
 MASH = (r"(?:mash|squash|squish|crush|yank|wrench|tug)(?:es|ed|ing|s|g|ged|ging)?"
         r"(?: (?:it|that|the \w+))?"
-        r"(?: (?:over|onto|on|into|against))?(?= (?:my|the|your) )")
+        r"(?: (?:over|onto|on|into|against|at))?")
 FORCE_CUES: tuple[tuple[str, int], ...] = (
     (r"(?:press|push)(?:ing)?(?: (?:a|a bit|a little|a tad|a touch|slightly|just|somewhat|much"
      r"|a lot|way|bit|little|tad|touch|notch))+ (?:more|harder|firmer|deeper)"
@@ -111,7 +111,7 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"|(?:press|push)(?:ing|es)? (?:it|that|the \w+) in(?! closer)"
      r"|put (?:some )?(?:more )?(?:weight|muscle|effort) (?:into|in)", +1),
     (JAB + r"(?= (?:my|the|your) )", -1),
-    (MASH, -1),
+    (MASH + r"(?= (?:my|the|your) )", -1),
     (r"(?:be )?careful(?:ly)? (?:on|with|around|at|of)(?= (?:my|your|me)\b)"
      r"|ease (?:up|off)|go easy|easy (?:on|with)|back off (?:the )?(?:pressure|force)|lighten up"
      r"|let up|take (?:it|things) easy", -1),

@@ -86,8 +86,11 @@ class SceneInfo:
         return max(body, key=rank) if direction > 0 else min(body, key=rank)
 
     def anchor_is_limb(self) -> bool:
+        """True when up / down run along a limb (most of the places worked on are on one)."""
         a = self.anchor(+1)
-        return a is not None and split_side(a)[1] in LIMB_BASES
+        limbs = [n for n in self.person if part_of(split_side(n)[1]) in LIMB_BASES]
+        return a is not None and split_side(a)[1] in LIMB_BASES \
+            and 2 * len(limbs) > len(self.person)
 
     def body_part(self, base: str, side: str | None) -> list[str]:
         """Landmarks for a body word: sided from the utterance, else the visited side."""
