@@ -513,6 +513,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     comma_after: list[bool] = []
     leads: list[bool] = []  # the group's scope was said first ("near my elbow, go slower")
     marks: list[int] = []  # where the person corrected themselves ("faster, no, I mean slower")
+    instead: list[int] = []  # "..., slower I mean": the change said just before is replaced
     for i, c in enumerate(clauses):
         if _KEEP.search(c):
             continue  # "coming back down the arm is fine": nothing to change there
@@ -523,7 +524,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             continue
         if groups and re.search(r"\bi mean(?:t)?$", c):
             marks.append(len(groups))  # "go gently, slower I mean": this instead of that
-            groups[-1] = (groups[-1][0], [])
+            instead.append(len(groups))
         if groups and _SELF_FIX.match(c):
             marks.append(len(groups))
             if _SELF_FIX_ONLY.fullmatch(c):
@@ -615,6 +616,17 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         pending_scope = ""
         groups.append((c, got))
         comma_after.append(commas[i])
+    for mk in instead:
+        if len(groups) > mk and groups[mk][1]:
+            placed = [it for it in groups[mk - 1][1] if it.where != "global"]
+            if placed:  # (where the replaced change was said is where this one goes)
+                ref = placed[0]
+                groups[mk] = (groups[mk][0], [
+                    replace(it, where=ref.where, names=ref.names, stage=ref.stage,
+                            waypoints=ref.waypoints)
+                    if it.where == "global" and not it.explicit_global else it
+                    for it in groups[mk][1]])
+            groups[mk - 1] = (groups[mk - 1][0], [])
     for mk in marks:  # what is said after "no, sorry" replaces what was said before it
         later = {(it.quantity, it.mode) for _, got in groups[mk:] for it in got}
         groups[:mk] = [(c, [it for it in got if (it.quantity, it.mode) not in later])

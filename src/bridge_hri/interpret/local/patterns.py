@@ -367,7 +367,8 @@ QUESTION_START = re.compile(r"^(?!how about|what about|why not|what if|do you (?
                             r"|do you want to)(?:how|what|why|where|who"
                             r"|when (?:is|are|will|do|does|did|can)|are you|is it|is that"
                             r"|do you|did you|have you)\b")
-SATISFIED = rx(r"(?:is|are|feels|seems) (?:fine|good|okay|great|perfect|right|just right)"
+SATISFIED = rx(r"(?:is|are|feels|seems) (?:fine|good|okay|great|perfect|just right"
+               r"|right(?! (?:at|by|on|over|up|down|next|near|in)\b))"
                r"|(?<!not )(?:fast|slow|hard|soft|gentle|firm|strong) enough")
 STOP_HERE = rx(r"stop (?:right )?(?:here|there)|stay (?:right )?(?:here|there)|right there"
                r"|that (?:spot|place) is (?:good|right)"
