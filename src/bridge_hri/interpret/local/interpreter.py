@@ -439,8 +439,12 @@ class LocalInterpreter:
             return self._ask(seed, kind="here", conf=0.6)
         if p.ack:
             return Modification(), "", 0.9
+        if re.match(r"(?:i|we) used to\b", text) and not has_cue(text):
+            return Modification(), "", 0.7  # "I used to swim every morning": the past
         other = pt.OTHER_SUBJECT.match(text)
-        news = not p.unclear and not any(w.split()[-1] in lx.BODY_WORDS for w in p.missing) and (
+        past = bool(_PAST.search(text)) and not has_cue(text)
+        news = (not p.unclear or past) and not any(w.split()[-1] in lx.BODY_WORDS
+                                                   for w in p.missing) and (
             (not has_cue(text) and (_NEWS.search(text) or _PAST.search(text))) or (
                 other is not None and other.group(1) not in pt.MOTION_SUBJECTS))
         if p.missing and not news:  # ("there's a robin on the fence": news, not a request)

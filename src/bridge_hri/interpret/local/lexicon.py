@@ -343,6 +343,8 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quit
            r"|(?:does not|do not|not|did not) sit (?:right|well)(?: with me)?"
            r"|(?:is not|are not|not) sitting (?:right|well)|not quite it\b"
            r"|(?:funny|odd|strange|weird|peculiar) (?:feeling|sensation)"
+           r"|stop(?:ping|s)? and start(?:ing|s)?|jerky|juddering|stuttering|go smoothly"
+           r"|(?:sort|kind) of,? no$"
            r"|not doing (?:anything|much|it) for me"
            r"|i do not know(?:,)? (?:it is )?(?:funny|odd|weird)"
            r"|it is (?:just )?(?:funny|odd|weird)$|(?:a bit|just),? i do not know\b"

@@ -271,6 +271,7 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
      r"|until christmas|forever|for ever|till doomsday|all week)\b", "too slow"),
     (r"^(?:oof|ooh|oops|eek|yikes|argh|aargh|crikey|blimey),? ", ""),
     (r"\bon my account\b", ""),
+    (r"\b(?:you could|you can|i can) see (?:your|my) face in it\b", "lovely"),
     (r"\boff you (?:pop|go|trot)\b", "when you leave"),
     (r"(?<!\bthe )(?<!\blong )(?<!\bsome )(?<!\bbit )(?<!\bfar )(?<!\ball )"
      r"(?<!\bany )(?<!\bno )(?<!\bone )(?<!\bthis )(?<!\bthat )(?<!\bwhich )\bway from\b",

@@ -68,8 +68,8 @@ _MOVED = re.compile(r"(?:\b(?:move|moving|moved|go|going|goes|went|come|coming|c
                     r"|smidge|notch|inch|centimetres?|cm|mm|bit more|little more|spot)\b"
                     r"(?: \w+){0,3}\s*$|^\s*$)")
 _DRIFT = re.compile(r"\b(?:wander|drift|stray|veer|creep|slid|slip)\w*\b")
-_TO_WALL = re.compile(r"\b(?:towards?|nearer|closer to|up to|right up to|over to) the (?:wall|back)"
-                      r"(?! of)\b")
+_TO_WALL = re.compile(r"\b(?:(?:towards?|nearer|closer to|up to|right up to|over to) the"
+                      r" (?:wall|back)|(?:right )?into the back)(?! of)\b")
 _FORGET = re.compile(r"^(?:just )?(?:forget|never mind|scrap|ignore|leave) (?:about )?(?:the )?"
                      r"(speed|pace|pressure|force)\b")
 _ON_IT = re.compile(r"\b(?:on|at|around|round|near|by|over|off|onto) (?:it|them)\b")
@@ -154,7 +154,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         for m in rx.finditer(clause):
             if not free(m.span(), [u for u in used if u not in mention_spans]):
                 continue  # a place may sit inside the cue ("give my elbow more room")
-            if sign == 1 and _TO_WALL.match(clause, m.start()) and "forward" in info.frame_dirs \
+            tw = _TO_WALL.search(clause)
+            if sign == 1 and tw and m.start() <= tw.start() <= m.end() + 1 \
+                    and "forward" in info.frame_dirs \
                     and "wall" not in info.objects and "wall" not in info.surface:
                 continue  # "towards the wall": the frame's forward (below), not a place
             if sign == 1 and cues and arrival and arrival.start() <= m.start() < arrival.end():
