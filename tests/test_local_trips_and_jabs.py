@@ -271,3 +271,32 @@ def test_round_nine_dev5_second_batch(scene: str, utterance: str, expected: dict
             OPPOSITE[expected["shift"]], 0.0) < 0, shift
         return
     assert effects(ask(scene, utterance)) == expected
+
+
+ELBOWS = "cases/heldout12/scenes/elbow-cream.yaml"
+
+
+@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+    ("bathing", "Could you halve the pressure you're using?", {"force": "down"}),
+    ("bathing", "You're going at a right old lick.", {"velocity": "down"}),
+    ("bathing", "Stop scrubbing like you're scouring a pot.", {"force": "down"}),
+    ("bathing", "That's rubbing a bit hard.", {"force": "down"}),
+    ("bathing", "Can you do it in half the time?", {"velocity": "up"}),
+    ("feeding", "Dig a bit deeper into the bowl.", {"bowl.attract": "up"}),
+    ("feeding", "I think I'm coming down with a cold.", {}),
+    ("bathing", "Owww, not so hard on my wrist.", {"left wrist.force": "down"}),
+    # "while you're at it" is no "at it" that points back to a place
+    ("bathing", "Move toward my elbow and go a little faster while you're at it.",
+     {"left elbow.attract": "up", "velocity": "up"}),
+])
+def test_round_nine_heldout11_12_phenomena(scene: str, utterance: str,
+                                           expected: dict[str, str]) -> None:
+    assert effects(ask(scene, utterance)) == expected
+
+
+def test_too_slow_now_after_a_change_at_a_place_stays_there() -> None:
+    slower = ("Slower on my wrists.",
+              "left wrist:\n    velocity: 1/2.0\nright wrist:\n    velocity: 1/2.0\nI'll slow down.")
+    reply = ask(ELBOWS, "That's too slow now, a bit faster.", (slower,))
+    assert effects(reply) == {"left wrist.velocity": "up", "right wrist.velocity": "up"}
+    assert "wrists" in reply.sentence

@@ -122,6 +122,8 @@ def _vocative(utterance: str, info: SceneInfo) -> bool:
     if m is None:
         return False
     w = m.group(1).lower()
+    if re.sub(r"(.)\1+", r"\1", w) in _NOT_NAMES:
+        return False  # "Owww, my bunion!": a drawn-out cry, not a name
     return not (w in _NOT_NAMES or w in _KNOWN or w in lx.BODY_WORDS or w in FUNCTION_WORDS
                 or w in COMMON_WORDS or w in DOMAIN_WORDS or w in info.objects
                 or w in info.surface or _KNOWN_RX.fullmatch(w) is not None
@@ -163,6 +165,9 @@ def _display(names: tuple[str, ...], p: Parse, info: SceneInfo, *, own: bool = F
         (w for w in p.mentioned if any(w.split()[-1] in n.lower() for n in names)), None)
     if word is None and p.mentioned and not own:  # "your face" for the mouth: the person's word
         word = p.mentioned[0]
+    bases = {split_side(n)[1] for n in names}
+    if word is None and len(names) > 1 and len(bases) == 1 and " " not in next(iter(bases)):
+        word = next(iter(bases)) + "s"  # both wrists: "your wrists"
     if word is None:
         word = names[0] if names else "that"
         if info.side is not None and word.startswith(info.side + " "):
@@ -374,6 +379,10 @@ class LocalInterpreter:
                         assurance(_said_intents(intents, p, info), seed, self.verbosity), conf)
             even = bool(_EVEN.search(text))
             last = prior if even else None
+            if last is None and prior is not None and len(intents) == 1 \
+                    and intents[0].quantity != "position" and re.search(r"\b(?:now|too)\b", text) \
+                    and direction(prior, intents[0].quantity) == -intents[0].sign:
+                last = prior  # "that's too slow now, speed it up" after "slower on my wrists"
             if last is not None and len(intents) == 1 and intents[0].where == "global" \
                     and intents[0].quantity != "position" and not intents[0].explicit_global:
                 it = intents[0]
@@ -381,7 +390,7 @@ class LocalInterpreter:
                 if again is not None:
                     mod = again
                     return mod, assurance(_said_mod(mod, info), seed, self.verbosity,
-                                          even=True), conf
+                                          even=even), conf
             if mod.is_identity():
                 return Modification(), "", 0.6
             said = _said_intents(intents, p, info)

@@ -50,6 +50,8 @@ NEGATIONS = ("not", "never", "stop", "quit", "without", "nor")
 # Quantity cues: (regex, quantity, sign). sign +1 means "more of it" (faster, harder, closer,
 # up), -1 "less of it". Complaint words ("too fast") flip the sign in the parser.
 VELOCITY_CUES: tuple[tuple[str, int], ...] = (
+    (r"in (?:about |roughly |around )?half the time", +1),
+    (r"(?:take|taking|takes) (?:twice|double) as long", -1),
     # "stop at the bowl a bit longer", "take longer over it": more time there, i.e. slower
     (r"(?:a (?:bit|little|touch|tad|moment|second) |much |a lot |a few seconds )?longer"
      r"(?! than| strokes?| sweeps?| way| distance)", -1),
@@ -66,7 +68,8 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r"|(?:stay|wait|pause|hover|hold|linger|dwell|sit|hang)(?:s|ing)?(?: there| here| around)?"
      r" too long"
      r"|pick (?:it|the pace|things) up|step it up|accelerate|get a move on"
-     r"|dragg?(?:ing|s)?(?: on)?|taking (?:forever|too long|ages|so long)|too long"
+     r"|dragg?(?:ing|s)?(?: on)?(?! (?:on |at |across )?(?:my|the|your)\b)"
+     r"|taking (?:forever|too long|ages|so long)|too long"
      r"|like a (?:snail|turtle|tortoise)|snail pace", +1),
     (r"(?:go|going|take it|nice and|keep it|more) stead(?:y|ily|ier)"
      r"|slow(?:ed|s|ing)? (?:it |things |this |yourself )?down|take (?:your|its|it|more|the) time"
@@ -79,7 +82,7 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r"|decelerate|ease (?:off|up) (?:on )?the (?:speed|pace)", -1),
     (r"fast(?:er)?|quick(?:er|ly)?|rapid(?:ly)?|speedi(?:er|ly)|speedy|brisk(?:er|ly)?"
      r"|swift(?:er|ly)?|hast(?:y|ier)|zippier|sluggish|snappier|fastest|quickest", +1),
-    (r"slow(?:er|ly|est)?|leisurely|unhurried|steadier|dawdl(?:e|ing)", -1),
+    (r"slow(?:er|ly|est)?|leisurely|unhurried|steadier|dawdl(?:e|ing)|dither(?:ing)?", -1),
 )
 # jabbing the spoon into the lips is too much force there (said as a complaint, also negated)
 JAB_VERBS = r"jab|pok|prod|stab|ram|jam|shov"
@@ -111,11 +114,13 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"|(?:press|push)(?:ing|es)? (?:it|that|the \w+) in(?! closer)"
      r"|put (?:some )?(?:more )?(?:weight|muscle|effort) (?:into|in)", +1),
     (JAB + r"(?= (?:my|the|your) )", -1),
+    (r"less of a (?:push|press|shove|squeeze)", -1), (r"more of a (?:push|press|squeeze)", +1),
     (MASH + r"(?= (?:my|the|your) )", -1),
     (r"(?:be )?careful(?:ly)? (?:on|with|around|at|of)(?= (?:my|your|me)\b)"
      r"|ease (?:up|off)|go easy|easy (?:on|with)|back off (?:the )?(?:pressure|force)|lighten up"
      r"|let up|take (?:it|things) easy", -1),
-    (r"hard(?:er)?|firm(?:er|ly)?|strong(?:er|ly)?|deep(?:er|ly)?|heav(?:ier|y|ily)"
+    (r"hard(?:er)?|firm(?:er|ly)?|strong(?:er|ly)?|deep(?:er|ly)?(?! in(?:to)? (?:the|my|your)\b)"
+     r"|heav(?:ier|y|ily)"
      r"|rough(?:er|ly)?|intense|vigorous(?:ly)?|tight(?:er|ly)?|forceful(?:ly)?|brutal"
      r"|hardest|firmest|strongest|deepest", +1),
     (r"timid(?:ly)?|tentative(?:ly)?|gentl(?:e|er|y|est)|soft(?:er|ly|est)?|light(?:er|ly|est)?|weak(?:er)?|tender(?:ly)?|eas(?:ier|ily)"
@@ -132,6 +137,7 @@ FINAL_CUES = (r"(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|r
               r"|(?:there is |there are |there will be )?(?:in )?no (?:rush|hurry"
               r"|need to (?:rush|hurry))|(?:barely|hardly|scarcely|not really|not even) touch"
               r"(?:ing|es)?(?: me| it| my \w+)?|dragg?(?:ing|s)?(?: on)?"
+              r"(?! (?:on |at |across )?(?:my|the|your)\b)"
               r"|taking (?:forever|too long|ages|so long)|too long"
               r"|(?:press|push|scrap|scrub|rubb|grind|dig)(?:ing|es|e|s)? (?:too much|so much"
               r"|too hard|so hard|way too much)"
@@ -174,6 +180,7 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sw
          r"|back off|back away|keep (?:your |some )?distance"
          r"|give me (?:some |more )?(?:space|room)|avoid|keep clear|clear of"
          r"|(?:keep|stay|get) (?:it )?out of(?= (?:the|my|your) )"
+         r"|(?:keep|stay|hold)(?: it)? back from"
          r"|(?:stay|keep|get|move|come)(?: (?:it|that|the \w+))?"
          r"(?: (?:a bit|a little|well|right|further|farther|even))? off(?= (?:the|my|your|of) )"
          r"|stay off|keep off"
@@ -235,7 +242,8 @@ BODY_WORDS: Mapping[str, str] = {
     "lower lip": "mouth", "upper lip": "mouth", "tongue": "mouth", "gums": "mouth",
     "fingertips": "fingers", "fingertip": "fingers", "upper arms": "upper arm", "ear": "ear",
     "ears": "ear", "earlobe": "ear", "ankle bone": "ankle", "anklebone": "ankle",
-    "scalp": "head", "hairline": "forehead", "nape": "neck",
+    "scalp": "head", "hairline": "forehead", "nape": "neck", "jawline": "jaw",
+    "temples": "forehead",
 }
 LIMB_BASES = frozenset({"fingers", "hand", "wrist", "forearm", "elbow", "upper arm", "shoulder",
                         "toes", "foot", "ankle", "shin", "calf", "knee", "thigh", "hip", "arm",
@@ -344,7 +352,7 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quit
            r"|(?:is not|are not|not) sitting (?:right|well)|not quite it\b"
            r"|(?:funny|odd|strange|weird|peculiar) (?:feeling|sensation)"
            r"|stop(?:ping|s)? and start(?:ing|s)?|jerky|juddering|stuttering|go smoothly"
-           r"|(?:sort|kind) of,? no$"
+           r"|(?:sort|kind) of,? no$|(?:was not|is not|not) (?:very |that |so )?nice\b"
            r"|not doing (?:anything|much|it) for me"
            r"|i do not know(?:,)? (?:it is )?(?:funny|odd|weird)"
            r"|it is (?:just )?(?:funny|odd|weird)$|(?:a bit|just),? i do not know\b"
@@ -396,7 +404,8 @@ _COMPLAINT = re.compile(
     r"|(?!(?:only|really|nearly|actually|usually|normally|finally|probably|lovely)\b)\w+ly))?"
     r"|(?<!when )(?<!while )(?<!whenever )(?<!as )(?<!if )(?<!once )(?<!before )(?<!after )"
     r"(?<!until )(?<!since )"
-    r"(?:you are|you were|you have been|it is|it was) \w+ing(?: me| it| things| my \w+)?"
+    r"(?:you are|you were|you have been|it is|it was|that is) \w+ing"
+    r"(?: me| it| things| (?:my|the|your) \w+)?"
     r"(?: (?:quite|very|really|pretty|kind of|a bit|a little|rather|awfully))?)\s+$")
 
 

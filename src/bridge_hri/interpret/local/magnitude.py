@@ -50,7 +50,9 @@ def magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
     if "the very " in clause:  # "at the very start": which part, not how much
         clause, prefix, suffix = (re.sub(r"\bthe very ", "the ", t)
                                   for t in (clause, prefix, suffix))
-    if re.search(r"\bhalf (?:as|the|of the|speed|pace|pressure|force)\b", clause):
+    if re.search(r"\bhalve\b", clause):
+        return -1, 2.0, True  # "could you halve how hard you're pressing"
+    if re.search(r"\bhalf (?:as|the|of the|speed|pace|pressure|force)\b(?! time)", clause):
         return -1, 2.0, True
     if re.search(r"\b(?:barely|hardly|almost|scarcely) (?:any|no)\b", clause):
         return -1, lx.K_MAX, True  # "barely any pressure there": as little as one change may

@@ -12,7 +12,7 @@ from bridge_hri.interpret.local.scope import MATERIALS, SceneInfo
 from bridge_hri.landmarks import GROUPS, part_of, split_side
 
 _PLACE_PREP = re.compile(r"\b(?:near|around|round|by|next to|close to|closer to|away from|from"
-                         r"|toward|towards|on|over|at|beside|along|past)"
+                         r"|toward|towards|on|over|at|beside|along|past|pass|passing)"
                          r" (?:the|my|your|that|this) ([a-z]+)")
 _PART_PREP = re.compile(r"\b(?:back|top|side|front|base|bottom|nape) of (?:the|my|your) ([a-z]+)")
 # "the bottom of my back" is the lower back, "the top of my arm" the upper arm

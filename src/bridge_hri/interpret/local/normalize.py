@@ -271,6 +271,12 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
      r"|until christmas|forever|for ever|till doomsday|all week)\b", "too slow"),
     (r"^(?:oof|ooh|oops|eek|yikes|argh|aargh|crikey|blimey),? ", ""),
     (r"\bon my account\b", ""),
+    (r"\b(?:at a (?:right old |fair |good |cracking )?lick|at a rate of knots)\b", "too fast"),
+    (r"\blike (?:you are |you were )?(?:cleaning|scrubbing|scouring|doing) (?:a|the)"
+     r" (?:pan|pot|oven"
+     r"|floor|step|saucepan|frying pan|grill)\b", "too hard"),
+    (r"\bcoming down with\b", "getting"), (r"\bthat is going round\b", ""),
+    (r"\bmy (?:knees|joints|bones|hip|hips) (?:are|is) telling me\b", "i can tell"),
     (r"\b(?:you could|you can|i can) see (?:your|my) face in it\b", "lovely"),
     (r"\boff you (?:pop|go|trot)\b", "when you leave"),
     (r"(?<!\bthe )(?<!\blong )(?<!\bsome )(?<!\bbit )(?<!\bfar )(?<!\ball )"

@@ -72,7 +72,7 @@ _TO_WALL = re.compile(r"\b(?:(?:towards?|nearer|closer to|up to|right up to|over
                       r" (?:wall|back)|(?:right )?into the back)(?! of)\b")
 _FORGET = re.compile(r"^(?:just )?(?:forget|never mind|scrap|ignore|leave) (?:about )?(?:the )?"
                      r"(speed|pace|pressure|force)\b")
-_ON_IT = re.compile(r"\b(?:on|at|around|round|near|by|over|off|onto) (?:it|them)\b")
+_ON_IT = re.compile(r"\b(?:on|(?<!you are )at|around|round|near|by|over|off|onto) (?:it|them)\b")
 _SELF_FIX_ONLY = re.compile(r"(?:(?:no|nope|sorry|hang on|wait|actually|oops|i mean|i meant)"
                             r"\s*)+")
 _SELF_FIX = re.compile(r"^(?:(?:no|nope)(?: no)*(?:$| sorry| wait| i mean| i meant| hang on"
@@ -161,6 +161,14 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 continue  # "towards the wall": the frame's forward (below), not a place
             if sign == 1 and cues and arrival and arrival.start() <= m.start() < arrival.end():
                 continue  # "ease off once you get over to my elbow": where, not a move
+            if sign == -1 and cues and m.group(0) == "away" and re.search(
+                    r"\b(?:tak|put|bring|mov|lift|pull|draw)\w* (?:it|that|the \w+) $",
+                    clause[:m.start()]):
+                continue  # "take the spoon away nice and slowly": how it leaves, not a move
+            if sign == 1 and cues and m.group(0) == "over to" and _me_next(clause[m.end():]) \
+                    and re.search(r"\b(?:when|while|as) (?:you are |you )\w+ $",
+                                  clause[:m.start()]):
+                continue  # "faster when you're reaching over to me": the approach, not a move
             if sign == 1 and cues and m.group(0) in ("come in", "move in") and re.match(
                     r" (?:a (?:bit|little|touch|lot) |much |more |even |that )?(?:\w+er|\w+ly)\b",
                     clause[m.end():]):
@@ -258,8 +266,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                                            and re.search(r"\b(?:coming|going|getting|moving"
                                                          r"|lifting|rising|come|go)\b", clause))):
                 continue  # "firmer down by the handle"; "the dog hair isn't coming up"
-            if m.group(0) in ("up", "down") and re.match(r" (?:there|here|until|till|to when)\b",
-                                                         clause[m.end():]):
+            if m.group(0) in ("up", "down") and (re.match(r" (?:there|here|until|till|to when)\b",
+                                                          clause[m.end():]) or (cues and re.match(
+                    r" (?:onto|on to|into) (?:the|my|your)\b", clause[m.end():]))):
                 continue  # "while you're up there": where it is, not a move
             told = re.match(r"^(?:some|the|my|a|an|this|that|his|her) (?:\w+ )?(?:has|have|had|is"
                             r"|are|was|were|keeps|went|ran|run|dripped|dribbled|came|come)\b",
@@ -639,7 +648,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         c, got = groups[i]
         prev = [it for it in groups[i - 1][1] if it.quantity != "position"
                 and it.where in ("landmark", "stage")]
-        if not prev and pt.THERE.search(c):  # "go nearer the dispenser and slower there"
+        if not prev and (pt.THERE.search(c) or _ON_IT.search(c)):
+            # "go nearer the dispenser and slower there", "keep clear of it and slower near it"
             prev = [replace(it, quantity="velocity", mode="") for it in groups[i - 1][1]
                     if it.quantity == "position" and it.mode == "attract" and it.names
                     and not it.implicit]
