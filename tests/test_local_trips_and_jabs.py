@@ -296,7 +296,8 @@ def test_round_nine_heldout11_12_phenomena(scene: str, utterance: str,
 
 def test_too_slow_now_after_a_change_at_a_place_stays_there() -> None:
     slower = ("Slower on my wrists.",
-              "left wrist:\n    velocity: 1/2.0\nright wrist:\n    velocity: 1/2.0\nI'll slow down.")
+              "left wrist:\n    velocity: 1/2.0\nright wrist:\n    velocity: 1/2.0\n"
+              "I'll slow down.")
     reply = ask(ELBOWS, "That's too slow now, a bit faster.", (slower,))
     assert effects(reply) == {"left wrist.velocity": "up", "right wrist.velocity": "up"}
     assert "wrists" in reply.sentence
