@@ -78,6 +78,11 @@ SETS = {
                                                       "heldout4", "heldout5", "heldout6",
                                                       "heldout7", "heldout8", "heldout9",
                                                       "heldout10", "heldout11")),
+    "heldout13": Spec(190, 0.2, objects=80, earlier=("dev", "dev2", "dev3", "dev4", "dev5",
+                                                      "heldout", "heldout2", "heldout3",
+                                                      "heldout4", "heldout5", "heldout6",
+                                                      "heldout7", "heldout8", "heldout9",
+                                                      "heldout10", "heldout11", "heldout12")),
     "dev5": Spec(300, 0.2, objects=90, earlier=("dev", "dev2", "dev3", "dev4", "heldout",
                                                 "heldout2", "heldout3", "heldout4", "heldout5",
                                                 "heldout6", "heldout7", "heldout8", "heldout9",
@@ -85,11 +90,11 @@ SETS = {
 }
 # exactly one gold reply per utterance (heldout6 has one utterance twice, with the same reply)
 ONE_REPLY = ("heldout2", "heldout3", "heldout4", "heldout5", "heldout7", "heldout8",
-             "heldout9", "heldout10", "heldout11", "dev4", "dev5", "heldout12")
+             "heldout9", "heldout10", "heldout11", "dev4", "dev5", "heldout12", "heldout13")
 # gold written to the strict parser; heldout4's ignore replies carry a sentence (its writers' brief
 # allowed one), which the lenient parser reads as no change
 STRICT = ("heldout2", "heldout3", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9",
-          "heldout10", "heldout11", "dev4", "dev5", "heldout12")
+          "heldout10", "heldout11", "dev4", "dev5", "heldout12", "heldout13")
 
 
 @cache
