@@ -301,3 +301,35 @@ def test_too_slow_now_after_a_change_at_a_place_stays_there() -> None:
     reply = ask(ELBOWS, "That's too slow now, a bit faster.", (slower,))
     assert effects(reply) == {"left wrist.velocity": "up", "right wrist.velocity": "up"}
     assert "wrists" in reply.sentence
+
+
+CABINET = "cases/heldout13/scenes/bedside-cabinet.yaml"
+BASIN = "cases/heldout13/scenes/foot-basin.yaml"
+
+
+@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+    (CABINET, "Keep away from the pillbox.", {"pill box.attract": "down"}),  # a name run together
+    (CABINET, "Gentler round my pills.", {"pill box.force": "down"}),  # a synonym of one word
+    (BASIN, "Stay off the edge of the basin.", {"basin rim.attract": "down"}),
+    ("feeding", "It feels awkward at my mouth.", {"clarify": "yes"}),
+    ("bathing", "Did I lock the back door?", {}),
+])
+def test_round_nine_heldout13_phenomena(scene: str, utterance: str,
+                                        expected: dict[str, str]) -> None:
+    reply = ask(scene, utterance)
+    if "clarify" in expected:
+        assert reply.modification.clarification
+        return
+    assert effects(reply) == expected
+
+
+def test_going_back_to_how_fast_it_was_undoes() -> None:
+    slower = ("Slow down a lot.", "global:\n    velocity: 1/3.0\nI'll go much slower.")
+    v = ask("scratching", "Go back to how fast you were before.", (slower,)).modification.velocity
+    assert v == pytest.approx(3.0)
+
+
+def test_the_same_on_the_other_side() -> None:
+    right = ("Press harder on my right foot.", "right foot:\n    force: 2.0\nI'll press harder.")
+    got = effects(ask(BASIN, "Now do the same on the left.", (right,)))
+    assert got == {"left foot.force": "up"}

@@ -349,6 +349,10 @@ class LocalInterpreter:
             # "too much, back off slightly" / "bring it down a notch" / "ease off": take the
             # last change partly back, not a move or a force change of its own
             p.reference, p.intents = p.alt_reference, []
+        if p.alt_reference == "undo" and p.intents and prior is not None and all(
+                it.quantity in ("velocity", "force") and direction(prior, it.quantity) == -it.sign
+                for it in p.intents):
+            p.reference, p.intents = "undo", []  # "go back to how fast you were before"
         if p.reference == "partial_undo" and prior is not None and trend(prior) < 0 \
                 and re.search(r"\bstill\b", text):
             p.reference = "more"  # "still too much" after "less pressure": more of the same
@@ -428,6 +432,14 @@ class LocalInterpreter:
                 return (there.clamped(lx.K_MIN, lx.K_MAX),
                         assurance(_said_mod(there, info), seed, self.verbosity), min(conf, 0.85))
         side = re.search(r"\b(?:my|the) (left|right)(?: one| side)?\b", text)
+        if prior is not None and side and not p.intents and not p.mentioned_names \
+                and pt.EXTEND.search(text):
+            opposite = tuple(dict.fromkeys(  # "now do the same on the left"
+                n for name in prior.landmarks if split_side(name)[0] not in (None, side.group(1))
+                for n in info.body_part(split_side(name)[1], side.group(1))))
+            ext = extend(prior, opposite) if opposite else None
+            if ext is not None:
+                return ext, assurance(_said_mod(ext, info), seed, self.verbosity), min(conf, 0.85)
         if prior is not None and _CORRECTION.search(text) and side and not p.mentioned_names:
             flipped = tuple(dict.fromkeys(  # "I meant my right one" after "... my left shoulder"
                 n for name in prior.landmarks if split_side(name)[0] not in (None, side.group(1))
@@ -448,7 +460,8 @@ class LocalInterpreter:
             return self._ask(seed, kind="here", conf=0.6)
         if p.ack:
             return Modification(), "", 0.9
-        if re.match(r"(?:i|we) used to\b", text) and not has_cue(text):
+        if re.match(r"(?:i|we) used to\b|did i (?:leave|turn|switch|lock|forget|put)\b", text) \
+                and not has_cue(text):
             return Modification(), "", 0.7  # "I used to swim every morning": the past
         other = pt.OTHER_SUBJECT.match(text)
         past = bool(_PAST.search(text)) and not has_cue(text)

@@ -278,7 +278,11 @@ OBJECT_SYNONYMS: Mapping[str, tuple[str, ...]] = {
     "photo": ("picture", "photograph"), "painting": ("picture",),
     "hook": ("peg", "hanger"), "switch": ("button",), "button": ("switch",),
     "dispenser": ("pump",), "joystick": ("controller", "control", "stick", "controls"),
-    "soap": ("dispenser", "pump"), "bin": ("trash", "rubbish", "garbage"), "trash": ("bin",),
+    "soap": ("dispenser", "pump"),
+    "pill": ("tablets", "tablet", "pills", "medication", "meds", "medicine"),
+    "pills": ("tablets", "tablet", "medication", "meds", "medicine"),
+    "detergent": ("soap", "powder"), "drawer": ("draw",), "dial": ("knob", "control", "switch"),
+    "rim": ("edge", "lip"), "bin": ("trash", "rubbish", "garbage"), "trash": ("bin",),
     "box": ("container", "crate"), "container": ("box", "tub"), "tin": ("can",), "can": ("tin",),
     "jar": ("pot",), "sticker": ("decal", "label"), "label": ("sticker",),
     "vise": ("vice", "clamp"), "vice": ("vise", "clamp"), "clamp": ("vise", "vice"),
@@ -296,6 +300,8 @@ UNDO = (r"undo|un do|(?:maybe|perhaps|actually|on second thoughts?),? not(?: (?:
         r"|take (?:that|it) back(?! down| up| a little| a bit| slightly| some)"
         r"|i did not mean (?:that|it)|(?:that is|that was|it is) not what i (?:meant|wanted|said)"
         r"|let us not do that"
+        r"|(?:go|get|put it) back to (?:how|the way) (?:fast|quick|slow|hard|firm|gentle|soft)"
+        r" (?:you were|it was)(?: going| pressing| doing it)?(?: before)?"
         r"|(?:scrap|ditch|drop|bin|cancel|undo|lose) (?:that|it|the last (?:one|change|thing)"
         r"|what i (?:just )?said)(?= |$|,)(?! again| down| lower| more| further| a bit| a little"
         r"| a notch| a touch| slightly| some)"
@@ -353,6 +359,7 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quit
            r"|(?:funny|odd|strange|weird|peculiar) (?:feeling|sensation)"
            r"|stop(?:ping|s)? and start(?:ing|s)?|jerky|juddering|stuttering|go smoothly"
            r"|(?:sort|kind) of,? no$|(?:was not|is not|not) (?:very |that |so )?nice\b"
+           r"|\bawkward\b"
            r"|not doing (?:anything|much|it) for me"
            r"|i do not know(?:,)? (?:it is )?(?:funny|odd|weird)"
            r"|it is (?:just )?(?:funny|odd|weird)$|(?:a bit|just),? i do not know\b"

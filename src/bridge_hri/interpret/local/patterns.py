@@ -184,7 +184,7 @@ STAGES = (
                     r"|(?:the|your) (?:trip|journey|run|move) (?:in|over|to me|toward me"
                     r"|towards me|(?:up |over |down )?to (?:my|the) \w+)"
                     r"|(?:getting|get|coming|come) (?:over )?to (?:me|you)\b"
-                    r"|coming over to (?:my|the|your) \w+"
+                    r"|(?:coming|getting) over to (?:my|the|your) \w+"
                     r"|(?:the \w+|it|you) (?:comes?|moves?|goes?|gets?|is coming|are coming)"
                     r" (?:up |over |in |down )?(?:to|toward|towards) me\b"
                     r"|(?:go|going|head|heading|come|coming|move|moving|get|getting) back"

@@ -249,6 +249,10 @@ def scene_info(scene: Scene, labels: Sequence[str | None]) -> SceneInfo:
                 continue  # "press harder on the desk" is the surface, not the "desk lamp"
             for form in _plurals(t):
                 objects.setdefault(form, []).append(name)
+        if len(toks) == 2:  # "the pillbox" for the "pill box"
+            for form in _plurals(toks[0] + toks[1]):
+                if name not in objects.setdefault(form, []):
+                    objects[form].append(name)
         for syn in (*OBJECT_SYNONYMS.get(head, ()), *(s for t in toks if t != head
                                                     for s in OBJECT_SYNONYMS.get(t, ()))):
             for form in _plurals(syn):  # ("remote control": the remote's "clicker" too)
