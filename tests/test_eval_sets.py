@@ -36,6 +36,9 @@ class Spec(NamedTuple):
     earlier: tuple[str, ...] = ()  # sets it may share no utterance with
 
 
+EVERY_EARLIER = ("*",)  # every set listed before this one in SETS
+
+
 SETS = {
     "dev": Spec(120, 0.15, objects=30),
     "heldout": Spec(120, 0.15, objects=30),
@@ -64,29 +67,12 @@ SETS = {
                                                       "heldout3", "heldout4", "heldout5",
                                                       "heldout6", "heldout7", "heldout8",
                                                       "heldout9")),
-    "heldout11": Spec(250, 0.2, objects=80, earlier=("dev", "dev2", "dev3", "heldout",
-                                                      "heldout2", "heldout3", "heldout4",
-                                                      "heldout5", "heldout6", "heldout7",
-                                                      "heldout8", "heldout9", "heldout10")),
+    "heldout11": Spec(250, 0.2, objects=80, earlier=EVERY_EARLIER),
     # dev4: tuning cases written by three helpers (adventurous phrasing), never held back
-    "dev4": Spec(300, 0.2, objects=100, earlier=("dev", "dev2", "dev3", "heldout", "heldout2",
-                                                 "heldout3", "heldout4", "heldout5", "heldout6",
-                                                 "heldout7", "heldout8", "heldout9", "heldout10",
-                                                 "heldout11")),
-    "heldout12": Spec(250, 0.2, objects=80, earlier=("dev", "dev2", "dev3", "dev4", "dev5",
-                                                      "heldout", "heldout2", "heldout3",
-                                                      "heldout4", "heldout5", "heldout6",
-                                                      "heldout7", "heldout8", "heldout9",
-                                                      "heldout10", "heldout11")),
-    "heldout13": Spec(190, 0.2, objects=80, earlier=("dev", "dev2", "dev3", "dev4", "dev5",
-                                                      "heldout", "heldout2", "heldout3",
-                                                      "heldout4", "heldout5", "heldout6",
-                                                      "heldout7", "heldout8", "heldout9",
-                                                      "heldout10", "heldout11", "heldout12")),
-    "dev5": Spec(300, 0.2, objects=90, earlier=("dev", "dev2", "dev3", "dev4", "heldout",
-                                                "heldout2", "heldout3", "heldout4", "heldout5",
-                                                "heldout6", "heldout7", "heldout8", "heldout9",
-                                                "heldout10", "heldout11")),
+    "dev4": Spec(300, 0.2, objects=100, earlier=EVERY_EARLIER),
+    "dev5": Spec(300, 0.2, objects=90, earlier=EVERY_EARLIER),
+    "heldout12": Spec(250, 0.2, objects=80, earlier=EVERY_EARLIER),
+    "heldout13": Spec(190, 0.2, objects=80, earlier=EVERY_EARLIER),
 }
 # exactly one gold reply per utterance (heldout6 has one utterance twice, with the same reply)
 ONE_REPLY = ("heldout2", "heldout3", "heldout4", "heldout5", "heldout7", "heldout8",
@@ -95,6 +81,12 @@ ONE_REPLY = ("heldout2", "heldout3", "heldout4", "heldout5", "heldout7", "heldou
 # allowed one), which the lenient parser reads as no change
 STRICT = ("heldout2", "heldout3", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9",
           "heldout10", "heldout11", "dev4", "dev5", "heldout12", "heldout13")
+
+
+def earlier(split: str) -> tuple[str, ...]:
+    """The sets ``split`` may share no utterance with (``EVERY_EARLIER``: all listed before it)."""
+    spec = SETS[split].earlier
+    return tuple(list(SETS)[:list(SETS).index(split)]) if spec == EVERY_EARLIER else spec
 
 
 @cache
@@ -161,7 +153,7 @@ def test_heldout_shares_only_the_bare_stop_with_dev() -> None:
 
 
 @pytest.mark.parametrize(("split", "other"),
-                         [(s, o) for s, spec in SETS.items() for o in spec.earlier])
+                         [(s, o) for s in SETS for o in earlier(s)])
 def test_a_held_back_set_shares_no_utterance_with_earlier_sets(split: str, other: str) -> None:
     mine = {norm(c.utterance) for c in cases(split)}
     n_shared = len(mine & {norm(c.utterance) for c in cases(other)})

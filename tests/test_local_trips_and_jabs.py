@@ -14,6 +14,17 @@ from test_local_generalise import effects
 from test_local_helpers import ask
 
 UPPER_BACK = "cases/dev3/scenes/upper-back.yaml"
+
+
+def check_effects(scene: str, utterance: str, expected: dict[str, str]) -> None:
+    """``effects`` equal ``expected``; {"shift": d} checks a shift that way (it may be stored as
+    its opposite, negative)."""
+    if "shift" in expected:
+        shift = ask(scene, utterance).modification.shift
+        d = expected["shift"]
+        assert shift.get(d, 0.0) > 0 or shift.get(OPPOSITE[d], 0.0) < 0, shift
+        return
+    assert effects(ask(scene, utterance)) == expected
 BACK_TRIP = "8,9,15,16,22,23"  # feeding: every trip back from the mouth, the last one included
 
 
@@ -187,13 +198,7 @@ TV = "cases/dev4/scenes/tv-unit-dusting.yaml"
      {"photo frame.force": "up"}),
 ])
 def test_round_nine_dev4_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
-    got = effects(ask(scene, utterance))
-    if "shift" in expected:  # (a shift may be stored as its opposite, negative)
-        shift = ask(scene, utterance).modification.shift
-        d = expected["shift"]
-        assert shift.get(d, 0.0) > 0 or shift.get(OPPOSITE[d], 0.0) < 0, shift
-        return
-    assert got == expected
+    check_effects(scene, utterance, expected)
 
 
 @pytest.mark.parametrize("utterance", ["stop stop hang on", "Stop, wait a second."])
@@ -265,12 +270,7 @@ def test_three_quarters_of_the_speed() -> None:
     (HAIR, "A bit lower down, please.", {"shift": "down"}),
 ])
 def test_round_nine_dev5_second_batch(scene: str, utterance: str, expected: dict[str, str]) -> None:
-    if "shift" in expected:
-        shift = ask(scene, utterance).modification.shift
-        assert shift.get(expected["shift"], 0.0) > 0 or shift.get(
-            OPPOSITE[expected["shift"]], 0.0) < 0, shift
-        return
-    assert effects(ask(scene, utterance)) == expected
+    check_effects(scene, utterance, expected)
 
 
 ELBOWS = "cases/heldout12/scenes/elbow-cream.yaml"
