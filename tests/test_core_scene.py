@@ -11,7 +11,7 @@ import yaml
 
 from bridge_hri.errors import TrajectoryError
 from bridge_hri.files import load_scene, save_scene, scenario_names
-from bridge_hri.landmarks import Landmarks, part_of
+from bridge_hri.landmarks import Landmarks, part_of, split_side
 from bridge_hri.sketch import sketch
 
 FORMATS_EXAMPLE = """
@@ -155,3 +155,9 @@ def test_a_part_word_finds_a_compound_landmark_on_that_part() -> None:
     assert lms.resolve("shoulder", "right") == ["right shoulder blade"]
     assert lms.resolve("wrist", "left") == ["inner wrist"]  # (an unsided name serves either side)
     assert lms.resolve("leg") == []  # "table leg" is an object, not a body part
+    assert split_side("inside of the right elbow") == ("right", "inside of the elbow")
+    assert split_side("turn left sign") == (None, "turn left sign")  # no "of": not a side
+    sided = Landmarks(("ball of the left foot", "ball of the right foot", "right fingertips"),
+                      np.zeros((3, 3)))
+    assert sided.resolve("foot", "left") == ["ball of the left foot"]
+    assert sided.resolve("fingers", "right") == ["right fingertips"]
