@@ -333,3 +333,26 @@ def test_the_same_on_the_other_side() -> None:
     right = ("Press harder on my right foot.", "right foot:\n    force: 2.0\nI'll press harder.")
     got = effects(ask(BASIN, "Now do the same on the left.", (right,)))
     assert got == {"left foot.force": "up"}
+
+
+CHEST = "cases/heldout14/scenes/chest-wipe.yaml"
+DINING = "cases/heldout14/scenes/dining-table.yaml"
+
+
+@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+    ("bathing", "Ooh, is that the milkman at the gate?", {}),  # a question about someone else
+    (CHEST, "You're racing across my chest, slow down.", {"velocity": "down"}),  # the task itself
+    (DINING, "Wipe a bit more to the lift.", {"shift": "left"}),  # heard for "left"
+    (DINING, "Come more my way.", {"shift": "back"}),  # toward the speaker
+    (DINING, "Could you stack the bowls into the dishwasher?", {}),  # a task, not the motion
+    # a complaint, then a graded request: the request says how much
+    ("bathing", "You're going really slowly, speed up just a little.", {"velocity": "up"}),
+])
+def test_round_nine_heldout14_phenomena(scene: str, utterance: str,
+                                        expected: dict[str, str]) -> None:
+    check_effects(scene, utterance, expected)
+
+
+def test_the_later_graded_request_sets_the_amount() -> None:
+    v = ask("bathing", "You're going super slow, speed it up a little.").modification.velocity
+    assert 1.05 < v < 1.6

@@ -74,8 +74,10 @@ def merge(intents: list[Intent]) -> list[Intent]:
     for it in intents:
         key = _key(it)
         if key in keys:
-            if it.graded:  # "slower, much slower": the graded repeat says how much
-                out = [it if _key(o) == key and not o.graded else o for o in out]
+            if it.graded:  # "slower, much slower": the graded repeat says how much (and "it's
+                # super slow, speed it up a little": the request after the complaint)
+                out = [it if _key(o) == key and (o.sign == it.sign or not o.graded) else o
+                       for o in out]
             continue
         keys.add(key)
         out.append(it)

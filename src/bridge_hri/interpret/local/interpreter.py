@@ -78,6 +78,7 @@ _EVEN = re.compile(r"\b(?:even|still|again)\b")
 _CARRY_ON = re.compile(r"\b(?:keep going|carry on|continue|go on|keep it up)\b")
 # a statement of what is somewhere, with no request in it
 _NEWS = re.compile(r"^(?:oh,? |look,? |hey,? )?(?:there is|there are|there was|there were|i see"
+                   r"|is that (?:the|my|a|our) \w+"
                    r"|i saw|i can see|someone is|somebody is|the \w+ is|my \w+ is|it is raining"
                    r"|that is (?:the|my|a|our|your) \w+ (?:at|on|in|by|outside)"
                    r"|(?:the|my) (?:doctor|nurse|physio|daughter|son|wife|husband|carer)"

@@ -407,7 +407,8 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quit
 _COMPLAINT = re.compile(
     r"\b(?:too|overly|way too|far too|(?<!ever )so|excessively"
     r"|(?:is|are|am|feels|feel|seems|seem|was|were|going|moving|pressing|being|getting|looks)"
-    r"(?: (?:quite|very|really|pretty|kind of|kinda|a bit|a little|rather|way|sort of|super|that"
+    r"(?: (?:quite|very|really|pretty|kind of|kinda|a bit|a little|a touch|a tad|rather|way"
+    r"|sort of|super|that"
     r"|(?!(?:only|really|nearly|actually|usually|normally|finally|probably|lovely)\b)\w+ly))?"
     r"|(?<!when )(?<!while )(?<!whenever )(?<!as )(?<!if )(?<!once )(?<!before )(?<!after )"
     r"(?<!until )(?<!since )"

@@ -163,6 +163,8 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                 and len(info.person) > 1:  # (a group word: "back", "leg", not "knee")
             continue  # "scrub my back harder" washing the back: the whole task, not one place
         names = tuple(lit or info.body_part(base, side))  # "thumb": the thumb, if it is one
+        if not names and not side and (word in info.task or base in info.task):
+            continue  # "whizzing across my chest" on a chest wipe: the whole task
         if names and base in GROUPS and len(info.person) > 1 and set(info.person) <= set(names):
             continue  # "on my arm" while washing the arm: every place worked on, i.e. global
         shown = f"{side} {word}" if side and side != "other" else word

@@ -271,6 +271,7 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
      r"|until christmas|forever|for ever|till doomsday|all week)\b", "too slow"),
     (r"^(?:oof|ooh|oops|eek|yikes|argh|aargh|crikey|blimey),? ", ""),
     (r"\bon my account\b", ""),
+    (r"\bto the lift\b", "to the left"), (r"\b(?:more |over )?my way\b", "closer to me"),
     (r"\b(?:at a (?:right old |fair |good |cracking )?lick|at a rate of knots)\b", "too fast"),
     (r"\blike (?:you are |you were )?(?:cleaning|scrubbing|scouring|doing) (?:a|the)"
      r" (?:pan|pot|oven"

@@ -87,7 +87,9 @@ _KEEP = re.compile(r"^(?:but |and )?(?:it is |that is )?(?:just |only )?the \w+ 
 _PUT_ON = re.compile(r"\bput (?:(?:some|more|a bit|a little|a bit more|a little more|extra|a dab"
                      r"|a drop|a blob|a spot|plenty)(?: of)? )?"
                      r"(?:(?!pressure|weight|force|effort|muscle|elbow|it\b|that\b|this\b)[a-z]+ )?"
-                     r"(?:on|onto|in|into) (?:the|my|your|a) ")
+                     r"(?:on|onto|in|into) (?:the|my|your|a) "
+                     r"|\b(?:clear|tidy|take|put|move|stack|load)\w* (?:the |my |those |these )?\w+"
+                     r"(?: away)? (?:into|in) (?:the|a) (?:dishwasher|sink|bin|cupboard|drawer)")
 _SUBJECT = re.compile(r"^(?:the|our|this|that) ([a-z]+)(?: \w+)? (?:is|are|was|were|keeps|goes"
                       r"|gets|is not|are not|isn't)\b")
 _ALONG_BODY = re.compile(r" (?:my|the|your) (?:whole )?(?:" + body_word_pattern() + r")\b")
