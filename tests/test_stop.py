@@ -12,7 +12,9 @@ STOPS = ["Stop.", "STOP STOP", "please stop", "Stop the robot arm.", "Wait, wait
          "Okay, that's lovely, you can stop now.", "You may stop now, thanks.", "Can we stop?",
          "I want it to stop.", "Please make it stop!", "We can stop here.", "Stop right there!",
          "Stop moving your arm.", "Stop polishing.", "Stop there, please.",
-         "Okay stop here please, I need a moment."]  # a bare "stop here" stays a place
+         "Okay stop here please, I need a moment.",  # a bare "stop here" stays a place
+         "Somebody stop it!", "Can someone stop the robot?", "Stop, hang on.",
+         "stop stop, wait a second"]
 NOT_STOPS = ["stop here", "Stop right here.", "stop going near my wrist", "stop pressing so hard",
              "stop the cloth here", "stop the pressure near my wrist", "don't stop",
              "Stop going up so far toward my elbow.", "You can stop rushing.",

@@ -12,6 +12,8 @@ from __future__ import annotations
 import re
 
 _LEAD = (r"(?:(?:please|robot|hey|ok|okay|no|oh|wait|ow|ouch|ah|just|whoa|woah|hold on|i said"
+         r"|somebody|someone|anybody|anyone|(?:can|could|will|would) (?:somebody|someone|anybody"
+         r"|anyone)|help"
          r"|now|so|and|then|now just"
          r"|can you|could you|would you|will you|i want you to|i need you to"
          r"|you can|you may|you could|you should|you can just|you can go ahead and|time to"
