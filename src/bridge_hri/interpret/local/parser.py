@@ -30,7 +30,7 @@ from bridge_hri.interpret.local.magnitude import (
     magnitude,
 )
 from bridge_hri.interpret.local.mentions import find_mentions, has_place, own_scope
-from bridge_hri.interpret.local.scope import SceneInfo, body_word_pattern
+from bridge_hri.interpret.local.scope import SceneInfo
 from bridge_hri.landmarks import OPPOSITE
 
 __all__ = ["GRADE_ONLY", "Intent", "Parse", "grade", "log_power", "parse"]
@@ -56,43 +56,6 @@ def _me_next(rest: str) -> bool:
                               r"\s+)?(?:the\s+)?", "", rest)) is not None
 
 
-# what may come just before a bare "up" / "down" that is a move: a motion verb, a grade, a
-# complaint ("a bit up", "too far down", "move it up", "go back up")
-_MOVED = re.compile(r"(?:\b(?:move|moving|moved|go|going|goes|went|come|coming|came|shift\w*"
-                    r"|slid\w*|pull\w*|get|getting|bring\w*|brought|take|taking|work\w*|head\w*|lift\w*|rais\w*"
-                    r"|lower\w*|put|keep|stay|aim\w*|reach\w*|start\w*|finish\w*|wip\w*|scrub\w*"
-                    r"|rub\w*|scratch\w*|brush\w*|wash\w*|dry\w*|dried|stroke\w*|push\w*|carr\w*|hold\w*"
-                    r"|stretch\w*|edg\w*|inch\w*|creep\w*|nudg\w*|sweep\w*|clean\w*|do|doing|apply\w*"
-                    r"|pat\w*|further|farther|bit|little"
-                    r"|touch|tad|more|slightly|way|right|much|far|back|a lot|lots|fraction"
-                    r"|smidge|notch|inch|centimetres?|cm|mm|bit more|little more|spot)\b"
-                    r"(?: \w+){0,3}\s*$|^\s*$)")
-_DRIFT = re.compile(r"\b(?:wander|drift|stray|veer|creep|slid|slip)\w*\b")
-_TO_WALL = re.compile(r"\b(?:(?:towards?|nearer|closer to|up to|right up to|over to) the"
-                      r" (?:wall|back)|(?:right )?into the back)(?! of)\b")
-_FORGET = re.compile(r"^(?:just )?(?:forget|never mind|scrap|ignore|leave) (?:about )?(?:the )?"
-                     r"(speed|pace|pressure|force)\b")
-_ON_IT = re.compile(r"\b(?:on|(?<!you are )at|around|round|near|by|over|off|onto) (?:it|them)\b")
-_SELF_FIX_ONLY = re.compile(r"(?:(?:no|nope|sorry|hang on|wait|actually|oops|i mean|i meant)"
-                            r"\s*)+")
-_SELF_FIX = re.compile(r"^(?:(?:no|nope)(?: no)*(?:$| sorry| wait| i mean| i meant| hang on"
-                       r"| actually)|sorry|i mean|i meant|hang on|wait|actually|or rather"
-                       r"|make that|oops|scratch that)\b")
-_KEEP = re.compile(r"^(?:but |and )?(?:it is |that is )?(?:just |only )?the \w+ (?:bit|part)"
-                   r" (?:that )?(?:i|you) (?:want|like|need|prefer)(?: it| them| kept)?"
-                   r" (?:slow|gentle|soft|firm|hard|fast|quick|light|steady)$"
-                   r"|^(?:the )?[a-z]+(?: [a-z]+){0,4} (?:is|are) (?:fine|okay|all right|alright"
-                   r"|good|perfect|great|lovely)(?: (?:speed wise|as it is|as is|as they are))?$"
-                   r"|^(?:but )?(?:it is|that is) (?:only|just) .* that (?:i|it|wants|needs)\b")
-_PUT_ON = re.compile(r"\bput (?:(?:some|more|a bit|a little|a bit more|a little more|extra|a dab"
-                     r"|a drop|a blob|a spot|plenty)(?: of)? )?"
-                     r"(?:(?!pressure|weight|force|effort|muscle|elbow|it\b|that\b|this\b)[a-z]+ )?"
-                     r"(?:on|onto|in|into) (?:the|my|your|a) "
-                     r"|\b(?:clear|tidy|take|put|move|stack|load)\w* (?:the |my |those |these )?\w+"
-                     r"(?: away)? (?:into|in) (?:the|a) (?:dishwasher|sink|bin|cupboard|drawer)")
-_SUBJECT = re.compile(r"^(?:the|our|this|that) ([a-z]+)(?: \w+)? (?:is|are|was|were|keeps|goes"
-                      r"|gets|is not|are not|isn't)\b")
-_ALONG_BODY = re.compile(r" (?:my|the|your) (?:whole )?(?:" + body_word_pattern() + r")\b")
 
 
 def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> list[Intent]:
@@ -126,10 +89,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         parse.stop_here = True
         return []
     out: list[Intent] = []
-    if _KEEP.search(clause):
+    if pt.KEEP.search(clause):
         return []  # "it's the rubbing bit I want slow", "coming back down the arm is fine"
     cues = find_cues(clause, used)
-    if not cues and _PUT_ON.search(clause):
+    if not cues and pt.PUT_ON.search(clause):
         return []  # "put some starch on the collar", "a bit more on the spoon": not the motion
     if stage is not None and not cues and stage_span in used and not (
             re.match(r"(?:when|while|as|once|whenever|each time|every time)\b",
@@ -146,7 +109,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         stage = None
         stage_target = ()
     # a clause about some other thing ("the water is going cold on my back") moves nothing
-    subject = _SUBJECT.match(clause)
+    subject = pt.SUBJECT.match(clause)
     position_targets: set[int] = set()
     # position: attract / repel with a named target
     pos: list[Intent] = []
@@ -156,7 +119,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         for m in rx.finditer(clause):
             if not free(m.span(), [u for u in used if u not in mention_spans]):
                 continue  # a place may sit inside the cue ("give my elbow more room")
-            tw = _TO_WALL.search(clause)
+            tw = pt.TO_WALL.search(clause)
             if sign == 1 and tw and m.start() <= tw.start() <= m.end() + 1 \
                     and "forward" in info.frame_dirs \
                     and "wall" not in info.objects and "wall" not in info.surface:
@@ -275,13 +238,13 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             told = re.match(r"^(?:some|the|my|a|an|this|that|his|her) (?:\w+ )?(?:has|have|had|is"
                             r"|are|was|were|keeps|went|ran|run|dripped|dribbled|came|come)\b",
                             clause)  # ("some gravy has run down my chin": told, not asked)
-            if m.group(0) in ("up", "down") and not _MOVED.search(clause[:m.start()]) \
-                    and (not _ALONG_BODY.match(clause, m.end()) or told) \
+            if m.group(0) in ("up", "down") and not pt.MOVED.search(clause[:m.start()]) \
+                    and (not pt.ALONG_BODY.match(clause, m.end()) or told) \
                     and clause[:m.start()].strip():
                 continue  # "cut the bits up", "it fills up", "right up until I was eighty"
             along = re.match(r" (?:the|my|your) (\w+)(?: (\w+))?", clause[m.end():])
             if m.group(0) in ("up", "down") and any(c[2] < m.start() for c in cues) and along \
-                    and (_ALONG_BODY.match(clause, m.end())
+                    and (pt.ALONG_BODY.match(clause, m.end())
                          or any(g in info.objects for g in along.groups() if g)):
                 continue  # "a bit fast down my back / the gap": the way the stroke goes
             if re.match(r" (?:by|at|near|around|beside|next to|on|in|to) (?:my|the|your) ",
@@ -383,7 +346,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             elif not re.match(r"\s*(?:wrist|elbow|shoulder|arm|hand|side of (?:my|your))",
                               clause[m.end():m.end() + 20]):
                 d = lx.SHIFT_DIRS[word]
-                if _DRIFT.search(clause[:m.end()]) and OPPOSITE.get(d) in info.frame_dirs:
+                if pt.DRIFT.search(clause[:m.end()]) and OPPOSITE.get(d) in info.frame_dirs:
                     d = OPPOSITE[d]  # "you're wandering off to the right": come back left
                 used.append(m.span())
                 _, k, graded = magnitude(clause, clause[:m.end()], clause[m.end():], 1)
@@ -392,7 +355,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                                       direction=d, distance=measured))
                 else:
                     parse.blocked.append(d)
-        wall = _TO_WALL.search(clause)
+        wall = pt.TO_WALL.search(clause)
         if not pos and wall and free(wall.span(), used) and "forward" in info.frame_dirs \
                 and "wall" not in info.surface and "wall" not in info.objects:
             used.append(wall.span())  # "go further towards the wall": the far side, forward
@@ -528,9 +491,9 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     marks: list[int] = []  # where the person corrected themselves ("faster, no, I mean slower")
     instead: list[int] = []  # "..., slower I mean": the change said just before is replaced
     for i, c in enumerate(clauses):
-        if _KEEP.search(c):
+        if pt.KEEP.search(c):
             continue  # "coming back down the arm is fine": nothing to change there
-        drop = _FORGET.match(c)
+        drop = pt.FORGET.match(c)
         if drop and groups:  # "faster, actually no, forget the speed, just lighter"
             q = "velocity" if drop.group(1) in ("speed", "pace") else "force"
             groups = [(gc, [it for it in got if it.quantity != q]) for gc, got in groups]
@@ -538,9 +501,9 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         if groups and re.search(r"\bi mean(?:t)?$", c):
             marks.append(len(groups))  # "go gently, slower I mean": this instead of that
             instead.append(len(groups))
-        if groups and _SELF_FIX.match(c):
+        if groups and pt.SELF_FIX.match(c):
             marks.append(len(groups))
-            if _SELF_FIX_ONLY.fullmatch(c):
+            if pt.SELF_FIX_ONLY.fullmatch(c):
                 continue  # "no", "sorry", "hang on": the fix itself comes next
         fixing = bool(marks) and marks[-1] == len(groups)
         if fixing:
@@ -587,7 +550,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             last = groups[-1][1][-1]
             groups[-1][1][-1] = replace(last, k=k, graded=True)  # "faster, a little"
             continue
-        about = _SUBJECT.match(c)
+        about = pt.SUBJECT.match(c)
         if not got and pending_scope == "" and groups and groups[-1][1] and (
                 (has_place(c, info) and (pt.PLACE_PHRASE.match(c) or len(c.split()) <= 2
                                          or fixing))
@@ -650,7 +613,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         c, got = groups[i]
         prev = [it for it in groups[i - 1][1] if it.quantity != "position"
                 and it.where in ("landmark", "stage")]
-        if not prev and (pt.THERE.search(c) or _ON_IT.search(c)):
+        if not prev and (pt.THERE.search(c) or pt.ON_IT.search(c)):
             # "go nearer the dispenser and slower there", "keep clear of it and slower near it"
             prev = [replace(it, quantity="velocity", mode="") for it in groups[i - 1][1]
                     if it.quantity == "position" and it.mode == "attract" and it.names
@@ -658,7 +621,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         same = bool(prev) and all(any(it.quantity == q.quantity and it.sign == q.sign
                                           for q in prev) for it in got)
         if not got or not prev or own_scope(c, info) or not (
-                leads[i - 1] or pt.THERE.search(c) or same or _ON_IT.search(c)) or not all(
+                leads[i - 1] or pt.THERE.search(c) or same or pt.ON_IT.search(c)) or not all(
                 it.where == "global" and not it.explicit_global and it.quantity != "position"
                 for it in got):
             continue
@@ -730,7 +693,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                    if it.quantity == "position" and it.mode == "attract" and it.implicit
                    and (not it.names or set(it.names) == set(info.person)) else it
                    for it in intents]
-        if (_ON_IT.search(text) or re.search(r"\bthere\b", text)) \
+        if (pt.ON_IT.search(text) or re.search(r"\bthere\b", text)) \
                 and not any(it.where != "global" for it in intents):
             # "the sound bar is sticky, so lean on it a bit more there": at the place said
             intents = [replace(it, where="landmark", names=said)

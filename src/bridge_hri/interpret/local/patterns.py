@@ -388,3 +388,43 @@ MOVE_VERB = rx(r"go(?:es|ing)?|mov(?:e|es|ing)|stay(?:ing)?|com(?:e|ing)|get(?:t
                r"|remain|rub(?:bing)?|wash(?:ing)?|scrub(?:bing)?|clean(?:ing)?|aim|put"
                r"|bring|hold|press(?:ing)?|massag(?:e|ing)|spend|touch(?:ing)?|stop|avoid"
                r"|dust(?:ing)?|polish(?:ing)?|sweep(?:ing)?|mop(?:ping)?|eras(?:e|ing)|go(?:ing)?")
+
+
+# --- used by the clause parser ------------------------------------------------------------
+# what may come just before a bare "up" / "down" that is a move: a motion verb, a grade, a
+# complaint ("a bit up", "too far down", "move it up", "go back up")
+MOVED = re.compile(r"(?:\b(?:move|moving|moved|go|going|goes|went|come|coming|came|shift\w*"
+                   r"|slid\w*|pull\w*|get|getting|bring\w*|brought|take|taking|work\w*|head\w*|lift\w*|rais\w*"
+                   r"|lower\w*|put|keep|stay|aim\w*|reach\w*|start\w*|finish\w*|wip\w*|scrub\w*"
+                   r"|rub\w*|scratch\w*|brush\w*|wash\w*|dry\w*|dried|stroke\w*|push\w*|carr\w*|hold\w*"
+                   r"|stretch\w*|edg\w*|inch\w*|creep\w*|nudg\w*|sweep\w*|clean\w*|do|doing|apply\w*"
+                   r"|pat\w*|further|farther|bit|little"
+                   r"|touch|tad|more|slightly|way|right|much|far|back|a lot|lots|fraction"
+                   r"|smidge|notch|inch|centimetres?|cm|mm|bit more|little more|spot)\b"
+                   r"(?: \w+){0,3}\s*$|^\s*$)")
+DRIFT = re.compile(r"\b(?:wander|drift|stray|veer|creep|slid|slip)\w*\b")
+TO_WALL = re.compile(r"\b(?:(?:towards?|nearer|closer to|up to|right up to|over to) the"
+                     r" (?:wall|back)|(?:right )?into the back)(?! of)\b")
+FORGET = re.compile(r"^(?:just )?(?:forget|never mind|scrap|ignore|leave) (?:about )?(?:the )?"
+                    r"(speed|pace|pressure|force)\b")
+ON_IT = re.compile(r"\b(?:on|(?<!you are )at|around|round|near|by|over|off|onto) (?:it|them)\b")
+SELF_FIX_ONLY = re.compile(r"(?:(?:no|nope|sorry|hang on|wait|actually|oops|i mean|i meant)"
+                           r"\s*)+")
+SELF_FIX = re.compile(r"^(?:(?:no|nope)(?: no)*(?:$| sorry| wait| i mean| i meant| hang on"
+                      r"| actually)|sorry|i mean|i meant|hang on|wait|actually|or rather"
+                      r"|make that|oops|scratch that)\b")
+KEEP = re.compile(r"^(?:but |and )?(?:it is |that is )?(?:just |only )?the \w+ (?:bit|part)"
+                  r" (?:that )?(?:i|you) (?:want|like|need|prefer)(?: it| them| kept)?"
+                  r" (?:slow|gentle|soft|firm|hard|fast|quick|light|steady)$"
+                  r"|^(?:the )?[a-z]+(?: [a-z]+){0,4} (?:is|are) (?:fine|okay|all right|alright"
+                  r"|good|perfect|great|lovely)(?: (?:speed wise|as it is|as is|as they are))?$"
+                  r"|^(?:but )?(?:it is|that is) (?:only|just) .* that (?:i|it|wants|needs)\b")
+PUT_ON = re.compile(r"\bput (?:(?:some|more|a bit|a little|a bit more|a little more|extra|a dab"
+                    r"|a drop|a blob|a spot|plenty)(?: of)? )?"
+                    r"(?:(?!pressure|weight|force|effort|muscle|elbow|it\b|that\b|this\b)[a-z]+ )?"
+                    r"(?:on|onto|in|into) (?:the|my|your|a) "
+                    r"|\b(?:clear|tidy|take|put|move|stack|load)\w* (?:the |my |those |these )?\w+"
+                    r"(?: away)? (?:into|in) (?:the|a) (?:dishwasher|sink|bin|cupboard|drawer)")
+SUBJECT = re.compile(r"^(?:the|our|this|that) ([a-z]+)(?: \w+)? (?:is|are|was|were|keeps|goes"
+                     r"|gets|is not|are not|isn't)\b")
+ALONG_BODY = re.compile(r" (?:my|the|your) (?:whole )?(?:" + body_word_pattern() + r")\b")
