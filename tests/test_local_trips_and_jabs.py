@@ -356,3 +356,35 @@ def test_round_nine_heldout14_phenomena(scene: str, utterance: str,
 def test_the_later_graded_request_sets_the_amount() -> None:
     v = ask("bathing", "You're going super slow, speed it up a little.").modification.velocity
     assert 1.05 < v < 1.6
+
+
+RUB = "cases/heldout15/scenes/neck-shoulder-rub.yaml"
+COFFEE = "cases/heldout15/scenes/coffee-table.yaml"
+
+
+@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+    (RUB, "Really work it into my right shoulder.", {"right shoulder.force": "up"}),
+    (RUB, "Softer on the neck but keep the shoulders firm.", {"back of neck.force": "down"}),
+    (RUB, "Slow down as you come at me.", {"wp.velocity": "1,2", "wp.velocity.dir": "down"}),
+    ("feeding", "Nip back to the bowl a bit quicker.", {"wp.velocity": BACK_TRIP,
+                                                        "wp.velocity.dir": "up"}),
+    (COFFEE, "Can you stop dragging your feet?", {"velocity": "up"}),
+    (COFFEE, "Give the fruit bowl a wide berth.", {"fruit bowl.attract": "down"}),
+    ("bathing", "Nah, that's not hitting the spot.", {"clarify": "yes"}),
+])
+def test_round_nine_heldout15_phenomena(scene: str, utterance: str,
+                                        expected: dict[str, str]) -> None:
+    reply = ask(scene, utterance)
+    if "clarify" in expected:
+        assert reply.modification.clarification
+        return
+    assert effects(reply) == expected
+
+
+def test_which_one_after_a_sore_place_is_gentler_there() -> None:
+    sore = ("My shoulder's a bit tender.",
+            "global:\n    clarification: true\n"
+            "What would you like me to change about your shoulder?")
+    got = effects(ask(RUB, "The left one.", (sore,),
+                      pending="What would you like me to change about your shoulder?"))
+    assert got == {"left shoulder.force": "down"}

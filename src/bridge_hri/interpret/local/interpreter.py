@@ -512,8 +512,19 @@ class LocalInterpreter:
                 return q, ()
             return p, ()
         prev = context.last.utterance if context.last else ""
+        prev_text = normalize(prev, _KNOWN, info.object_words).text if prev else ""
+        if prev_text and not p.intents and pt.DISCOMFORT.search(prev_text):
+            names = tuple(p.mentioned_names)  # "it's a bit sore" - "where?" - "my elbow"
+            side = re.fullmatch(r"(?:the |my )?(left|right)(?: one| side)?", text)
+            if not names and side:  # "my shoulder's tender" - "which?" - "the left one"
+                names = tuple(dict.fromkeys(
+                    n for q in self._question_names(context, info)
+                    for n in info.body_part(split_side(q)[1], side.group(1))))
+            if names:
+                p.intents = [Intent("force", -1, lx.DEFAULT_K, False, "landmark", names)]
+                return p, ()
         if prev:
-            both = parse(f"{normalize(prev, _KNOWN, info.object_words).text} {text}", info)
+            both = parse(f"{prev_text} {text}", info)
             if both.intents:
                 return both, ()
             if both.mentioned and not p.mentioned:

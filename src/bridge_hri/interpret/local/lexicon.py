@@ -103,7 +103,8 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
     (r"press(?:ing)? (?:down )?(?:harder|more(?! \w+ly| gentl| soft| light| careful)|firmer|in)"
      r"|push(?:ing)? (?:harder|more(?! \w+ly| gentl| soft| light)|in)"
      r"|dig(?:ging|s)? in(?:to)?|b(?:ear|ears|earing|ore) down|(?:press|push)(?:ing)? into"
-     r"|(?:really|properly|thoroughly|vigorously) (?:scrub|rub|scour|work at|go at|get into)"
+     r"|(?:really|properly|thoroughly|vigorously) (?:scrub|rub|scour|work at|go at|get into"
+     r"|work (?:it )?into|work (?:it )?in)"
      r"|(?:a )?(?:proper|good|real|thorough|decent) (?:scrub|rub|clean|going over)"
      r"|lean(?:ing|s)? (?:on|into|onto) (?:it|that|this|there)|(?:really|properly) lean"
      r"|lean(?:ing|s)? (?:on|into|onto)(?= (?:my|the|your) )"
@@ -180,7 +181,7 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sw
          r"|back off|back away|keep (?:your |some )?distance"
          r"|give me (?:some |more )?(?:space|room)|avoid|keep clear|clear of"
          r"|(?:keep|stay|get) (?:it )?out of(?= (?:the|my|your) )"
-         r"|(?:keep|stay|hold)(?: it)? back from"
+         r"|(?:keep|stay|hold)(?: it)? back from|mind(?= (?:the|my|your) )"
          r"|(?:stay|keep|get|move|come)(?: (?:it|that|the \w+))?"
          r"(?: (?:a bit|a little|well|right|further|farther|even))? off(?= (?:the|my|your|of) )"
          r"|stay off|keep off"
@@ -281,7 +282,7 @@ OBJECT_SYNONYMS: Mapping[str, tuple[str, ...]] = {
     "soap": ("dispenser", "pump"),
     "pill": ("tablets", "tablet", "pills", "medication", "meds", "medicine"),
     "pills": ("tablets", "tablet", "medication", "meds", "medicine"),
-    "detergent": ("soap", "powder"), "drawer": ("draw",), "dial": ("knob", "control", "switch"),
+    "detergent": ("soap",), "drawer": ("draw",), "dial": ("knob", "control", "switch"),
     "rim": ("edge", "lip"), "bin": ("trash", "rubbish", "garbage"), "trash": ("bin",),
     "box": ("container", "crate"), "container": ("box", "tub"), "tin": ("can",), "can": ("tin",),
     "jar": ("pot",), "sticker": ("decal", "label"), "label": ("sticker",),
@@ -359,7 +360,7 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quit
            r"|(?:funny|odd|strange|weird|peculiar) (?:feeling|sensation)"
            r"|stop(?:ping|s)? and start(?:ing|s)?|jerky|juddering|stuttering|go smoothly"
            r"|(?:sort|kind) of,? no$|(?:was not|is not|not) (?:very |that |so )?nice\b"
-           r"|\bawkward\b"
+           r"|\bawkward\b|not (?:really |quite )?hitting the spot"
            r"|not doing (?:anything|much|it) for me"
            r"|i do not know(?:,)? (?:it is )?(?:funny|odd|weird)"
            r"|it is (?:just )?(?:funny|odd|weird)$|(?:a bit|just),? i do not know\b"

@@ -271,6 +271,12 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
      r"|until christmas|forever|for ever|till doomsday|all week)\b", "too slow"),
     (r"^(?:oof|ooh|oops|eek|yikes|argh|aargh|crikey|blimey),? ", ""),
     (r"\bon my account\b", ""),
+    (r"\bdragg?(?:ing|s)? (?:your|its|their) feet\b", "going too slow"),
+    (r"\byou (?:have |have got |got )?(?:good|lovely|gentle|magic) hands\b", "that is lovely"),
+    (r"\b(?:poor thing|bless (?:her|him|them))\b", ""),
+    (r"\b(?:you are|you have been) giving (?:my|the|your|it|them) \w+ (?:a wide berth|too wide a"
+     r" berth)\b", "you are staying too far from them"),
+    (r"\bgive (my|the|your) (\w+) a (?:wide|good|decent) berth\b", r"keep well away from \1 \2"),
     (r"\bto the lift\b", "to the left"), (r"\b(?:more |over )?my way\b", "closer to me"),
     (r"\b(?:at a (?:right old |fair |good |cracking )?lick|at a rate of knots)\b", "too fast"),
     (r"\blike (?:you are |you were )?(?:cleaning|scrubbing|scouring|doing) (?:a|the)"

@@ -341,7 +341,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                                                           clause[:sm.start()]):
             m = sm
             word = next(g for g in m.groups() if g)
-            if stage == "retreat" and cues and word.startswith("back"):
+            bare_back = re.search(r"\b(?:go|come|head)(?:ing)? back$", clause[:m.end()])
+            if (stage == "retreat" or bare_back) and cues and word.startswith("back"):
                 pass  # "when you're done, go back faster": the retreat, said twice
             elif not re.match(r"\s*(?:wrist|elbow|shoulder|arm|hand|side of (?:my|your))",
                               clause[m.end():m.end() + 20]):

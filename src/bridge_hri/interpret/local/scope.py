@@ -88,7 +88,7 @@ class SceneInfo:
     def anchor_is_limb(self) -> bool:
         """True when up / down run along a limb (most of the places worked on are on one)."""
         a = self.anchor(+1)
-        limbs = [n for n in self.person if part_of(split_side(n)[1]) in LIMB_BASES]
+        limbs = [n for n in self.person if part_of(split_side(n)[1]) in LIMB_BASES - {"shoulder"}]
         return a is not None and split_side(a)[1] in LIMB_BASES \
             and 2 * len(limbs) > len(self.person)
 
