@@ -75,16 +75,17 @@ SETS = {
     "heldout13": Spec(190, 0.2, objects=80, earlier=EVERY_EARLIER),
     "heldout14": Spec(190, 0.2, objects=80, earlier=EVERY_EARLIER),
     "heldout15": Spec(190, 0.2, objects=80, earlier=EVERY_EARLIER),
+    "heldout16": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
 }
 # exactly one gold reply per utterance (heldout6 has one utterance twice, with the same reply)
 ONE_REPLY = ("heldout2", "heldout3", "heldout4", "heldout5", "heldout7", "heldout8",
              "heldout9", "heldout10", "heldout11", "dev4", "dev5", "heldout12", "heldout13",
-             "heldout14", "heldout15")
+             "heldout14", "heldout15", "heldout16")
 # gold written to the strict parser; heldout4's ignore replies carry a sentence (its writers' brief
 # allowed one), which the lenient parser reads as no change
 STRICT = ("heldout2", "heldout3", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9",
           "heldout10", "heldout11", "dev4", "dev5", "heldout12", "heldout13", "heldout14",
-          "heldout15")
+          "heldout15", "heldout16")
 
 
 def earlier(split: str) -> tuple[str, ...]:
