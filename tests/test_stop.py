@@ -14,7 +14,8 @@ STOPS = ["Stop.", "STOP STOP", "please stop", "Stop the robot arm.", "Wait, wait
          "Stop moving your arm.", "Stop polishing.", "Stop there, please.",
          "Okay stop here please, I need a moment.",  # a bare "stop here" stays a place
          "Somebody stop it!", "Can someone stop the robot?", "Stop, hang on.",
-         "stop stop, wait a second"]
+         "stop stop, wait a second", "stop stop stop i need to sneeze",
+         "Stop, I have to blow my nose."]
 NOT_STOPS = ["stop here", "Stop right here.", "stop going near my wrist", "stop pressing so hard",
              "stop the cloth here", "stop the pressure near my wrist", "don't stop",
              "Stop going up so far toward my elbow.", "You can stop rushing.",

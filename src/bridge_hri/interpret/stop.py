@@ -65,6 +65,12 @@ _HALT_THERE = re.compile(r"^(?:(?:okay|ok|right|alright|please|just|now|oh|wait)
                          r" (?:right )?(?:there|here)[\s,]+(?:please|now|a (?:second|moment|minute)"
                          r"|for (?:a|one) (?:second|moment|minute)|i need|i have to|i want|i must"
                          r"|hang on|hold on|wait)\b", re.IGNORECASE)
+# "stop stop stop i need to cough", "stop, I have to sneeze": said twice, or with a reason
+_URGENT = re.compile(r"^(?:(?:oh|ow|ouch|no|wait|whoa|woah|please)[\s,!.]+)*"
+                     r"(?:(?:stop|halt)\b[\s,!.]*){2,}"
+                     r"|^(?:(?:oh|ow|ouch|no|wait|whoa|woah|please)[\s,!.]+)*(?:stop|halt)[\s,!.]+"
+                     r"(?:i need|i have to|i want|i am going to|i'm going to|i've got to|i have got"
+                     r" to|i gotta|let me|i must|i think i)\b", re.IGNORECASE)
 _SEGMENTS = re.compile(r"[,.!;:?]+")
 
 
@@ -75,7 +81,7 @@ def is_explicit_stop(text: str) -> bool:
     stop!", "Ouch. Stop."): a stop said on its own anywhere is a stop.
     """
     t = " ".join(text.strip().split())
-    if _EXPLICIT.match(t) or _ENDING.match(t) or _HALT_THERE.match(t):
+    if _EXPLICIT.match(t) or _ENDING.match(t) or _HALT_THERE.match(t) or _URGENT.match(t):
         return True
     parts = [p.strip() for p in _SEGMENTS.split(t)]
     return len(parts) > 1 and any(p and _EXPLICIT.match(p) for p in parts)
