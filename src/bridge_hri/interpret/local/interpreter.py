@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 import re
 import time
+from collections.abc import Iterable
 from dataclasses import replace
 
 from bridge_hri.editing import DEFAULT, EditParams
@@ -142,14 +143,20 @@ def shift_distance(k: float) -> float:
     return SHIFT_STEP
 
 
-def _at_last_scope(intents: list[Intent], mod: Modification, last: Modification
-                   ) -> Modification:
-    """A correction said without a place ("no, lighter") keeps the place of the last change."""
+def _at_last_scope(intents: list[Intent], last: Modification) -> Modification | None:
+    """One change said without a place ("no, lighter", "even slower") at the place of the last
+    change, or None when the last change had no place for that quantity."""
     if len(intents) != 1 or intents[0].where != "global" or intents[0].explicit_global \
             or intents[0].quantity == "position":
-        return mod
+        return None
     it = intents[0]
-    return rescope(it.quantity, _clamp(it.k ** it.sign), last) or mod
+    return rescope(it.quantity, _clamp(it.k ** it.sign), last)
+
+
+def _on_side(names: Iterable[str], side: str, info: SceneInfo) -> tuple[str, ...]:
+    """The landmarks for the parts of ``names`` on ``side`` ("the left one")."""
+    return tuple(dict.fromkeys(n for name in names
+                               for n in info.body_part(split_side(name)[1], side)))
 
 
 def _clamp(k: float) -> float:
@@ -377,7 +384,7 @@ class LocalInterpreter:
             mod = build(intents)
             last = prior if _CORRECTION.search(text) or p.alt_reference == "other_way" else None
             if last is not None:  # "the other way, I meant lighter" after "harder on my elbow"
-                mod = _at_last_scope(intents, mod, last)
+                mod = _at_last_scope(intents, last) or mod
             fixed = correct(last, mod) if last is not None else None
             if fixed is not None:  # "no, I meant slower": the last change back, then this one
                 return (fixed.clamped(lx.K_MIN, lx.K_MAX),
@@ -388,10 +395,8 @@ class LocalInterpreter:
                     and intents[0].quantity != "position" and re.search(r"\b(?:now|too)\b", text) \
                     and direction(prior, intents[0].quantity) == -intents[0].sign:
                 last = prior  # "that's too slow now, speed it up" after "slower on my wrists"
-            if last is not None and len(intents) == 1 and intents[0].where == "global" \
-                    and intents[0].quantity != "position" and not intents[0].explicit_global:
-                it = intents[0]
-                again = rescope(it.quantity, _clamp(it.k ** it.sign), last)
+            if last is not None:
+                again = _at_last_scope(intents, last)
                 if again is not None:
                     mod = again
                     return mod, assurance(_said_mod(mod, info), seed, self.verbosity,
@@ -433,20 +438,16 @@ class LocalInterpreter:
                 return (there.clamped(lx.K_MIN, lx.K_MAX),
                         assurance(_said_mod(there, info), seed, self.verbosity), min(conf, 0.85))
         side = re.search(r"\b(?:my|the) (left|right)(?: one| side)?\b", text)
-        if prior is not None and side and not p.intents and not p.mentioned_names \
-                and pt.EXTEND.search(text):
-            opposite = tuple(dict.fromkeys(  # "now do the same on the left"
-                n for name in prior.landmarks if split_side(name)[0] not in (None, side.group(1))
-                for n in info.body_part(split_side(name)[1], side.group(1))))
-            ext = extend(prior, opposite) if opposite else None
+        # the last change's places on the side now named ("... my right foot" - "the left")
+        other_side = _on_side([n for n in prior.landmarks
+                               if split_side(n)[0] not in (None, side.group(1))],
+                              side.group(1), info) if prior is not None and side else ()
+        if other_side and not p.intents and not p.mentioned_names and pt.EXTEND.search(text):
+            ext = extend(prior, other_side) if prior is not None else None  # "the same on the left"
             if ext is not None:
                 return ext, assurance(_said_mod(ext, info), seed, self.verbosity), min(conf, 0.85)
-        if prior is not None and _CORRECTION.search(text) and side and not p.mentioned_names:
-            flipped = tuple(dict.fromkeys(  # "I meant my right one" after "... my left shoulder"
-                n for name in prior.landmarks if split_side(name)[0] not in (None, side.group(1))
-                for n in info.body_part(split_side(name)[1], side.group(1))))
-            if flipped:
-                p.mentioned_names = list(flipped)
+        if other_side and _CORRECTION.search(text) and not p.mentioned_names:
+            p.mentioned_names = list(other_side)  # "I meant my right one" after "... my left"
         last = prior if _CORRECTION.search(text) and p.mentioned_names \
             and not p.missing else None
         if last is not None:
@@ -517,9 +518,7 @@ class LocalInterpreter:
             names = tuple(p.mentioned_names)  # "it's a bit sore" - "where?" - "my elbow"
             side = re.fullmatch(r"(?:the |my )?(left|right)(?: one| side)?", text)
             if not names and side:  # "my shoulder's tender" - "which?" - "the left one"
-                names = tuple(dict.fromkeys(
-                    n for q in self._question_names(context, info)
-                    for n in info.body_part(split_side(q)[1], side.group(1))))
+                names = _on_side(self._question_names(context, info), side.group(1), info)
             if names:
                 p.intents = [Intent("force", -1, lx.DEFAULT_K, False, "landmark", names)]
                 return p, ()

@@ -103,7 +103,7 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
         if w in lx.BODY_WORDS or w in info.objects or len(w) < 3 or w in info.surface \
                 or (w in MATERIALS and bool(info.objects)):
             continue
-        if w == "wall" and "forward" in info.frame_dirs and re.search(
+        if w == "wall" and info.wall_is_forward() and re.search(
                 r"(?:towards?|nearer|closer to|up to|over to) the $", clause[:m.start(1)]):
             continue  # "towards the wall" on a worktop: the far side (the frame's forward)
         heard = _sounds_like(w, info) if not info.objects else ()

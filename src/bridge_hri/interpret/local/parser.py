@@ -56,6 +56,9 @@ def _me_next(rest: str) -> bool:
                               r"\s+)?(?:the\s+)?", "", rest)) is not None
 
 
+def _scoped(it: Intent, ref: Intent) -> Intent:
+    """``it`` at the place or stage of ``ref`` ("near my elbow, slower and gentler")."""
+    return replace(it, where=ref.where, names=ref.names, stage=ref.stage, waypoints=ref.waypoints)
 
 
 def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> list[Intent]:
@@ -115,14 +118,12 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     pos: list[Intent] = []
     neg_clause = bool(pt.NEG.search(clause))
     arrival = pt.ARRIVAL.search(clause)
+    wall = pt.TO_WALL.search(clause) if info.wall_is_forward() else None
     for rx, sign in ((pt.FAR, 2), (pt.REPEL, -1), (pt.ATTRACT_STRONG, 1)):
         for m in rx.finditer(clause):
             if not free(m.span(), [u for u in used if u not in mention_spans]):
                 continue  # a place may sit inside the cue ("give my elbow more room")
-            tw = pt.TO_WALL.search(clause)
-            if sign == 1 and tw and m.start() <= tw.start() <= m.end() + 1 \
-                    and "forward" in info.frame_dirs \
-                    and "wall" not in info.objects and "wall" not in info.surface:
+            if sign == 1 and wall and m.start() <= wall.start() <= m.end() + 1:
                 continue  # "towards the wall": the frame's forward (below), not a place
             if sign == 1 and cues and arrival and arrival.start() <= m.start() < arrival.end():
                 continue  # "ease off once you get over to my elbow": where, not a move
@@ -356,9 +357,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                                       direction=d, distance=measured))
                 else:
                     parse.blocked.append(d)
-        wall = pt.TO_WALL.search(clause)
-        if not pos and wall and free(wall.span(), used) and "forward" in info.frame_dirs \
-                and "wall" not in info.surface and "wall" not in info.objects:
+        if not pos and wall and free(wall.span(), used):
             used.append(wall.span())  # "go further towards the wall": the far side, forward
             _, k, graded = magnitude(clause, clause[:wall.end()], clause[wall.end():], 1)
             pos.append(Intent("position", 1, k, graded, "global", mode="shift",
@@ -599,9 +598,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             if placed:  # (where the replaced change was said is where this one goes)
                 ref = placed[0]
                 groups[mk] = (groups[mk][0], [
-                    replace(it, where=ref.where, names=ref.names, stage=ref.stage,
-                            waypoints=ref.waypoints)
-                    if it.where == "global" and not it.explicit_global else it
+                    _scoped(it, ref) if it.where == "global" and not it.explicit_global else it
                     for it in groups[mk][1]])
             groups[mk - 1] = (groups[mk - 1][0], [])
     for mk in marks:  # what is said after "no, sorry" replaces what was said before it
@@ -627,8 +624,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                 for it in got):
             continue
         ref = prev[0]
-        groups[i] = (c, [replace(it, where=ref.where, names=ref.names, stage=ref.stage,
-                                 waypoints=ref.waypoints) for it in got])
+        groups[i] = (c, [_scoped(it, ref) for it in got])
         leads[i] = True
     # "slower and gentler near my mouth": a bare first change shares the next one's place
     for i in range(len(groups) - 1):
@@ -645,8 +641,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             # ("gentler scooping" says its own when; "slow down and don't push the spoon against
             # my lip": the lip is where the pushing is, not where to slow down)
             ref = nxt[0]
-            groups[i] = (c, [replace(it, where=ref.where, names=ref.names, stage=ref.stage,
-                                     waypoints=ref.waypoints) for it in got])
+            groups[i] = (c, [_scoped(it, ref) for it in got])
     intents = [it for _, got in groups for it in got]
     if any(it.ambiguous for it in intents) and not pt.FORCE_TALK.search(text) and any(
             it.quantity == "velocity" and it.where == "global" and not it.explicit_global
@@ -671,8 +666,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         intents = [it for it in intents if not (it.ambiguous and it.sign in slow)]
         if placed:
             ref = placed[0]
-            intents = [replace(it, where=ref.where, names=ref.names, stage=ref.stage,
-                               waypoints=ref.waypoints)
+            intents = [_scoped(it, ref)
                        if it.quantity == "velocity" and it.where == "global"
                        and not it.explicit_global and it.sign == ref.sign else it
                        for it in intents]

@@ -85,6 +85,12 @@ class SceneInfo:
             return 0
         return max(body, key=rank) if direction > 0 else min(body, key=rank)
 
+    def wall_is_forward(self) -> bool:
+        """True when "towards the wall" means the far side of the surface worked on (a worktop
+        against a wall, with a frame that has forward), not a wall in the scene."""
+        return "forward" in self.frame_dirs and "wall" not in self.objects \
+            and "wall" not in self.surface
+
     def anchor_is_limb(self) -> bool:
         """True when up / down run along a limb (most of the places worked on are on one)."""
         a = self.anchor(+1)
