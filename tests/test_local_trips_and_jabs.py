@@ -18,13 +18,18 @@ UPPER_BACK = "cases/dev3/scenes/upper-back.yaml"
 
 def check_effects(scene: str, utterance: str, expected: dict[str, str]) -> None:
     """``effects`` equal ``expected``; {"shift": d} checks a shift that way (it may be stored as
-    its opposite, negative)."""
+    its opposite, negative); {"clarify": "yes"} checks that the reply asks."""
+    if "clarify" in expected:
+        assert ask(scene, utterance).modification.clarification
+        return
     if "shift" in expected:
         shift = ask(scene, utterance).modification.shift
         d = expected["shift"]
         assert shift.get(d, 0.0) > 0 or shift.get(OPPOSITE[d], 0.0) < 0, shift
         return
     assert effects(ask(scene, utterance)) == expected
+
+
 BACK_TRIP = "8,9,15,16,22,23"  # feeding: every trip back from the mouth, the last one included
 
 
@@ -47,17 +52,14 @@ def test_the_start_is_the_lead_in_before_the_bowl(utterance: str) -> None:
     assert reply.modification.waypoints[1].velocity == pytest.approx(0.5)  # "very" is no grade
 
 
-@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+PUSHING_A_TOOL_INTO_A_PLACE_IS_FORCE_THERE = [
     ("feeding", "Stop jabbing the spoon into my mouth.", {"mouth.force": "down"}),
     ("feeding", "You keep prodding the spoon against my lip, gentler.", {"mouth.force": "down"}),
     ("feeding", "Press the spoon against my lips a little less.", {"mouth.force": "down"}),
     ("bathing", "Quit scrubbing away so hard at my wrist.", {"left wrist.force": "down"}),
     # hitting or bumping is still being too close
     ("feeding", "You keep bumping my lip.", {"mouth.attract": "down"}),
-])
-def test_pushing_a_tool_into_a_place_is_force_there(scene: str, utterance: str,
-                                                    expected: dict[str, str]) -> None:
-    assert effects(ask(scene, utterance)) == expected
+]
 
 
 def test_the_other_change_keeps_its_own_place() -> None:
@@ -118,17 +120,14 @@ def test_the_back_of_the_neck_and_the_bottom_of_the_back(utterance: str,
     assert effects(ask(UPPER_BACK, utterance)) == expected
 
 
-@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+STROKES_SPLIT_WORDS_AND_CAREFUL_STAGES = [
     ("bathing", "A little slower down my arm.", {"velocity": "down"}),  # the stroke, no move
     ("bathing", "Move down my arm a bit.", {"left wrist.attract": "up"}),  # a move
     ("bathing", "jen taller on my elbow", {"left elbow.force": "down"}),  # a split word
     ("table-wiping", "keep a way from the laptop", {"laptop.attract": "down"}),
     ("bathing", "Careful when you come away, there's no hurry.",
      {"wp.velocity": "5,9,13,17,18,19", "wp.velocity.dir": "down"}),
-])
-def test_strokes_split_words_and_careful_stages(scene: str, utterance: str,
-                                                expected: dict[str, str]) -> None:
-    assert effects(ask(scene, utterance)) == expected
+]
 
 
 @pytest.mark.parametrize("utterance", ["It doesn't sit right with me.",
@@ -142,7 +141,7 @@ def test_a_described_manner_is_a_reason_not_a_change() -> None:
     assert got == {"left elbow.force": "down"}
 
 
-@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+REASONS_THERE_TASKS_ARRIVALS_AND_THE_WORK_ITSELF = [
     # what some other thing does is a reason, not a stage ("isn't coming up")
     ("bathing", "Press harder, the soap isn't coming off.", {"force": "up"}),
     # "... and slower there": there is the place the move went to
@@ -154,10 +153,7 @@ def test_a_described_manner_is_a_reason_not_a_change() -> None:
     ("bathing", "Go gentler when you get over to my elbow.", {"left elbow.force": "down"}),
     ("scratching", "Just the scratching part a bit slower.",
      {"wp.velocity": "3,4,5,6,7,8,9,10,11,12", "wp.velocity.dir": "down"}),
-])
-def test_reasons_there_tasks_arrivals_and_the_work_itself(scene: str, utterance: str,
-                                                          expected: dict[str, str]) -> None:
-    assert effects(ask(scene, utterance)) == expected
+]
 
 
 def test_a_height_with_a_distance_is_the_frames_up() -> None:
@@ -177,7 +173,7 @@ SINK = "cases/dev4/scenes/sink-surround.yaml"
 TV = "cases/dev4/scenes/tv-unit-dusting.yaml"
 
 
-@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+ROUND_NINE_DEV4_PHENOMENA = [
     # said and corrected in one breath: the correction wins
     ("bathing", "Slower, no, sorry, I mean faster.", {"velocity": "up"}),
     (SINK, "Slower by the mixer tap, no, sorry, the nail brush.", {"nail brush.velocity": "down"}),
@@ -196,9 +192,7 @@ TV = "cases/dev4/scenes/tv-unit-dusting.yaml"
     # "so" before a verb or a comparative is "therefore"; "lean on it" presses
     (TV, "The photo frame is dusty, so lean on it a bit more there.",
      {"photo frame.force": "up"}),
-])
-def test_round_nine_dev4_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
-    check_effects(scene, utterance, expected)
+]
 
 
 @pytest.mark.parametrize("utterance", ["stop stop hang on", "Stop, wait a second."])
@@ -224,7 +218,7 @@ TOWEL = "cases/dev5/scenes/towel-drying-right-arm.yaml"
 TRAY = "cases/dev5/scenes/wheelchair-lap-tray.yaml"
 
 
-@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+ROUND_NINE_DEV5_PHENOMENA = [
     # a bare "up" / "down" that belongs to another verb moves nothing
     ("feeding", "Could you chop the meat up smaller?", {}),
     ("feeding", "Some gravy has run down my chin.", {}),
@@ -243,9 +237,7 @@ TRAY = "cases/dev5/scenes/wheelchair-lap-tray.yaml"
     ("scratching", "Don't be so timid, give it a proper scratch.", {"force": "up"}),
     # a synonym of one word of the name
     (TRAY, "Stay clear of the controller.", {"joystick.attract": "down"}),
-])
-def test_round_nine_dev5_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
-    assert effects(ask(scene, utterance)) == expected
+]
 
 
 @pytest.mark.parametrize("utterance", ["Ooh, that's an odd feeling.",
@@ -259,7 +251,7 @@ def test_three_quarters_of_the_speed() -> None:
     assert v == pytest.approx(0.75)
 
 
-@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+ROUND_NINE_DEV5_SECOND_BATCH = [
     # a discourse word before a comma is no name of someone else in the room
     ("bathing", "Honestly, too slow.", {"velocity": "up"}),
     ("bathing", "Oof, lighter on my wrist.", {"left wrist.force": "down"}),
@@ -268,15 +260,13 @@ def test_three_quarters_of_the_speed() -> None:
     (HAIR, "It's tugging at the back of my head.", {"back of the head.force": "down"}),
     # where the places worked on are mostly not a limb, up and down are the frame's
     (HAIR, "A bit lower down, please.", {"shift": "down"}),
-])
-def test_round_nine_dev5_second_batch(scene: str, utterance: str, expected: dict[str, str]) -> None:
-    check_effects(scene, utterance, expected)
+]
 
 
 ELBOWS = "cases/heldout12/scenes/elbow-cream.yaml"
 
 
-@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+ROUND_NINE_HELDOUT11_12_PHENOMENA = [
     ("bathing", "Could you halve the pressure you're using?", {"force": "down"}),
     ("bathing", "You're going at a right old lick.", {"velocity": "down"}),
     ("bathing", "Stop scrubbing like you're scouring a pot.", {"force": "down"}),
@@ -288,10 +278,7 @@ ELBOWS = "cases/heldout12/scenes/elbow-cream.yaml"
     # "while you're at it" is no "at it" that points back to a place
     ("bathing", "Move toward my elbow and go a little faster while you're at it.",
      {"left elbow.attract": "up", "velocity": "up"}),
-])
-def test_round_nine_heldout11_12_phenomena(scene: str, utterance: str,
-                                           expected: dict[str, str]) -> None:
-    assert effects(ask(scene, utterance)) == expected
+]
 
 
 def test_too_slow_now_after_a_change_at_a_place_stays_there() -> None:
@@ -307,20 +294,13 @@ CABINET = "cases/heldout13/scenes/bedside-cabinet.yaml"
 BASIN = "cases/heldout13/scenes/foot-basin.yaml"
 
 
-@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+ROUND_NINE_HELDOUT13_PHENOMENA = [
     (CABINET, "Keep away from the pillbox.", {"pill box.attract": "down"}),  # a name run together
     (CABINET, "Gentler round my pills.", {"pill box.force": "down"}),  # a synonym of one word
     (BASIN, "Stay off the edge of the basin.", {"basin rim.attract": "down"}),
     ("feeding", "It feels awkward at my mouth.", {"clarify": "yes"}),
     ("bathing", "Did I lock the back door?", {}),
-])
-def test_round_nine_heldout13_phenomena(scene: str, utterance: str,
-                                        expected: dict[str, str]) -> None:
-    reply = ask(scene, utterance)
-    if "clarify" in expected:
-        assert reply.modification.clarification
-        return
-    assert effects(reply) == expected
+]
 
 
 def test_going_back_to_how_fast_it_was_undoes() -> None:
@@ -339,7 +319,7 @@ CHEST = "cases/heldout14/scenes/chest-wipe.yaml"
 DINING = "cases/heldout14/scenes/dining-table.yaml"
 
 
-@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+ROUND_NINE_HELDOUT14_PHENOMENA = [
     ("bathing", "Ooh, is that the milkman at the gate?", {}),  # a question about someone else
     (CHEST, "You're racing across my chest, slow down.", {"velocity": "down"}),  # the task itself
     (DINING, "Wipe a bit more to the lift.", {"shift": "left"}),  # heard for "left"
@@ -347,10 +327,7 @@ DINING = "cases/heldout14/scenes/dining-table.yaml"
     (DINING, "Could you stack the bowls into the dishwasher?", {}),  # a task, not the motion
     # a complaint, then a graded request: the request says how much
     ("bathing", "You're going really slowly, speed up just a little.", {"velocity": "up"}),
-])
-def test_round_nine_heldout14_phenomena(scene: str, utterance: str,
-                                        expected: dict[str, str]) -> None:
-    check_effects(scene, utterance, expected)
+]
 
 
 def test_the_later_graded_request_sets_the_amount() -> None:
@@ -362,7 +339,7 @@ RUB = "cases/heldout15/scenes/neck-shoulder-rub.yaml"
 COFFEE = "cases/heldout15/scenes/coffee-table.yaml"
 
 
-@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+ROUND_NINE_HELDOUT15_PHENOMENA = [
     (RUB, "Really work it into my right shoulder.", {"right shoulder.force": "up"}),
     (RUB, "Softer on the neck but keep the shoulders firm.", {"back of neck.force": "down"}),
     (RUB, "Slow down as you come at me.", {"wp.velocity": "1,2", "wp.velocity.dir": "down"}),
@@ -371,14 +348,7 @@ COFFEE = "cases/heldout15/scenes/coffee-table.yaml"
     (COFFEE, "Can you stop dragging your feet?", {"velocity": "up"}),
     (COFFEE, "Give the fruit bowl a wide berth.", {"fruit bowl.attract": "down"}),
     ("bathing", "Nah, that's not hitting the spot.", {"clarify": "yes"}),
-])
-def test_round_nine_heldout15_phenomena(scene: str, utterance: str,
-                                        expected: dict[str, str]) -> None:
-    reply = ask(scene, utterance)
-    if "clarify" in expected:
-        assert reply.modification.clarification
-        return
-    assert effects(reply) == expected
+]
 
 
 def test_which_one_after_a_sore_place_is_gentler_there() -> None:
@@ -388,3 +358,20 @@ def test_which_one_after_a_sore_place_is_gentler_there() -> None:
     got = effects(ask(RUB, "The left one.", (sore,),
                       pending="What would you like me to change about your shoulder?"))
     assert got == {"left shoulder.force": "down"}
+
+
+# every table above: (scene, utterance, the effects a correct reply has)
+@pytest.mark.parametrize(("scene", "utterance", "expected"), [
+    *PUSHING_A_TOOL_INTO_A_PLACE_IS_FORCE_THERE,
+    *STROKES_SPLIT_WORDS_AND_CAREFUL_STAGES,
+    *REASONS_THERE_TASKS_ARRIVALS_AND_THE_WORK_ITSELF,
+    *ROUND_NINE_DEV4_PHENOMENA,
+    *ROUND_NINE_DEV5_PHENOMENA,
+    *ROUND_NINE_DEV5_SECOND_BATCH,
+    *ROUND_NINE_HELDOUT11_12_PHENOMENA,
+    *ROUND_NINE_HELDOUT13_PHENOMENA,
+    *ROUND_NINE_HELDOUT14_PHENOMENA,
+    *ROUND_NINE_HELDOUT15_PHENOMENA,
+])
+def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
+    check_effects(scene, utterance, expected)
