@@ -360,6 +360,43 @@ def test_which_one_after_a_sore_place_is_gentler_there() -> None:
     assert got == {"left shoulder.force": "down"}
 
 
+SEWING = "cases/heldout17/scenes/sewing-table.yaml"
+LOW_BACK = "cases/heldout17/scenes/lowback-rub.yaml"
+THIGHS = "cases/heldout17/scenes/thigh-knead.yaml"
+ROUND_TEN_HELDOUT17_PHENOMENA = [
+    # "the back edge" of a worktop is its far side: forward, as "further forward" said first
+    (SEWING, "Carry on further forward, over towards the back edge.", {"shift": "forward"}),
+    # whizzing back out is the speed of the way out; "all finished" is that stage
+    (SEWING, "When you're all finished, zip straight back out.",
+     {"wp.velocity": "24,25", "wp.velocity.dir": "up"}),
+    # a two-word name through its synonyms, kept clear of
+    (SEWING, "Keep the cotton well clear.", {"thread spools.attract": "down"}),
+    # a move, then how it touches as the reason: only the move
+    (SEWING, "Drop down a touch, you're only just touching it.", {"shift": "down"}),
+    # "mind X" before a change at X is where the change goes, not a second move
+    (SEWING, "Watch the scissors, slower by the scissors.", {"fabric scissors.velocity": "down"}),
+    ("bathing", "Mind my wrist, gentler there.", {"left wrist.force": "down"}),
+    # a percentage taken off a quantity
+    (LOW_BACK, "Shave ten percent off the speed.", {"velocity": "down"}),
+    # up on a low-back rub with hips: up the back (the frame's up), not toward the hips
+    (LOW_BACK, "Bit higher up, please.", {"shift": "up"}),
+    # recogniser homophones: "rite hip", "a little like her"
+    (LOW_BACK, "Quicker on the rite hip.", {"right hip.velocity": "up"}),
+    ("bathing", "a little like her near the elbow", {"left elbow.force": "down"}),
+    # an adjective before a body part is not a place of its own
+    (THIGHS, "Softer on the poor knee.", {"right knee.force": "down"}),
+    # "just below the knee" with a force word: where, not a move
+    (THIGHS, "Firmer just below the knee, please.", {"right knee.force": "up"}),
+    # "it's the X-ing I want slow" keeps the work as it is
+    ("bathing", "Faster coming in, it's the washing I want slow.",
+     {"wp.velocity": "1,2,6,10,14", "wp.velocity.dir": "up"}),
+]
+
+
+def test_stop_worrying_is_not_a_stop() -> None:
+    assert effects(ask(LOW_BACK, "You can stop fretting, it's fine.")) == {}
+
+
 # every table above: (scene, utterance, the effects a correct reply has)
 @pytest.mark.parametrize(("scene", "utterance", "expected"), [
     *PUSHING_A_TOOL_INTO_A_PLACE_IS_FORCE_THERE,
@@ -372,6 +409,7 @@ def test_which_one_after_a_sore_place_is_gentler_there() -> None:
     *ROUND_NINE_HELDOUT13_PHENOMENA,
     *ROUND_NINE_HELDOUT14_PHENOMENA,
     *ROUND_NINE_HELDOUT15_PHENOMENA,
+    *ROUND_TEN_HELDOUT17_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

@@ -34,10 +34,12 @@ _TASK = (r"(?:(?:scratching|wiping|washing|bathing|cleaning|scrubbing|rubbing|fe
          r"|touching me|doing that|doing this|doing it"
          r"|the arm|your arm|moving (?:the|your) arm"
          # any other "stop <verb>ing" said on its own is the task ("stop polishing"), except the
-         # verbs of a quality or a contact, which are changes ("stop rushing", "stop poking me")
+         # verbs of a quality or a contact, which are changes ("stop rushing", "stop poking me"),
+         # and the person's own feelings ("you can stop worrying": reassurance, not a halt)
          r"|(?!(?:rush|hurry|dawdl|dragg|drag|linger|dwell|speed|slow|pok|jabb|bump|hitt|knock"
          r"|bang|scrap|tickl|digg|drift|wander|creep|going|touch|press|push|grind|squeez"
-         r"|rubb)ing\b)[a-z]{2,}ing(?: (?:it|that|this|now|please))?"
+         r"|rubb|worry|frett|apologis|apologiz|panick|kidd|jok|laugh)ing\b)[a-z]{2,}ing"
+         r"(?: (?:it|that|this|now|please))?"
          # "stop the spoon / the robot arm": the tool or the robot, a name of one or two words.
          # A false stop is safe and a missed one is not, so any "stop the <word>" said on its
          # own is a stop ("stop the spoon here" is not: "here" makes it positional).

@@ -57,6 +57,8 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r"(?! than| strokes?| sweeps?| way| distance)", -1),
     (r"(?:there is |there are |there will be )?(?:in )?no (?:rush|hurry|need to (?:rush|hurry))",
      -1),
+    (r"(?:whizz|whiz|zip|zoom|nip|shoot|dash|scoot|race)(?:es|zes|s|ing|zing|ping|ting)?"
+     r" (?:straight |right )?(?:back (?:out|off|away|home)|off|away|out)\b", +1),
     (r"speed (?:it |things |this )?(?:up|along)|(?:zip|zipping|whizz|whizzing|zoom|zooming|race"
      r"|racing|breeze|breezing) (?:along|past|through|by)|hurry(?: up)?|rush(?:ing|ed)?"
      r"|pick up the pace"
@@ -180,6 +182,8 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sw
          r"|further from|farther from|(?:long|good|fair|safe|decent) way (?:away )?from"
          r"|back off|back away|keep (?:your |some )?distance"
          r"|give me (?:some |more )?(?:space|room)|avoid|keep clear|clear of"
+         r"|(?:keep|stay) (?:well |nicely |right )clear"
+         r"|keep (?:the|my|your|that|this) (?:\w+ ){1,2}(?:well |nicely |right )?clear\b"
          r"|(?:keep|stay|get) (?:it )?out of(?= (?:the|my|your) )"
          r"|(?:keep|stay|hold)(?: it)? back from|mind(?= (?:the|my|your) )"
          r"|(?:stay|keep|get|move|come)(?: (?:it|that|the \w+))?"
@@ -289,6 +293,8 @@ OBJECT_SYNONYMS: Mapping[str, tuple[str, ...]] = {
     "vise": ("vice", "clamp"), "vice": ("vise", "clamp"), "clamp": ("vise", "vice"),
     "wheel": ("steering",), "dashboard": ("dash",), "vent": ("grille", "grill"),
     "mirror": ("looking glass",), "toolbox": ("tools",), "clock": ("timer",),
+    "spool": ("reel", "bobbin"), "spools": ("reels", "bobbins"), "reel": ("spool", "bobbin"),
+    "reels": ("spools", "bobbins"), "thread": ("cotton",), "scissors": ("shears",),
 }
 
 # Conversation references.

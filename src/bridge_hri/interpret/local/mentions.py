@@ -32,6 +32,7 @@ kids grandchildren niece nephew aunt uncle partner stroke strokes pass passes wi
 morning afternoon evening night weekend week day minute moment while corner
 trip journey ride run lap round return approach retreat descent exit very hairdresser hairdressers
 dentist doctors surgery shops shop clinic chemist pharmacy church pub market bank library
+old poor bad good dodgy gammy weak tired aching achy painful injured swollen bruised stiff tender
 """.split())  # noqa: SIM905
 
 

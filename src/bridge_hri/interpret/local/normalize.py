@@ -276,7 +276,8 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b(?:poor thing|bless (?:her|him|them))\b", ""),
     (r"\b(?:you are|you have been) giving (?:my|the|your|it|them) \w+ (?:a wide berth|too wide a"
      r" berth)\b", "you are staying too far from them"),
-    (r"\bgive (my|the|your) (\w+) a (?:wide|good|decent) berth\b", r"keep well away from \1 \2"),
+    (r"\bgive (my|the|your) (\w+(?: \w+)?) a (?:wide|good|decent) berth\b",
+     r"keep well away from \1 \2"),
     (r"\bto the lift\b", "to the left"), (r"\b(?:more |over )?my way\b", "closer to me"),
     (r"\b(?:at a (?:right old |fair |good |cracking )?lick|at a rate of knots)\b", "too fast"),
     (r"\blike (?:you are |you were )?(?:cleaning|scrubbing|scouring|doing) (?:a|the)"
@@ -286,10 +287,18 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\bmy (?:knees|joints|bones|hip|hips) (?:are|is) telling me\b", "i can tell"),
     (r"\b(?:you could|you can|i can) see (?:your|my) face in it\b", "lovely"),
     (r"\boff you (?:pop|go|trot)\b", "when you leave"),
+    (r"\b((?:a )?(?:bit|little|tad|touch|lot)|much|even|slightly) like her(?=$| on | at | near"
+     r"| there| please| round| around| by | with | when | while | over |,)", r"\1 lighter"),
+    (r"\b(?:write|rite|wright)(?= (?:" + "|".join(sorted(BODY_WORDS, key=len, reverse=True))
+     + r")\b)", "right"),
     (r"(?<!\bthe )(?<!\blong )(?<!\bsome )(?<!\bbit )(?<!\bfar )(?<!\ball )"
      r"(?<!\bany )(?<!\bno )(?<!\bone )(?<!\bthis )(?<!\bthat )(?<!\bwhich )\bway from\b",
      "away from"),  # heard "mover way from", "move way from"
 ))
+# "take twenty percent off the pressure", "knock a bit off the speed": that much less of it
+_TAKE_OFF_RE = re.compile(r"\b(?:take|knock|shave|cut|trim|drop)(?: about| maybe| roughly)?"
+                          r" (\d+ percent|a (?:bit|little|touch|third|quarter|tad)|half)"
+                          r" off (?:of )?(?:the |your )?(pressure|force|speed|pace)\b")
 _ROUGHLY_RE = re.compile(r"\broughly (?=(?:a|an|one|two|three|four|half|twice|double|triple"
                          r"|the same|as|by|\d+)\b)")
 
@@ -313,7 +322,8 @@ def basic(text: str) -> str:
     t = " ".join(t.split())
     t = re.sub(r"^(?:, )+|(?: ,)+$", "", re.sub(r"(?:, )+,", ",", t)).strip(" ,")
     t = t.replace(" ,", ",")
-    return _PERCENT_RE.sub(lambda m: f"{_number_value(m.group(1))} percent", t)
+    t = _PERCENT_RE.sub(lambda m: f"{_number_value(m.group(1))} percent", t)
+    return _TAKE_OFF_RE.sub(r"\1 less \2", t)
 
 
 @lru_cache(maxsize=64)

@@ -192,6 +192,11 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                     elif s < 0:  # "keep your distance": from the place asked about, if any
                         pos.append(Intent("position", s, k, graded, "landmark", (),
                                           mode="attract", implicit=True))
+                    elif parse.mentioned_names and re.fullmatch(
+                            r"(?:stay|keep|get|come|be) (?:\w+ )?close", m.group(0)):
+                        # "stop there for the nappies, stay close": the place said before
+                        pos.append(Intent("position", s, k, graded, "landmark",
+                                          tuple(parse.mentioned_names), mode="attract"))
                     else:  # "more on the left side": leave the words to the frame
                         used.remove(m.span())
                         parse.unclear = True
@@ -266,6 +271,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                                       r"|wiper|duster|squeegee|robot))(?: \w+)? $",
                                       clause[:m.start()]):
                 continue  # "turn the telly down": some other thing, not the motion
+            if cues and m.group(0) in ("above", "below", "beneath") and not re.search(
+                    r"\b(?:move|go|come|shift|work|get|aim|head|stay|keep|slid|lift)\w*\b",
+                    clause[:m.start()]):
+                continue  # "press firmer just above the knee": where, not a move
             used.append(m.span())
             pre = clause[:m.start()]
             too_far = bool(re.search(r"\b(?:too|so|that|this) far(?: \w+)? $", pre))
@@ -345,6 +354,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             bare_back = re.search(r"\b(?:go|come|head)(?:ing)? back$", clause[:m.end()])
             if (stage == "retreat" or bare_back) and cues and word.startswith("back"):
                 pass  # "when you're done, go back faster": the retreat, said twice
+            elif wall and word == "back" and wall.start() <= m.end() <= wall.end() + 1:
+                pass  # "towards the back edge" of a worktop: its far side (forward, below)
             elif not re.match(r"\s*(?:wrist|elbow|shoulder|arm|hand|side of (?:my|your))",
                               clause[m.end():m.end() + 20]):
                 d = lx.SHIFT_DIRS[word]
@@ -540,8 +551,12 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             continue
         if not pending_scope and any(g for _, g in groups) and pt.REASON.match(c):
             continue  # "less pressure on my wrist, it's tender": the reason, not a new change
+        if not pending_scope and pt.CONTACT_REASON.match(c) and any(
+                it.quantity == "position" for _, g in groups for it in g):
+            continue  # "bit lower, you're barely touching the top": why it should move
         got = _clause(pending_scope + c, info, p, raw_question)
         if not got and i + 1 < len(clauses) and own_scope(c, info) and not fixing \
+                and not pt.STOP_HERE.search(c) \
                 and (not pt.UNCLEAR.search(c) or has_cue(clauses[i + 1])):
             pending_scope += c + " "  # "near my wrist, go slower"; "at the end, when you leave"
             continue
@@ -626,6 +641,13 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         ref = prev[0]
         groups[i] = (c, [_scoped(it, ref) for it in got])
         leads[i] = True
+    for i in range(len(groups) - 1):
+        c, got = groups[i]
+        said_next = {n for it in groups[i + 1][1] if it.quantity != "position" for n in it.names}
+        if got and pt.MIND.match(c) and all(
+                it.quantity == "position" and it.mode == "attract" and it.sign < 0
+                and set(it.names) & said_next for it in got):
+            groups[i] = (c, [])  # "mind the pins, lighter by the pincushion": only the lighter
     # "slower and gentler near my mouth": a bare first change shares the next one's place
     for i in range(len(groups) - 1):
         c, got = groups[i]

@@ -46,6 +46,8 @@ ATTRACT_STRONG = rx(r"(?<=itch is )(?:more |further |more like )?(?:over |up |do
                     r"|concentrate (?:more )?(?:on|near|around|at)"
                     r"|focus (?:more )?(?:near|around|at)"
                     r"|over to|aim for|head (?:for|to)|lean in|come in|move in|hug(?:ging)?"
+                    r"|(?:stay|keep|get|come|be) (?:nice and |really |very |right |in )?close"
+                    r"(?= *$| please| there| by| in| for)"
                     r"|(?:get|go|reach|work|wipe|clean|scrub|dust) (?:\w+ly )?(?:right )?(?:down )?"
                     r"(?:in )?"
                     r"(?:under|underneath|beneath|behind|in behind|into|round the back of)"
@@ -125,7 +127,7 @@ STAGES = (
                    r"|com(?:e|es|ing) back|go(?:ing)? back|head(?:s|ing)? back|return(?:s|ing)?"
                    r"|withdraw(?:s|ing)?|(?:are )?done|com(?:e|es|ing) (?:off|away)"
                    r"|mov(?:e|es|ing) off"
-                   r"|(?:are )?all done|finish(?:ed)?"
+                   r"|(?:are )?all (?:done|finished)|finish(?:ed)?"
                    r"|lift(?:s|ing)? (?:off|up)"
                    r"|(?:tak|bring|brought|pull|draw|lift|mov|carr|swing|put|tuck)\w*"
                    r" (?:it|that|the \w+"
@@ -399,6 +401,7 @@ MOVE_VERB = rx(r"go(?:es|ing)?|mov(?:e|es|ing)|stay(?:ing)?|com(?:e|ing)|get(?:t
 # complaint ("a bit up", "too far down", "move it up", "go back up")
 MOVED = re.compile(r"(?:\b(?:move|moving|moved|go|going|goes|went|come|coming|came|shift\w*"
                    r"|slid\w*|pull\w*|get|getting|bring\w*|brought|take|taking|work\w*|head\w*|lift\w*|rais\w*"
+                   r"|drop\w*|sink\w*|dip\w*"
                    r"|lower\w*|put|keep|stay|aim\w*|reach\w*|start\w*|finish\w*|wip\w*|scrub\w*"
                    r"|rub\w*|scratch\w*|brush\w*|wash\w*|dry\w*|dried|stroke\w*|push\w*|carr\w*|hold\w*"
                    r"|stretch\w*|edg\w*|inch\w*|creep\w*|nudg\w*|sweep\w*|clean\w*|do|doing|apply\w*"
@@ -417,7 +420,8 @@ SELF_FIX_ONLY = re.compile(r"(?:(?:no|nope|sorry|hang on|wait|actually|oops|i me
 SELF_FIX = re.compile(r"^(?:(?:no|nope)(?: no)*(?:$| sorry| wait| i mean| i meant| hang on"
                       r"| actually)|sorry|i mean|i meant|hang on|wait|actually|or rather"
                       r"|make that|oops|scratch that)\b")
-KEEP = re.compile(r"^(?:but |and )?(?:it is |that is )?(?:just |only )?the \w+ (?:bit|part)"
+KEEP = re.compile(r"^(?:but |and )?(?:it is |that is )?(?:just |only )?the \w+(?: (?:bit|part)"
+                  r"|(?<=ing))"
                   r" (?:that )?(?:i|you) (?:want|like|need|prefer)(?: it| them| kept)?"
                   r" (?:slow|gentle|soft|firm|hard|fast|quick|light|steady)$"
                   r"|^(?:the )?[a-z]+(?: [a-z]+){0,4} (?:is|are) (?:fine|okay|all right|alright"
@@ -431,6 +435,14 @@ PUT_ON = re.compile(r"\bput (?:(?:some|more|a bit|a little|a bit more|a little m
                     r"(?:on|onto|in|into) (?:the|my|your|a) "
                     r"|\b(?:clear|tidy|take|put|move|stack|load)\w* (?:the |my |those |these )?\w+"
                     r"(?: away)? (?:into|in) (?:the|a) (?:dishwasher|sink|bin|cupboard|drawer)")
+# "mind my elbow, be softer there": a warning that says where the change after it goes
+MIND = re.compile(r"^(?:but |and |just |oh )*(?:mind|watch|careful (?:of|with|around|near)"
+                  r"|be careful (?:of|with|around|near)) (?:the|my|your|those|these) ")
+# after a move, how it touches is why ("lift up slightly, you're dragging")
+CONTACT_REASON = re.compile(r"^(?:because |as |since |cos )?(?:you are|it is|you keep|it keeps"
+                            r"|the \w+ is) (?:just |only |still |barely |hardly |only just )?"
+                            r"(?:dragging|scraping|catching|snagging|skimming|(?:barely|hardly"
+                            r"|only just|not really|not even) touching)\b")
 SUBJECT = re.compile(r"^(?:the|our|this|that) ([a-z]+)(?: \w+)? (?:is|are|was|were|keeps|goes"
                      r"|gets|is not|are not|isn't)\b")
 ALONG_BODY = re.compile(r" (?:my|the|your) (?:whole )?(?:" + body_word_pattern() + r")\b")

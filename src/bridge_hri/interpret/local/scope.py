@@ -77,11 +77,18 @@ class SceneInfo:
         body = [n for n in self.visited if is_body(n)]
         if not body:
             return None
+        # ranks along the chain that holds most of the places worked on (the hips of a low-back
+        # rub are the bottom of the back, not the top of the leg)
+        chain = max(CHAINS, key=lambda c: sum(split_side(n)[1] in c for n in body))
+        on_chain = [n for n in body if split_side(n)[1] in chain]
+        if on_chain:
+            body = on_chain
+
         def rank(name: str) -> int:
             base = split_side(name)[1]
-            for chain in CHAINS:
-                if base in chain:
-                    return chain.index(base)
+            for c in (chain, *CHAINS):
+                if base in c:
+                    return c.index(base)
             return 0
         return max(body, key=rank) if direction > 0 else min(body, key=rank)
 
