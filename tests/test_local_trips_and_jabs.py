@@ -397,6 +397,52 @@ def test_stop_worrying_is_not_a_stop() -> None:
     assert effects(ask(LOW_BACK, "You can stop fretting, it's fine.")) == {}
 
 
+CARDIGAN = "cases/heldout18/scenes/cardigan.yaml"
+TUMMY = "cases/heldout18/scenes/tummy-massage.yaml"
+ROUND_TWELVE_HELDOUT18_PHENOMENA = [
+    # tugging or dragging at a place is force there, not speed
+    (CARDIGAN, "Watch my wrist, stop tugging at it.", {"right wrist.force": "down"}),
+    # "too far to my left" is a move the other way
+    (CARDIGAN, "You've gone too far to my left, bit more to the right.", {"shift": "right"}),
+    # "while you're really <doing it>" is the contact
+    (CARDIGAN, "When you're really pulling it through, go slower.",
+     {"wp.velocity": "3,4,5,6,7,8,9,10,11", "wp.velocity.dir": "down"}),
+    # "higher off my shoulder" in a frame is the frame's up, not away from the shoulder
+    (CARDIGAN, "Lift it a touch higher off my shoulder and push harder.",
+     {"force": "up", "shift.up": "up"}),
+    # doing something up is not a move; a name after "Right," is someone else
+    (CARDIGAN, "Do your zip up later.", {}),
+    (CARDIGAN, "Right, Pauline, the kettle's on.", {}),
+    # "mind X" then a bare change: the change at X
+    (TUMMY, "mind my belly button, a bit softer", {"belly button.force": "down"}),
+    (TUMMY, "mind my belly button and go slower", {"belly button.velocity": "down"}),
+    # belly button, navel and rib cage are body places; "lift hip" is heard for "left hip"
+    (TUMMY, "gentler round the navel", {"belly button.force": "down"}),
+    (TUMMY, "softer near the rib cage", {"ribs.force": "down"}),
+    (TUMMY, "slower by my lift hip", {"left hip.velocity": "down"}),
+    # how the person feels is not a speed; reassurance is not a stop
+    (TUMMY, "I'm feeling rather sluggish today.", {}),
+    (TUMMY, "You can stop fussing over me, I'm fine.", {}),
+    # "sluggish" asks for more speed, even as a complaint
+    ("scratching", "It's very sluggish.", {"velocity": "up"}),
+    # "no need to ... quite so hard" is less
+    ("scratching", "there's no need to dig in quite so hard", {"force": "down"}),
+    ("scratching", "go on, a little sofa", {"force": "down"}),
+    # racing off is the speed of the way out
+    ("scratching", "Don't race off afterwards.", {"wp.velocity": "13,14",
+                                                 "wp.velocity.dir": "down"}),
+    # "the picture above the fireplace" says which thing, not a move
+    ("table-wiping", "Give the picture above the radiator a wipe later.", {}),
+]
+
+
+def test_back_how_it_was_at_the_start_undoes_every_change() -> None:
+    first = ("Go slower.", "global:\n    velocity: 1/2.0\nI'm slowing down.")
+    second = ("Slower again.", "global:\n    velocity: 1/1.5\nEven slower.")
+    reply = ask("bathing", "Put it all back the way it was to begin with.", (first, second))
+    assert reply.modification.velocity == pytest.approx(3.0)
+
+
 # every table above: (scene, utterance, the effects a correct reply has)
 @pytest.mark.parametrize(("scene", "utterance", "expected"), [
     *PUSHING_A_TOOL_INTO_A_PLACE_IS_FORCE_THERE,
@@ -410,6 +456,7 @@ def test_stop_worrying_is_not_a_stop() -> None:
     *ROUND_NINE_HELDOUT14_PHENOMENA,
     *ROUND_NINE_HELDOUT15_PHENOMENA,
     *ROUND_TEN_HELDOUT17_PHENOMENA,
+    *ROUND_TWELVE_HELDOUT18_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

@@ -60,22 +60,28 @@ _PART_MODIFIERS = ("inner", "outer", "upper", "lower", "top", "bottom", "front",
 
 
 _PART_NOUNS = ("crease", "bone", "blade", "joint", "pit", "tip", "area", "region", "fold", "pad",
-               "bump", "side", "top", "bit", "nape")
+               "bump", "side", "top", "bit", "nape", "button")
+
+
+# everyday names of a part on a chain ("belly button" sits on the stomach, "ribs" on the chest)
+_PART_ALIASES: Mapping[str, str] = {"belly": "stomach", "tummy": "stomach", "navel": "stomach",
+                                    "abdomen": "stomach", "ribs": "chest", "rib": "chest",
+                                    "ribcage": "chest", "breastbone": "chest"}
 
 
 def part_of(base: str) -> str:
     """The part a compound landmark name sits on: "back of neck" -> "neck", "inner wrist" ->
-    "wrist", "shoulder blade" -> "shoulder"; any other name is itself ("table leg" is not a leg,
-    "hand cream" is not a hand)."""
+    "wrist", "shoulder blade" -> "shoulder", "belly button" -> "stomach"; any other name is
+    itself ("table leg" is not a leg, "hand cream" is not a hand)."""
     m = re.search(r"\bof (?:the |my |your )?([a-z]+)$", base)
     if m:
-        return m.group(1)
+        return _PART_ALIASES.get(m.group(1), m.group(1))
     words = base.split()
     if len(words) == 2 and words[0] in _PART_MODIFIERS:
-        return words[1]
+        return _PART_ALIASES.get(words[1], words[1])
     if len(words) == 2 and words[1] in _PART_NOUNS:  # "elbow crease", "shoulder blade"
-        return words[0]
-    return base
+        return _PART_ALIASES.get(words[0], words[0])
+    return _PART_ALIASES.get(base, base)
 
 
 def split_side(name: str) -> tuple[str | None, str]:

@@ -74,6 +74,13 @@ _URGENT = re.compile(r"^(?:(?:oh|ow|ouch|no|wait|whoa|woah|please)[\s,!.]+)*"
                      r"(?:i need|i have to|i want|i am going to|i'm going to|i've got to|i have got"
                      r" to|i gotta|let me|i must|i think i)\b", re.IGNORECASE)
 _SEGMENTS = re.compile(r"[,.!;:?]+")
+# "you can stop fussing, I'm quite comfy": reassurance about the person, not a halt (a bare
+# "stop fussing" still stops: a false stop is safe, a missed one is not)
+_REASSURED = re.compile(r"^(?:you can |you could |no need to |there is no need to )?stop"
+                        r" fuss(?:ing)?(?: (?:over|about|around) (?:me|it))?[\s,.!]+"
+                        r"(?:honestly |really |oh )?(?:i am|i'm|i feel|it is|it's|we are|we're)"
+                        r" (?:\w+ )?(?:fine|comfy|comfortable|okay|ok|alright|all right|good"
+                        r"|grand|happy|cosy|cozy)\b[\s,.!]*$", re.IGNORECASE)
 
 
 def is_explicit_stop(text: str) -> bool:
@@ -83,6 +90,8 @@ def is_explicit_stop(text: str) -> bool:
     stop!", "Ouch. Stop."): a stop said on its own anywhere is a stop.
     """
     t = " ".join(text.strip().split())
+    if _REASSURED.match(t):
+        return False
     if _EXPLICIT.match(t) or _ENDING.match(t) or _HALT_THERE.match(t) or _URGENT.match(t):
         return True
     parts = [p.strip() for p in _SEGMENTS.split(t)]

@@ -28,7 +28,10 @@ def polarity(prefix: str, suffix: str, sign: int, cue: str = "") -> int | None:
     plain = re.sub(r"\bso\s+$", "", prefix) if " " in cue.strip() else prefix
     if re.search(r"\b(?:you|it|this|that) (?:\w+ ){1,2}ever so\s*$", prefix):
         plain = prefix[:prefix.rindex("ever so")] + "so "  # "you come in ever so fast"
-    if pt.NEG.search(pre) or lx.complaint_before(plain, strict=comparative):
+    if pt.NEG.search(pre) or lx.complaint_before(plain, strict=comparative) or re.search(
+            r"\b(?:do not|does not|no|not) (?:need|have|want) (?:you )?to (?:\w+ ){1,5}"
+            r"(?:that|so|as|too|quite so) $", prefix):
+        # ("you don't need to scrape the bowl that hard": past the five-word window)
         flip = not flip  # (not "so lean on it a bit more": "so" before a verb is "therefore")
     if re.search(r"\bless\s+$", prefix) or re.search(r"\bless (?:a bit |so )?$", pre):
         flip = not flip

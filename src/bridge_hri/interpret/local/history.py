@@ -25,6 +25,16 @@ def last_change(context: Context) -> Modification | None:
     return None
 
 
+def all_changes(context: Context) -> Modification | None:
+    """Every change the robot made in the session, composed (None when it made none)."""
+    total: Modification | None = None
+    for ex in context.history:
+        mod = ex.reply.modification
+        if not mod.is_identity() and not mod.stop and not mod.clarification:
+            total = mod.without_flags() if total is None else total.then(mod.without_flags())
+    return total
+
+
 def trend(mod: Modification) -> float:
     """Sum of log multipliers (and signed shift steps): < 0 means the change reduced things."""
     s = math.log(mod.velocity) + math.log(mod.force)
@@ -42,7 +52,7 @@ def reference_change(kind: str, k: float, graded: bool, last: Modification) -> M
     again" for more/less, and a full undo.
     """
     p = math.log(k) / math.log(DEFAULT_K) if graded else 1.0
-    if kind == "undo":
+    if kind in ("undo", "reset"):  # (for a reset, ``last`` is every change composed)
         return last.inverse()
     if kind == "other_way":
         return last.power(-2.0)

@@ -20,6 +20,7 @@ from bridge_hri.interpret.local import lexicon as lx
 from bridge_hri.interpret.local import patterns as pt
 from bridge_hri.interpret.local.cues import has_cue
 from bridge_hri.interpret.local.history import (
+    all_changes,
     correct,
     direction,
     extend,
@@ -100,7 +101,8 @@ _MOSTLY = re.compile(r"^(?:well,? |oh,? |yes,? |yeah,? |erm,? |um,? )*(?:mostly|
                      r"|particularly|just|only)(?: just)? (?:round|around|at|near|by|on|over|where"
                      r"|the|my)\b")
 # "Jenny, could you ...": a name said first, then a comma, speaks to someone else in the room
-_VOCATIVE = re.compile(r"^\s*(?:(?:hey|oh|um|er|so|and|okay|ok) )?([A-Z][a-z]{2,})\s*,")
+_VOCATIVE = re.compile(r"^\s*(?:(?i:hey|oh|um|er|so|and|okay|ok|right|well|now|alright)[,!.]? )?"
+                       r"([A-Z][a-z]{2,})\s*,")
 _NOT_NAMES = frozenset("""
 hmm hmmm mm mmm ow oww ouch oops ooh oh ah ahh aah eek whoa woah hey um uh er erm yikes argh ugh
 wow gosh jeez blimey crikey oi yo sorry excuse wait listen look well actually okay alright right
@@ -404,14 +406,14 @@ class LocalInterpreter:
             if mod.is_identity():
                 return Modification(), "", 0.6
             said = _said_intents(intents, p, info)
-            return mod, assurance(said, seed, self.verbosity, even=even), conf
+            return mod, assurance(said, seed, self.verbosity, even=even and prior is not None), conf
         if context.pending_question and _NO.match(text):
             return Modification(), "", 0.7
         if _RESUME.search(text) and context.last is not None and context.last.reply.stop:
             s = {"full": "Okay, I'll carry on.", "short": "Carrying on.", "silent": ""}
             return Modification(), s[self.verbosity], 0.85  # resume after a stop: no change
         if p.reference is not None:
-            last = prior
+            last = all_changes(context) if p.reference == "reset" else prior
             if last is None and _NEWS.search(text):
                 return Modification(), "", 0.7  # "my physio says I should stretch more"
             if last is None and p.reference == "more" and _CARRY_ON.search(text):
@@ -426,11 +428,11 @@ class LocalInterpreter:
                 return ext, assurance(_said_mod(ext, info), seed, self.verbosity), min(conf, 0.85)
             mod = reference_change(p.reference, p.ref_k, p.ref_graded, last).clamped(
                 lx.K_MIN, lx.K_MAX)
-            undo = p.reference in ("undo", "partial_undo", "other_way")
+            undo = p.reference in ("undo", "partial_undo", "other_way", "reset")
             even = p.reference in ("more", "less")
             said = _said_mod(mod, info)
             return mod, assurance(said, seed, self.verbosity, even=even and not undo,
-                                  undo=p.reference == "undo"), min(conf, 0.9)
+                                  undo=p.reference in ("undo", "reset")), min(conf, 0.9)
         if prior is not None and _MOSTLY.match(text) and p.mentioned_names and not p.missing:
             named = tuple(p.mentioned_names)  # "mostly round the vase": more of it there
             there = extend(prior, named)

@@ -57,6 +57,8 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r"(?! than| strokes?| sweeps?| way| distance)", -1),
     (r"(?:there is |there are |there will be )?(?:in )?no (?:rush|hurry|need to (?:rush|hurry))",
      -1),
+    (r"(?:race|racing|dash|dashing|charge|charging|shoot|shooting|zoom|zooming|whizz|whizzing"
+     r"|scoot|scooting|bolt|bolting)(?= off\b)", +1),  # "don't race off afterwards"
     (r"(?:whizz|whiz|zip|zoom|nip|shoot|dash|scoot|race)(?:es|zes|s|ing|zing|ping|ting)?"
      r" (?:straight |right )?(?:back (?:out|off|away|home)|off|away|out)\b", +1),
     (r"speed (?:it |things |this )?(?:up|along)|(?:zip|zipping|whizz|whizzing|zoom|zooming|race"
@@ -70,7 +72,7 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r"|(?:stay|wait|pause|hover|hold|linger|dwell|sit|hang)(?:s|ing)?(?: there| here| around)?"
      r" too long"
      r"|pick (?:it|the pace|things) up|step it up|accelerate|get a move on"
-     r"|dragg?(?:ing|s)?(?: on)?(?! (?:on |at |across )?(?:my|the|your)\b)"
+     r"|dragg?(?:ing|s)?(?: on)?(?! (?:on |at |across )?(?:my|the|your|it|them|that|this)\b)"
      r"|taking (?:forever|too long|ages|so long)|too long"
      r"|like a (?:snail|turtle|tortoise)|snail pace", +1),
     (r"(?:go|going|take it|nice and|keep it|more) stead(?:y|ily|ier)"
@@ -94,6 +96,10 @@ MASH = (r"(?:mash|squash|squish|crush|yank|wrench|tug)(?:es|ed|ing|s|g|ged|ging)
         r"(?: (?:it|that|the \w+))?"
         r"(?: (?:over|onto|on|into|against|at))?")
 FORCE_CUES: tuple[tuple[str, int], ...] = (
+    # dragging on a place is pulling on the skin there: less force (said as a complaint, also
+    # negated: "don't drag on it like that")
+    (r"(?:(?:dragg?|tugg?)(?:ing|s|ed)? (?:on|at)|pull(?:ing|s|ed)? at)"
+     r"(?= (?:it|them|that|this|my|the|your)\b)", -1),
     (r"(?:press|push)(?:ing)?(?: (?:a|a bit|a little|a tad|a touch|slightly|just|somewhat|much"
      r"|a lot|way|bit|little|tad|touch|notch))+ (?:more|harder|firmer|deeper)"
      r"(?! \w+ly| gentl| soft| light)", +1),
@@ -140,11 +146,12 @@ FINAL_CUES = (r"(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|r
               r"|(?:there is |there are |there will be )?(?:in )?no (?:rush|hurry"
               r"|need to (?:rush|hurry))|(?:barely|hardly|scarcely|not really|not even) touch"
               r"(?:ing|es)?(?: me| it| my \w+)?|dragg?(?:ing|s)?(?: on)?"
-              r"(?! (?:on |at |across )?(?:my|the|your)\b)"
+              r"(?! (?:on |at |across )?(?:my|the|your|it|them|that|this)\b)"
+              r"|(?:dragg?|tugg?)(?:ing|s|ed)? (?:on|at)|pull(?:ing|s|ed)? at"
               r"|taking (?:forever|too long|ages|so long)|too long"
               r"|(?:press|push|scrap|scrub|rubb|grind|dig)(?:ing|es|e|s)? (?:too much|so much"
               r"|too hard|so hard|way too much)"
-              r"|like a (?:snail|turtle|tortoise)|snail pace|" + JAB + "|" + MASH +
+              r"|like a (?:snail|turtle|tortoise)|snail pace|sluggish|" + JAB + "|" + MASH +
               r"|(?:can ?not|barely|hardly|scarcely|do not|can only just) feel"
               r" (?:(?:the|your|this|that) )?\w+")
 # Nouns that name a quantity; the direction then comes from a nearby verb/adjective.
@@ -230,7 +237,10 @@ BODY_WORDS: Mapping[str, str] = {
     "nose": "nose", "jaw": "jaw", "teeth": "teeth", "head": "head", "forehead": "forehead",
     "eyes": "eyes", "eye": "eyes",
     "neck": "neck", "chest": "chest", "stomach": "stomach", "belly": "stomach",
-    "tummy": "stomach", "waist": "waist", "hip": "hip", "hips": "hip", "leg": "leg",
+    "tummy": "stomach", "belly button": "stomach", "bellybutton": "stomach", "navel": "stomach",
+    "tummy button": "stomach", "abdomen": "stomach", "ribs": "chest", "rib": "chest",
+    "ribcage": "chest", "rib cage": "chest", "waist": "waist", "hip": "hip", "hips": "hip",
+    "leg": "leg",
     "legs": "leg", "thigh": "thigh", "knee": "knee", "knees": "knee", "shin": "shin",
     "ankle": "ankle", "ankles": "ankle", "foot": "foot", "feet": "foot", "toes": "toes",
     "lower leg": "lower leg", "torso": "torso", "skin": "skin",
@@ -330,6 +340,15 @@ UNDO = (r"undo|un do|(?:maybe|perhaps|actually|on second thoughts?),? not(?: (?:
         r"|(?:the|that) (?:old|original|previous|earlier|former|usual|normal) (?:way|one|setting"
         r"|speed|pace|pressure|force|version)|(?:that|this|it) (?:is|was|got|feels) (?:even |much "
         r"|a lot |way )?worse|worse (?:now|than before)")
+# every change of the session undone ("put it back how it was at the beginning")
+RESET = (r"(?:how|the way|where|what) (?:it|things|everything|you|they) (?:was|were|started"
+         r"|used to be)(?: \w+)? (?:at the (?:very )?(?:beginning|start)|originally|to begin with"
+         r"|at first|in the first place|when we started)"
+         r"|back to (?:the )?(?:very )?(?:beginning|start|original)(?! of)(?= *$| please|,)"
+         r"|back to square one|(?:start|begin) (?:again |over )?from scratch"
+         r"|undo (?:everything|all (?:of )?(?:that|it|those|them|the changes|my changes))"
+         r"|all the way back(?= *$| to (?:how|the way|the start|the beginning|normal))"
+         r"|reset (?:everything|it|all|the lot)|(?:the|your) original settings?")
 OTHER_WAY = (r"(?:the )?other way(?: around| round)?|(?:the )?opposite(?: way| direction)?"
              r"|wrong (?:way|direction)|other direction|reverse direction"
              r"|i (?:meant|said) the opposite")

@@ -164,8 +164,10 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                 and len(info.person) > 1:  # (a group word: "back", "leg", not "knee")
             continue  # "scrub my back harder" washing the back: the whole task, not one place
         names = tuple(lit or info.body_part(base, side))  # "thumb": the thumb, if it is one
-        if not names and not side and (word in info.task or base in info.task):
-            continue  # "whizzing across my chest" on a chest wipe: the whole task
+        if not side and not lit and (word in info.task or base in info.task) and not any(
+                word in split_side(n)[1] or base in split_side(n)[1] for n in names):
+            continue  # "whizzing across my chest" on a chest wipe: the whole task (not the
+            # breastbone it has as a landmark)
         if names and base in GROUPS and len(info.person) > 1 and set(info.person) <= set(names):
             continue  # "on my arm" while washing the arm: every place worked on, i.e. global
         shown = f"{side} {word}" if side and side != "other" else word
@@ -233,6 +235,8 @@ def own_scope(clause: str, info: SceneInfo) -> bool:
 
 def has_place(clause: str, info: SceneInfo) -> bool:
     """True when ``clause`` names a body part or one of the scene's objects."""
-    if pt.BODY.search(clause):
-        return True
+    if any(m.group(2) != "back" or re.search(r"\b(?:my|your|his|her|the|whole|lower|upper)\s+$",
+                                             clause[:m.start()])
+           for m in pt.BODY.finditer(clause)):
+        return True  # ("go back slowly": a direction, not the back)
     return any(w in info.objects for w in clause.split())

@@ -162,6 +162,9 @@ _QUANTITY_LEAD = frozenset({"much", "more", "less", "the", "some", "of", "little
                             "extra", "lower", "higher", "enough"})
 _DETERMINERS = frozenset({"the", "my", "your", "this", "that", "those", "these", "near", "from",
                           "by", "around", "to", "of", "toward", "towards", "avoid"})
+# words before an infinitive "to" (what follows is a verb, not a name)
+_INFINITIVE_LEAD = frozenset({"need", "want", "have", "going", "trying", "try", "like", "used",
+                              "got", "able", "ought", "supposed", "mean", "meant", "seem"})
 # Second halves of a word the recogniser split in two ("fast or", "jen tell").
 _FRAGMENTS = frozenset({"or", "er", "her", "a", "tell", "bow", "arm", "sure", "ler", "der",
                         "ter", "ther", "tle", "low", "ist", "ow"})
@@ -291,6 +294,12 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
      r"| there| please| round| around| by | with | when | while | over |,)", r"\1 lighter"),
     (r"\b(?:write|rite|wright)(?= (?:" + "|".join(sorted(BODY_WORDS, key=len, reverse=True))
      + r")\b)", "right"),
+    # "press a bit sofa": "softer" (not the sofa itself: "the sofa", "a sofa")
+    (r"(?<!\bthe )(?<!\ba )(?<!\bmy )(?<!\byour )(?<!\bthat )(?<!\bthis )\bsofa(?= *$| please"
+     r"| there| on | near | round | around | by |,)", "softer"),
+    (r"\b(my|the|your) (?:lift|lest|loft)(?= (?:" + "|".join(sorted(BODY_WORDS, key=len,
+                                                                  reverse=True)) + r")\b)",
+     r"\1 left"),
     (r"(?<!\bthe )(?<!\blong )(?<!\bsome )(?<!\bbit )(?<!\bfar )(?<!\ball )"
      r"(?<!\bany )(?<!\bno )(?<!\bone )(?<!\bthis )(?<!\bthat )(?<!\bwhich )\bway from\b",
      "away from"),  # heard "mover way from", "move way from"
@@ -494,7 +503,9 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
             out.append(tok)
             i += 1
             continue
-        named = i > 0 and (toks[i - 1] in _DETERMINERS or toks[i - 1] in scene)
+        named = i > 0 and (toks[i - 1] in _DETERMINERS or toks[i - 1] in scene) and not (
+            toks[i - 1] == "to" and i > 1 and toks[i - 2] in _INFINITIVE_LEAD)
+        # ("no need to creep about": a verb after "need to", not a name)
         common = tok in COMMON_ENGLISH and tok not in CONFUSIONS  # a real word, known
         if common:
             fixed = _best(tok, extra, _scene_keys(extra), scene, named) if named else None

@@ -123,6 +123,12 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         for m in rx.finditer(clause):
             if not free(m.span(), [u for u in used if u not in mention_spans]):
                 continue  # a place may sit inside the cue ("give my elbow more room")
+            if sign == -1 and m.group(0).startswith("off") and "up" in info.frame_dirs \
+                    and re.search(r"\b(?:up|higher)(?: \w+){0,3} $",
+                                  clause[:m.start()]):
+                continue  # "hold it a bit higher off my arm": a height (the frame's up, below)
+            if sign == -1 and cues and m.group(0) == "mind":
+                continue  # "mind my ribs there, a bit gentle": where the gentler goes
             if sign == 1 and wall and m.start() <= wall.start() <= m.end() + 1:
                 continue  # "towards the wall": the frame's forward (below), not a place
             if sign == 1 and cues and arrival and arrival.start() <= m.start() < arrival.end():
@@ -223,7 +229,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                          r"|wind|settle|knock|cool|quiet|scale|toned|dialed|dialled|keep|catch"
                          r"|set|warm|heat|cheer|wake|fill|mess|eat|drink|use|sit|heal|dry|buck"
                          r"|sum|add|break|shut|hang|wash|clear|lock|pack|open|write|look"
-                         r"|finish\w*|wrap\w*|tidy\w*|end|ending|clean|cleaning|mop\w*)"
+                         r"|finish\w*|wrap\w*|tidy\w*|end|ending|clean|cleaning|mop\w*"
+                         r"|do (?:the|my|your|his|her|these|those|them|it)\b(?: \w+)?)"
                          r"(?: \w+){0,3} $",
                          clause[:m.start()])) or (m.group(0) == "down" and re.search(
                     r"\b(?:press|push|bear|weigh|pressing|pushing|presses|pushes)(?: it)? $",
@@ -271,6 +278,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                                       r"|wiper|duster|squeegee|robot))(?: \w+)? $",
                                       clause[:m.start()]):
                 continue  # "turn the telly down": some other thing, not the motion
+            if m.group(0) in ("above", "below", "beneath") and re.search(
+                    r"\b(?:the|a|that|this|those|these) (?!bit\b|little\b|touch\b|tad\b)[a-z]+ $",
+                    clause[:m.start()]):
+                continue  # "the picture above the fireplace": which thing, not a move
             if cues and m.group(0) in ("above", "below", "beneath") and not re.search(
                     r"\b(?:move|go|come|shift|work|get|aim|head|stay|keep|slid|lift)\w*\b",
                     clause[:m.start()]):
@@ -299,9 +310,13 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 pos.append(Intent("position", s_t, k, graded, "landmark", targeted[0].names,
                                   mode="attract"))
                 break
-            vertical = (measured is not None or bool(re.search(r"\b(?:lift|rais)\w*\b", clause))) \
+            off_body = bool(re.search(r"^(?: \w+){0,4} off (?:of )?(?:my|the|your)\b",
+                                      clause[m.end():]))  # "up a bit higher off my arm"
+            vertical = (measured is not None or bool(re.search(r"\b(?:lift|rais)\w*\b", clause))
+                        or off_body) \
                 and ("up" if sign > 0 else "down") in info.frame_dirs \
-                and m.group(0) in ("higher", "lower", "up", "down") and not limb_words
+                and m.group(0) in ("higher", "lower", "up", "down") \
+                and (not limb_words or off_body)
             # ("lift up a fraction higher", "2 cm lower": a height, the frame's up or down)
             if (limb_words or info.anchor_is_limb()) and anchor is not None and not vertical:
                 # ("2 cm higher" is a height: the frame's up, not the next place up the leg)
@@ -359,7 +374,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             elif not re.match(r"\s*(?:wrist|elbow|shoulder|arm|hand|side of (?:my|your))",
                               clause[m.end():m.end() + 20]):
                 d = lx.SHIFT_DIRS[word]
-                if pt.DRIFT.search(clause[:m.end()]) and OPPOSITE.get(d) in info.frame_dirs:
+                overshot = re.search(r"\b(?:too|so) far (?:over |across |out |off )?(?:to )?"
+                                     r"(?:the |my |your )?$", clause[:m.start(m.lastindex or 0)])
+                if (pt.DRIFT.search(clause[:m.end()]) or overshot) \
+                        and OPPOSITE.get(d) in info.frame_dirs:
                     d = OPPOSITE[d]  # "you're wandering off to the right": come back left
                 used.append(m.span())
                 _, k, graded = magnitude(clause, clause[:m.end()], clause[m.end():], 1)
@@ -626,7 +644,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         c, got = groups[i]
         prev = [it for it in groups[i - 1][1] if it.quantity != "position"
                 and it.where in ("landmark", "stage")]
-        if not prev and (pt.THERE.search(c) or pt.ON_IT.search(c)):
+        mind = bool(pt.MIND.match(groups[i - 1][0]))  # "mind my belly button, a bit softer"
+        if not prev and (pt.THERE.search(c) or pt.ON_IT.search(c) or mind):
             # "go nearer the dispenser and slower there", "keep clear of it and slower near it"
             prev = [replace(it, quantity="velocity", mode="") for it in groups[i - 1][1]
                     if it.quantity == "position" and it.mode == "attract" and it.names
@@ -634,9 +653,9 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         same = bool(prev) and all(any(it.quantity == q.quantity and it.sign == q.sign
                                           for q in prev) for it in got)
         if not got or not prev or own_scope(c, info) or not (
-                leads[i - 1] or pt.THERE.search(c) or same or pt.ON_IT.search(c)) or not all(
-                it.where == "global" and not it.explicit_global and it.quantity != "position"
-                for it in got):
+                leads[i - 1] or pt.THERE.search(c) or same or pt.ON_IT.search(c) or mind) \
+                or not all(it.where == "global" and not it.explicit_global
+                           and it.quantity != "position" for it in got):
             continue
         ref = prev[0]
         groups[i] = (c, [_scoped(it, ref) for it in got])
@@ -730,7 +749,9 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                 p.ref_k, p.ref_graded = grade(text)
                 break
     if not p.intents:
-        if pt.UNDO.search(text):
+        if pt.RESET.search(text):
+            p.reference = "reset"  # "back how it was at the beginning": every change undone
+        elif pt.UNDO.search(text):
             p.reference = "undo"
         elif pt.OTHER.search(text):
             p.reference = "other_way"

@@ -115,6 +115,10 @@ STAGES = (
                    r"|second|opening|closing) (?:pass|stroke|wipe|go|round|sweep|scratch|row|run"
                    r"|lap|swipe)(?:es|s)?"
                    # "the rubbing part itself", "just the washing bit": the work, not the moves
+                   # "while you're actually drawing it on", "during the actual rubbing"
+                   r"|(?:while|when|as) (?:you are |it is |you )?(?:actually|really) \w+ing"
+                   r"(?: (?:it|them|me|my \w+|the \w+))?(?: on| in| off| up)?"
+                   r"|(?:during|for|in) the (?:actual|real) \w+ing"
                    r"|the (?:actual |real )?(?:rubbing|washing|scrubbing|wiping|scratching"
                    r"|cleaning|massaging|drying|polishing|dusting|brushing|creaming|shaving"
                    r"|touching|working) (?:part|bit|stage|itself)")),
@@ -144,7 +148,10 @@ STAGES = (
                    r"|(?:whip|tak|bring|swing|carr|mov|zip|pull|send|whisk)\w* (?:it|the \w+) back"
                    r"(?= (?:down |over )?to )"
                    r"|(?:nip|pop|zip|whizz|scoot|dash|hurr)\w* back(?= (?:down |over |up )?to )"
-                   r"|(?:rush|hurry|dash|charge|race|whizz|shoot)\w* off|\bafterwards\b"
+                   # ("don't hurry off": the stage is the "off", the hurrying is the speed)
+                   r"|(?:(?<=rush )|(?<=rushing )|(?<=hurry )|(?<=hurrying )|(?<=dash )"
+                   r"|(?<=race )|(?<=racing )|(?<=whizz )|(?<=shoot )|(?<=charge )"
+                   r"|(?<=dashing )|(?<=charging ))off|\bafterwards\b"
                    r"|(?:when|while|as|once) (?:you )?go(?:es|ing)? off\b"
                    r"|after (?:the |each |every |your )?(?:touching|feeding|wiping"
                    r"|scratching|washing|scrubbing|cleaning|rubbing|dusting|polishing)"
@@ -317,6 +324,7 @@ SPLIT = re.compile(r"\s*(?:,|;|\band\b(?! a half)(?! (?:are |you are |you |it is
                    r"|\bas well as\b"
                    r"|\bwhile also\b|\band also\b)\s*")
 UNDO = rx(lx.UNDO)
+RESET = rx(lx.RESET)
 OTHER = rx(lx.OTHER_WAY)
 PARTIAL = rx(lx.PARTIAL_UNDO)
 MORE = rx(lx.MORE)
@@ -374,8 +382,10 @@ ACK = re.compile(r"^(?:oh |yes |yeah |okay |ah |ahh |wow |great |good |mmm |oh y
                  r"better)(?: now| thanks| thank you| like that| keep it like that)*$")
 SELF = re.compile(r"(?:\bi (?:feel|am|was|felt|get)|\bi am feeling|\bwe are|\bhe is|\bshe is"
                   r"|\bthey are|\bmy (?!\w+ (?:is|feels) (?:too|so))\w+ (?:is|was))"
-                  r"(?: (?:so|very|really|kind of|a bit|pretty))?\s*$")
-ADDRESS = rx(r"you|it|this|that|go|move|be|please|could|can|would|the robot|make|keep|get")
+                  r"(?: (?:so|very|really|kind of|a bit|pretty|ever so|rather|quite|a little"
+                  r"|awfully|terribly|dreadfully|a tad))*\s*$")
+ADDRESS = rx(r"you|it|this(?! (?:morning|afternoon|evening|week|weekend|month|year)\b)|that|go"
+             r"|move|be|please|could|can|would|the robot|make|keep|get")
 QUESTION_START = re.compile(r"^(?!how about|what about|why not|what if|do you (?:think|mind|reckon)"
                             r"|is it possible|is there (?:any )?way|are you able|would it be"
                             r"|do you want to)(?:how|what|why|where|who"
