@@ -443,6 +443,52 @@ def test_back_how_it_was_at_the_start_undoes_every_change() -> None:
     assert reply.modification.velocity == pytest.approx(3.0)
 
 
+SHAMPOO = "cases/heldout19/scenes/b-shampoo.yaml"
+TROLLEY = "cases/heldout19/scenes/tea-trolley.yaml"
+BOOKCASE = "cases/heldout19/scenes/bookcase-dusting.yaml"
+TROUSERS = "cases/heldout19/scenes/b-trousers.yaml"
+ROUND_THIRTEEN_HELDOUT19_PHENOMENA = [
+    # "the top" and "the back" where the scene has the top and back of the head
+    (SHAMPOO, "Be gentler along the top.", {"top of the head.force": "down"}),
+    (SHAMPOO, "Firmer round the back, please.", {"back of the head.force": "up"}),
+    # "year" heard for "ear"; the head is every place of a head wash
+    (SHAMPOO, "Mind my right year.", {"right ear.attract": "down"}),
+    (SHAMPOO, "You're rubbing too hard on my head.", {"force": "down"}),
+    # carrying it in to someone, coming at a thing: the approach
+    (SHAMPOO, "Carry it in to her more slowly.", {"wp.velocity": "1,2", "wp.velocity.dir": "down"}),
+    # "can" is a modal, not a tin; leaning on the thing worked on is force
+    (TROLLEY, "Could you go three times quicker?", {"velocity": "up"}),
+    (TROLLEY, "Ease off leaning on it, the castors squeak.", {"force": "down"}),
+    # "a bit of a rush" is too fast
+    (TROLLEY, "It's all a bit of a rush, this.", {"velocity": "down"}),
+    # creeping about by a thing: too slow there
+    (BOOKCASE, "Quit creeping about by the candlestick.", {"brass candlestick.velocity": "up"}),
+    # a story about a thing in the scene asks nothing
+    (BOOKCASE, "That candlestick was my mother's, you know.", {}),
+    # "the back of the shelf" is its far side, forward
+    (BOOKCASE, "Push on a bit more towards the back of the shelf.", {"shift": "forward"}),
+    (BOOKCASE, "Nudge over to the write a little.", {"shift": "right"}),
+    # nipping back to the start is the speed of the way back
+    (BOOKCASE, "When you've finished the shelf, nip back to where you started.",
+     {"wp.velocity": "17,18", "wp.velocity.dir": "up"}),
+    # "when the spoon's nearly at my mouth" is where, and "is right at" is no satisfied remark
+    ("feeding", "Slow right down when the spoon's nearly at my mouth.", {"mouth.velocity": "down"}),
+    # pushing a tool in too far is too close, not too hard
+    ("feeding", "Don't push the spoon in so far.", {"mouth.attract": "down"}),
+    # scraping the material along a place so hard is force there
+    (TROUSERS, "You're scraping the fabric along my shin ever so hard.",
+     {"right ankle.force": "down", "right knee.force": "down"}),
+    # "please" then a reason: the request stays global
+    (TROUSERS, "a bit slower please my hip is stiff today", {"velocity": "down"}),
+]
+
+
+def test_the_same_on_the_other_side_after_a_move_away() -> None:
+    first = ("Keep clear of my left ear.", "left ear:\n    attract: 1/2.0\nI'll keep clear.")
+    got = effects(ask(SHAMPOO, "Same again on the other side.", (first,)))
+    assert got == {"right ear.attract": "down"}
+
+
 # every table above: (scene, utterance, the effects a correct reply has)
 @pytest.mark.parametrize(("scene", "utterance", "expected"), [
     *PUSHING_A_TOOL_INTO_A_PLACE_IS_FORCE_THERE,
@@ -457,6 +503,7 @@ def test_back_how_it_was_at_the_start_undoes_every_change() -> None:
     *ROUND_NINE_HELDOUT15_PHENOMENA,
     *ROUND_TEN_HELDOUT17_PHENOMENA,
     *ROUND_TWELVE_HELDOUT18_PHENOMENA,
+    *ROUND_THIRTEEN_HELDOUT19_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

@@ -42,7 +42,7 @@ GROUPS: Mapping[str, tuple[str, ...]] = {
     "thigh": ("knee", "thigh", "hip"),
     "foot": ("toes", "foot", "ankle"),
     "face": ("mouth", "nose", "chin", "cheek", "eyes", "forehead", "lips"),
-    "head": ("head", "forehead", "eyes", "nose", "mouth", "chin", "cheek", "lips"),
+    "head": ("head", "forehead", "eyes", "nose", "mouth", "chin", "cheek", "lips", "ear"),
     "torso": ("chest", "stomach", "waist", "back", "lower back", "upper back"),
     "back": ("lower back", "back", "upper back", "shoulder blade"),
     "upper back": ("upper back", "shoulder blade"),
@@ -210,6 +210,10 @@ class Landmarks:
             unsided = [n for n in hits if split_side(n)[0] is None]
             chosen = sided or unsided or (hits if side is None else [])
             out.extend(h for h in chosen if h not in out)
+        if base in GROUPS and out:  # a group holds the compound places on it ("top of the head")
+            on = [n for n in self.names if n not in out and split_side(n)[1] not in bases
+                  and part_of(split_side(n)[1]) in bases and split_side(n)[0] in (None, side)]
+            out.extend(on)
         if not out:  # "neck" for "back of neck", "wrist" for "inner wrist": the part it is on
             hits = [n for n in self.names if part_of(split_side(n)[1]) in bases] or [
                 n for n in self.names if len(base) >= 5 and " " not in split_side(n)[1]

@@ -161,6 +161,23 @@ def _on_side(names: Iterable[str], side: str, info: SceneInfo) -> tuple[str, ...
                                for n in info.body_part(split_side(name)[1], side)))
 
 
+def _other_side(text: str, prior: Modification | None, info: SceneInfo) -> tuple[str, ...]:
+    """The last change's places on the side now named ("... my right foot" - "the left"; "the
+    other side" after a change on one side), or ()."""
+    if prior is None:
+        return ()
+    side = re.search(r"\b(?:my|the) (left|right)(?: one| side)?\b", text)
+    named = side.group(1) if side else None
+    if named is None and re.search(r"\bthe other (?:side|one)\b", text):
+        sides = {split_side(n)[0] for n in prior.landmarks} - {None}
+        if len(sides) == 1:
+            named = "right" if sides == {"left"} else "left"
+    if named is None:
+        return ()
+    return _on_side([n for n in prior.landmarks if split_side(n)[0] not in (None, named)],
+                    named, info)
+
+
 def _clamp(k: float) -> float:
     return min(max(k, lx.K_MIN), lx.K_MAX)
 
@@ -412,6 +429,11 @@ class LocalInterpreter:
         if _RESUME.search(text) and context.last is not None and context.last.reply.stop:
             s = {"full": "Okay, I'll carry on.", "short": "Carrying on.", "silent": ""}
             return Modification(), s[self.verbosity], 0.85  # resume after a stop: no change
+        if p.reference in ("more", "extend") and prior is not None and not p.mentioned_names \
+                and re.search(r"\bthe other (?:side|one)\b", text) \
+                and (ext := extend(prior, _other_side(text, prior, info))) is not None:
+            # "same again on the other side" after "keep clear of my left ear"
+            return ext, assurance(_said_mod(ext, info), seed, self.verbosity), min(conf, 0.85)
         if p.reference is not None:
             last = all_changes(context) if p.reference == "reset" else prior
             if last is None and _NEWS.search(text):
@@ -439,11 +461,7 @@ class LocalInterpreter:
             if there is not None:
                 return (there.clamped(lx.K_MIN, lx.K_MAX),
                         assurance(_said_mod(there, info), seed, self.verbosity), min(conf, 0.85))
-        side = re.search(r"\b(?:my|the) (left|right)(?: one| side)?\b", text)
-        # the last change's places on the side now named ("... my right foot" - "the left")
-        other_side = _on_side([n for n in prior.landmarks
-                               if split_side(n)[0] not in (None, side.group(1))],
-                              side.group(1), info) if prior is not None and side else ()
+        other_side = _other_side(text, prior, info)
         if other_side and not p.intents and not p.mentioned_names and pt.EXTEND.search(text):
             ext = extend(prior, other_side) if prior is not None else None  # "the same on the left"
             if ext is not None:

@@ -51,6 +51,7 @@ NEGATIONS = ("not", "never", "stop", "quit", "without", "nor")
 # up), -1 "less of it". Complaint words ("too fast") flip the sign in the parser.
 VELOCITY_CUES: tuple[tuple[str, int], ...] = (
     (r"in (?:about |roughly |around )?half the time", +1),
+    (r"(?:a bit of a|such a|a real|all a|in a|in such a|too much of a) (?:rush|hurry)", -1),
     (r"(?:take|taking|takes) (?:twice|double) as long", -1),
     # "stop at the bowl a bit longer", "take longer over it": more time there, i.e. slower
     (r"(?:a (?:bit|little|touch|tad|moment|second) |much |a lot |a few seconds )?longer"
@@ -60,7 +61,7 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
     (r"(?:race|racing|dash|dashing|charge|charging|shoot|shooting|zoom|zooming|whizz|whizzing"
      r"|scoot|scooting|bolt|bolting)(?= off\b)", +1),  # "don't race off afterwards"
     (r"(?:whizz|whiz|zip|zoom|nip|shoot|dash|scoot|race)(?:es|zes|s|ing|zing|ping|ting)?"
-     r" (?:straight |right )?(?:back (?:out|off|away|home)|off|away|out)\b", +1),
+     r" (?:straight |right )?(?:back (?:out|off|away|home)|back(?= to)|off|away|out)\b", +1),
     (r"speed (?:it |things |this )?(?:up|along)|(?:zip|zipping|whizz|whizzing|zoom|zooming|race"
      r"|racing|breeze|breezing) (?:along|past|through|by)|hurry(?: up)?|rush(?:ing|ed)?"
      r"|pick up the pace"
@@ -86,7 +87,8 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r"|decelerate|ease (?:off|up) (?:on )?the (?:speed|pace)", -1),
     (r"fast(?:er)?|quick(?:er|ly)?|rapid(?:ly)?|speedi(?:er|ly)|speedy|brisk(?:er|ly)?"
      r"|swift(?:er|ly)?|hast(?:y|ier)|zippier|sluggish|snappier|fastest|quickest", +1),
-    (r"slow(?:er|ly|est)?|leisurely|unhurried|steadier|dawdl(?:e|ing)|dither(?:ing)?", -1),
+    (r"slow(?:er|ly|est)?|leisurely|unhurried|steadier|dawdl(?:e|ing)|dither(?:ing)?"
+     r"|creep(?:ing|s)?(?= (?:about|along|around|round|past|by|over|up|in)\b)", -1),
 )
 # jabbing the spoon into the lips is too much force there (said as a complaint, also negated)
 JAB_VERBS = r"jab|pok|prod|stab|ram|jam|shov"
@@ -109,7 +111,8 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"|so hard|way too much)", -1),
     (r"(?:press|push)(?:ing|es)? (?:a lot|that much|really hard|very hard)", +1),
     (r"press(?:ing)? (?:down )?(?:harder|more(?! \w+ly| gentl| soft| light| careful)|firmer|in)"
-     r"|push(?:ing)? (?:harder|more(?! \w+ly| gentl| soft| light)|in)"
+     r"|push(?:ing)? (?:harder|more(?! \w+ly| gentl| soft| light)"
+     r"|in(?! (?:so|too|that) (?:far|deep)))"
      r"|dig(?:ging|s)? in(?:to)?|b(?:ear|ears|earing|ore) down|(?:press|push)(?:ing)? into"
      r"|(?:really|properly|thoroughly|vigorously) (?:scrub|rub|scour|work at|go at|get into"
      r"|work (?:it )?into|work (?:it )?in)"
@@ -120,7 +123,7 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"|(?:press|push)(?:ing|es)? down (?:into|on|onto)(?= (?:the|my|your|it) )"
      r"|(?:press|push)(?:ing|es)? (?:it |the \w+ |that )?(?:on|onto|against|down on|into)"
      r"(?= (?:the|my|your|it|that) )"
-     r"|(?:press|push)(?:ing|es)? (?:it|that|the \w+) in(?! closer)"
+     r"|(?:press|push)(?:ing|es)? (?:it|that|the \w+) in(?! closer| (?:so|too|that) (?:far|deep))"
      r"|put (?:some )?(?:more )?(?:weight|muscle|effort) (?:into|in)", +1),
     (JAB + r"(?= (?:my|the|your) )", -1),
     (r"less of a (?:push|press|shove|squeeze)", -1), (r"more of a (?:push|press|squeeze)", +1),
@@ -152,6 +155,7 @@ FINAL_CUES = (r"(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|r
               r"|(?:press|push|scrap|scrub|rubb|grind|dig)(?:ing|es|e|s)? (?:too much|so much"
               r"|too hard|so hard|way too much)"
               r"|like a (?:snail|turtle|tortoise)|snail pace|sluggish|" + JAB + "|" + MASH +
+              r"|(?:a bit of a|such a|a real|all a|in a|in such a|too much of a) (?:rush|hurry)"
               r"|(?:can ?not|barely|hardly|scarcely|do not|can only just) feel"
               r" (?:(?:the|your|this|that) )?\w+")
 # Nouns that name a quantity; the direction then comes from a nearby verb/adjective.
@@ -213,6 +217,7 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sw
          r"|too close|so close|off (?:of )?my|distance|further away|farther away|not near"
          r"|(?:too|so) near|not (?:so|too|that) (?:close|near)"
          r"|(?:so|too|that|as) (?:far|deep)(?: in| into| inside)"
+         r"|(?<=\w )in (?:so|too|that) (?:far|deep)"
          r"|(?:more|some|a bit more|a little more|extra|enough) (?:space|room|clearance)"
          r"|give (?:me|it|my \w+|the \w+|your \w+)(?: \w+){0,3} (?:space|room|clearance|berth)")
 UP_WORDS = (r"further up|farther up|higher up|higher|up(?:ward|wards)?|above|upper|raise"
@@ -440,7 +445,12 @@ _COMPLAINT = re.compile(
     r"(?<!until )(?<!since )"
     r"(?:you are|you were|you have been|it is|it was|that is) \w+ing"
     r"(?: me| it| things| (?:my|the|your) \w+)?"
-    r"(?: (?:quite|very|really|pretty|kind of|a bit|a little|rather|awfully))?)\s+$")
+    r"(?: (?:quite|very|really|pretty|kind of|a bit|a little|rather|awfully))?"
+    # ("you're dragging the material against my skin quite hard": with a grade after the place)
+    r"|(?:you are|you were|you have been|it is|it was) \w+ing(?: it| (?:my|the|your) \w+)?"
+    r" (?:against|on|into|across|over|along|round|around|at|in) (?:me|(?:my|the|your) \w+)"
+    r" (?:quite|very|really|pretty|kind of|a bit|a little|rather|awfully|ever so|so|far too"
+    r"|way too))\s+$")
 
 
 # ("so" before a comparative is "therefore": "my left is the bad one, so lighter on that side")

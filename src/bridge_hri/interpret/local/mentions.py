@@ -62,6 +62,11 @@ def _named_part(info: SceneInfo, head: str, word: str, side: str | None) -> tupl
     return tuple(sided or hits)
 
 
+def _part_called(info: SceneInfo, head: str) -> tuple[str, ...]:
+    """Body landmarks named "<head> of the ..." ("the top" for the "top of the head")."""
+    return tuple(n for n in info.person if re.match(rf"{head} of\b", split_side(n)[1]))
+
+
 def _end_part(info: SceneInfo, end: str, base: str) -> tuple[str, ...]:
     """The landmark at one end of a part: "lower back", "small of back", "top of arm"."""
     exact = info.body_part(f"{end} {base}", None)
@@ -110,6 +115,11 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
         heard = _sounds_like(w, info) if not info.objects else ()
         if w in FUNCTION_WORDS and not heard:
             continue  # "away from the for to frame": a word the recogniser broke up
+        if w in ("top", "front", "side", "bottom", "base", "crown") and (
+                called := _part_called(info, w)) and not re.match(r" of\b", clause[m.end(1):]):
+            _add(out, parse, (m.start(1), m.end(1)), called, split_side(called[0])[1])
+            taken.append((m.start(1), m.end(1)))  # "slower over the top": the top of the head
+            continue
         if w in _NOT_PLACES and not (heard and clause[m.start(1) - 3:m.start(1)] == "my "):
             continue  # (but "on my next" is heard for "on my neck" where a neck is worked on)
         after = clause[m.end(1):].split(maxsplit=1)
@@ -164,6 +174,9 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                 and len(info.person) > 1:  # (a group word: "back", "leg", not "knee")
             continue  # "scrub my back harder" washing the back: the whole task, not one place
         names = tuple(lit or info.body_part(base, side))  # "thumb": the thumb, if it is one
+        called = ()
+        if not names and not side and not re.match(r" of\b", clause[m.end():]):
+            names = called = _part_called(info, word)  # "at the back": the back of the head
         if not side and not lit and (word in info.task or base in info.task) and not any(
                 word in split_side(n)[1] or base in split_side(n)[1] for n in names):
             continue  # "whizzing across my chest" on a chest wipe: the whole task (not the
@@ -171,6 +184,8 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
         if names and base in GROUPS and len(info.person) > 1 and set(info.person) <= set(names):
             continue  # "on my arm" while washing the arm: every place worked on, i.e. global
         shown = f"{side} {word}" if side and side != "other" else word
+        if called:
+            shown = split_side(called[0])[1]
         if names:
             _add(out, parse, m.span(), names, shown)
         elif heard := _sounds_like(word, info):
@@ -196,6 +211,9 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
     if info.objects:
         for m in re.finditer(r"[a-z0-9]+", clause):
             w = m.group(0)
+            if w in FUNCTION_WORDS and w not in info.object_words and not re.search(
+                    r"\b(?:the|a|an|that|this|my|your|of)\s+$", clause[:m.start()]):
+                continue  # "can you go faster": a modal, not the biscuit tin's "can"
             if w in info.objects and not any(a <= m.start() < b for a, b in taken):
                 # group adjacent words of one multi-word name ("coffee mug")
                 if out and out[-1].end >= m.start() - 1 and set(out[-1].names) & set(

@@ -60,7 +60,9 @@ _CONTRACTIONS = (
      r"|wiring|sibling|darling|during|nothing|anything|everything|stuffing|spring)\b)"
      r"[a-z]+ing\b)", " is"),
     (r"'s(?= (?:too|to|two|so|very|really|a bit|a little|not|fine|good|way|much|quite|perfect|great"
-     r"|okay|ok|better|worse|off|wrong|weird|strange|still|just|kind of|getting|going))", " is"),
+     r"|okay|ok|better|worse|off|wrong|weird|strange|still|just|kind of|getting|going"
+     r"|right (?:at|by|on|in|next|up|against|over)|nearly|almost|at|by|near|close|in my"
+     r"|on my|over my|against))", " is"),
     (r"'s\b", ""), (r"\bgonna\b", "going to"),
     (r"\bwanna\b", "want to"), (r"\bgotta\b", "have to"), (r"\bya\b", "you"),
     (r"\bok\b|\bokay\b", "okay"),
@@ -292,8 +294,10 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\boff you (?:pop|go|trot)\b", "when you leave"),
     (r"\b((?:a )?(?:bit|little|tad|touch|lot)|much|even|slightly) like her(?=$| on | at | near"
      r"| there| please| round| around| by | with | when | while | over |,)", r"\1 lighter"),
+    (r"\b(to|on) (the|your|my) (?:write|rite|wright)\b", r"\1 \2 right"),
     (r"\b(?:write|rite|wright)(?= (?:" + "|".join(sorted(BODY_WORDS, key=len, reverse=True))
      + r")\b)", "right"),
+    (r"\b(my|left|right|your|other) years?\b", r"\1 ear"),  # "my left year"
     # "press a bit sofa": "softer" (not the sofa itself: "the sofa", "a sofa")
     (r"(?<!\bthe )(?<!\ba )(?<!\bmy )(?<!\byour )(?<!\bthat )(?<!\bthis )\bsofa(?= *$| please"
      r"| there| on | near | round | around | by |,)", "softer"),

@@ -169,6 +169,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                     and thing.group(1) not in lx.BODY_WORDS \
                     and not (info.objects and thing.group(1) in info.surface):
                 continue  # "you're catching the cushion underneath": a thing not in the scene
+            if sign == -1 and cues and thing and re.search(r"ing$", m.group(0)) \
+                    and thing.group(1) not in info.objects and thing.group(1) not in lx.BODY_WORDS:
+                used.remove(m.span())
+                continue  # "you're scraping the fabric along my shin so hard": how, not where
             if not targets and re.match(r"(?:skip|miss|leave)\b", m.group(0)):
                 used.remove(m.span())
                 continue  # "skip lunch today": nothing here named to keep off
@@ -441,7 +445,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                               prefix):
             continue  # "no more pressure": not an increase (and not said to be less)
         pol = sign if final else polarity(prefix, suffix, sign, clause[a:b])
-        if pol is None or (pt.SATISFIED.search(clause[a:b + 25]) and not re.search(
+        sat = pt.SATISFIED.search(clause, a)  # (read past the window: "is right at my mouth")
+        if pol is None or (sat is not None and sat.start() < b + 25 and not re.search(
                 r"\b(?:too|not|more|less|er)\b", prefix)):
             continue
         s, k, graded = magnitude(clause, prefix, suffix, pol, clause[a:b])

@@ -175,6 +175,9 @@ STAGES = (
                    r"|on (?:the|your) way (?:back )?home"
                    r"|^(?:the|your) (?:way back|return|way out)"
                    r"|(?:going|heading|coming|getting) (?:back )?home"
+                   r"|(?:(?<=zip )|(?<=whizz )|(?<=nip )|(?<=pop )|(?<=scoot )|(?<=go )|(?<=head )"
+                   r"|(?<=come )|(?<=move )|(?<=get )|(?<=hurry )|(?<=rush ))back to (?:where you"
+                   r" (?:started|began|were)|the start|your (?:spot|place|start))"
                    r"|(?:going|heading|moving) back to (?:the start|where you started|your (?:home"
                    r"|starting|rest) \w+)")),
     ("approach", rx(r"(?:when|while|as|whenever|before|if|where|each time|every time|any time)"
@@ -218,6 +221,10 @@ STAGES = (
                     r"|(?:the (?:bit|part) )?where you (?:come|swoop|move|head|sweep)\w*"
                     r"(?: (?:swooping|sweeping|rushing|flying))? in"
                     r"|(?:com|swoop|mov)\w* in to land"
+                    r"|(?:bring|bringing|carry|carrying|brought)\w* (?:it|that|the \w+) in"
+                    r"(?= to (?:me|him|her|them|my \w+)| towards?\b| (?:a (?:bit|little|lot) |much "
+                    r")?(?:\w+er|\w+ly)\b|$)"
+                    r"|(?:come|coming|comes) at (?:the|my|your|that) \w+"
                     r"|\bcome over(?= (?:a bit |a little |much |a lot )?(?:\w+er|\w+ly)\b)")),
     ("between", rx(r"(?:in )?between (?:the )?(?:strokes|wipes|bites|passes|rows|scratches"
                    r"|spoonfuls"
@@ -322,7 +329,10 @@ SPLIT = re.compile(r"\s*(?:,|;|\band\b(?! a half)(?! (?:are |you are |you |it is
                    r"|clear)\b)|(?<!everywhere )(?<!everything )\bbut\b"
                    r"|\balso\b|\bplus\b|\bthen\b"
                    r"|\bas well as\b"
-                   r"|\bwhile also\b|\band also\b)\s*")
+                   r"|\bwhile also\b|\band also\b"
+                   # "slower please my knees are stiff": the request, then its reason
+                   r"|\bplease\b(?= (?:my|it|i|this|that) (?:\w+ )?(?:is|are|am|feels?|was|were"
+                   r"|hurts?|aches?)\b))\s*")
 UNDO = rx(lx.UNDO)
 RESET = rx(lx.RESET)
 OTHER = rx(lx.OTHER_WAY)
@@ -346,14 +356,14 @@ ELEWHEN_TIME = (r"yesterday|last (?:week|night|month|year|weekend|christmas|summ
 # a sentence about some other thing ("the traffic was slow", "life moves so fast"): its subject
 # is neither the robot, its tool, the motion, the person's body nor anything in the scene
 OTHER_SUBJECT = re.compile(r"^(?:(?:oh|well|honestly|you know),? )*"
-                           r"(?:the |my |our |his |her |their )?"
+                           r"(?:the |my |our |his |her |their |that |this |those |these )?"
                            r"([a-z]+)(?: (?:at|in|on|of|from|near|by|down|up) (?:the |my |a |our )?"
                            r"[a-z]+)? (?:(?:was|were|had been|moved|went|got|ran|drove|felt"
                            r"|seemed)"
                            r"|(?:is|are|moves|goes|gets|runs|drives|feels|seems)(?=.*\b(?:these"
                            r" days|nowadays|always|usually|sometimes|every day|in general"
                            r"|lately)\b))"
-                           r"\b(?!.*\b(?:you|please|could|would|can)\b)")
+                           r"\b(?!.*\b(?:you(?! know\b)|please|could|would|can)\b)")
 MOTION_SUBJECTS = frozenset("""
 it this that you robot arm machine cloth washcloth rag towel sponge spoon fork brush scratcher tool
 gripper movement motion speed pace pressure force touch stroke strokes scratching wiping washing
@@ -421,7 +431,9 @@ MOVED = re.compile(r"(?:\b(?:move|moving|moved|go|going|goes|went|come|coming|ca
                    r"(?: \w+){0,3}\s*$|^\s*$)")
 DRIFT = re.compile(r"\b(?:wander|drift|stray|veer|creep|slid|slip)\w*\b")
 TO_WALL = re.compile(r"\b(?:(?:towards?|nearer|closer to|up to|right up to|over to) the"
-                     r" (?:wall|back)|(?:right )?into the back)(?! of)\b")
+                     r" (?:wall|back)|(?:right )?into the back)(?! of (?!(?:the |this |that )?"
+                     r"(?:shelf|shelves|table|surface|worktop|counter|desk|tray|cupboard|unit"
+                     r"|bench|top|trolley|bookcase|sideboard|dresser|cabinet|mantelpiece)\b))\b")
 FORGET = re.compile(r"^(?:just )?(?:forget|never mind|scrap|ignore|leave) (?:about )?(?:the )?"
                     r"(speed|pace|pressure|force)\b")
 ON_IT = re.compile(r"\b(?:on|(?<!you are )at|around|round|near|by|over|off|onto) (?:it|them)\b")
