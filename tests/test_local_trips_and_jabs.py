@@ -489,6 +489,37 @@ def test_the_same_on_the_other_side_after_a_move_away() -> None:
     assert got == {"right ear.attract": "down"}
 
 
+BENCH = "cases/heldout16/scenes/garden-bench.yaml"
+LAB = "cases/heldout12/scenes/labbench.yaml"
+PATIO = "cases/heldout12/scenes/patiotable.yaml"
+TV_UNIT = "cases/dev4/scenes/tv-unit-dusting.yaml"
+ROUND_FOURTEEN_OLDER_SETS_PHENOMENA = [
+    # in an object scene a body word is the thing's part ("the arm of the bench", "the foot of
+    # the microscope"), and the sentence names the thing
+    (BENCH, "Stay closer to the arm of the bench.", {"armrest.attract": "up"}),
+    (LAB, "Work in tighter round the foot of the microscope.", {"microscope.attract": "up"}),
+    (BENCH, "Get a wriggle on, love.", {"velocity": "up"}),
+    (LAB, "Press down firmly by the pipettes.", {"pipette rack.force": "up"}),
+    # making some other thing stronger is not for the motion; a dislike in life is small talk
+    (LAB, "Could you make the coffee a bit stronger?", {}),
+    (LAB, "Gosh, I do miss the old lab.", {}),
+    # a dislike of what the robot does is asked about
+    ("bathing", "I can't stand it when you do that.", {"clarify": "yes"}),
+    # easy in the air is slowly; "your spot" is the robot's, so the way back to it
+    (PATIO, "On your way back to your spot, go easy.",
+     {"wp.velocity": "23,24", "wp.velocity.dir": "down"}),
+    # "ease off" after "going too fast" is the same slowing down
+    ("bathing", "You're going at it like a bull in a china shop, ease off.", {"velocity": "down"}),
+    # scraping a thing too hard is force there; the way back to the bowl is the trip back
+    ("feeding", "You're scraping the bowl too hard.", {"bowl.force": "down"}),
+    ("feeding", "Once I've swallowed, head back to the bowl quicker.",
+     {"wp.velocity": BACK_TRIP, "wp.velocity.dir": "up"}),
+    # the coming and going is one stage, and "takes forever" is too slow
+    (TV_UNIT, "All that coming and going takes forever.",
+     {"wp.velocity": "1,2,17,18", "wp.velocity.dir": "up"}),
+]
+
+
 # every table above: (scene, utterance, the effects a correct reply has)
 @pytest.mark.parametrize(("scene", "utterance", "expected"), [
     *PUSHING_A_TOOL_INTO_A_PLACE_IS_FORCE_THERE,
@@ -504,6 +535,7 @@ def test_the_same_on_the_other_side_after_a_move_away() -> None:
     *ROUND_TEN_HELDOUT17_PHENOMENA,
     *ROUND_TWELVE_HELDOUT18_PHENOMENA,
     *ROUND_THIRTEEN_HELDOUT19_PHENOMENA,
+    *ROUND_FOURTEEN_OLDER_SETS_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

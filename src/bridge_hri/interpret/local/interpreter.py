@@ -199,7 +199,7 @@ def _display(names: tuple[str, ...], p: Parse, info: SceneInfo, *, own: bool = F
         word = names[0] if names else "that"
         if info.side is not None and word.startswith(info.side + " "):
             word = word[len(info.side) + 1:]
-    body = any(is_body(n) for n in names) or word in lx.BODY_WORDS
+    body = any(is_body(n) for n in names) if names else word in lx.BODY_WORDS
     if not body:
         return f"the {names[0]}" if len(names) == 1 else f"the {word}"
     compound = re.fullmatch(r"(.+) of (?:the |my |your )?(\w+)", word)

@@ -75,6 +75,7 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r"|pick (?:it|the pace|things) up|step it up|accelerate|get a move on"
      r"|dragg?(?:ing|s)?(?: on)?(?! (?:on |at |across )?(?:my|the|your|it|them|that|this)\b)"
      r"|taking (?:forever|too long|ages|so long)|too long"
+     r"|takes? (?:an age|ages|forever|an eternity|a lifetime)"
      r"|like a (?:snail|turtle|tortoise)|snail pace", +1),
     (r"(?:go|going|take it|nice and|keep it|more) stead(?:y|ily|ier)"
      r"|slow(?:ed|s|ing)? (?:it |things |this |yourself )?down|take (?:your|its|it|more|the) time"
@@ -114,6 +115,7 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"|push(?:ing)? (?:harder|more(?! \w+ly| gentl| soft| light)"
      r"|in(?! (?:so|too|that) (?:far|deep)))"
      r"|dig(?:ging|s)? in(?:to)?|b(?:ear|ears|earing|ore) down|(?:press|push)(?:ing)? into"
+     r"|(?:press|push)(?:ing)? (?:down )?(?:properly|firmly|good and hard)"
      r"|(?:really|properly|thoroughly|vigorously) (?:scrub|rub|scour|work at|go at|get into"
      r"|work (?:it )?into|work (?:it )?in)"
      r"|(?:a )?(?:proper|good|real|thorough|decent) (?:scrub|rub|clean|going over)"
@@ -133,7 +135,7 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"|let up|take (?:it|things) easy", -1),
     (r"hard(?:er)?|firm(?:er|ly)?|strong(?:er|ly)?|deep(?:er|ly)?(?! in(?:to)? (?:the|my|your)\b)"
      r"|heav(?:ier|y|ily)"
-     r"|rough(?:er|ly)?|intense|vigorous(?:ly)?|tight(?:er|ly)?|forceful(?:ly)?|brutal"
+     r"|rough(?:er|ly)?|intense|vigorous(?:ly)?|(?<!in )tight(?:er|ly)?|forceful(?:ly)?|brutal"
      r"|hardest|firmest|strongest|deepest", +1),
     (r"timid(?:ly)?|tentative(?:ly)?|gentl(?:e|er|y|est)|soft(?:er|ly|est)?|light(?:er|ly|est)?|weak(?:er)?|tender(?:ly)?|eas(?:ier|ily)"
      r"|delicate(?:ly)?|feather(?:y)?|softl?i?er|smoother", -1),
@@ -152,6 +154,7 @@ FINAL_CUES = (r"(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|r
               r"(?! (?:on |at |across )?(?:my|the|your|it|them|that|this)\b)"
               r"|(?:dragg?|tugg?)(?:ing|s|ed)? (?:on|at)|pull(?:ing|s|ed)? at"
               r"|taking (?:forever|too long|ages|so long)|too long"
+              r"|takes? (?:an age|ages|forever|an eternity|a lifetime)"
               r"|(?:press|push|scrap|scrub|rubb|grind|dig)(?:ing|es|e|s)? (?:too much|so much"
               r"|too hard|so hard|way too much)"
               r"|like a (?:snail|turtle|tortoise)|snail pace|sluggish|" + JAB + "|" + MASH +
@@ -310,6 +313,8 @@ OBJECT_SYNONYMS: Mapping[str, tuple[str, ...]] = {
     "mirror": ("looking glass",), "toolbox": ("tools",), "clock": ("timer",),
     "spool": ("reel", "bobbin"), "spools": ("reels", "bobbins"), "reel": ("spool", "bobbin"),
     "reels": ("spools", "bobbins"), "thread": ("cotton",), "scissors": ("shears",),
+    "armrest": ("arm", "arms"), "headboard": ("head",), "microscope": ("scope",),
+    "umbrella": ("brolly", "parasol"), "parasol": ("umbrella", "brolly"),
 }
 
 # Conversation references.
@@ -391,6 +396,9 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quit
            r"|stop(?:ping|s)? and start(?:ing|s)?|jerky|juddering|stuttering|go smoothly"
            r"|(?:sort|kind) of,? no$|(?:was not|is not|not) (?:very |that |so )?nice\b"
            r"|\bawkward\b|not (?:really |quite )?hitting the spot"
+           r"|^(?:oh,? |ugh,? )?i (?:really )?(?:hate|do not like|can not stand|dislike)"
+           r" (?:this|that"
+           r"|it(?: when you do that)?|how (?:that|this|it) feels)$"
            r"|not doing (?:anything|much|it) for me"
            r"|i do not know(?:,)? (?:it is )?(?:funny|odd|weird)"
            r"|it is (?:just )?(?:funny|odd|weird)$|(?:a bit|just),? i do not know\b"

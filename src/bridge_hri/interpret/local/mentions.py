@@ -125,8 +125,10 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
         after = clause[m.end(1):].split(maxsplit=1)
         if after and after[0] in info.objects:
             continue  # a modifier of a name said next ("the desk lamp")
-        if re.match(r" (?:bit|part|side|end|top|edge|area|spot|patch) of\b", clause[m.end(1):]):
-            continue  # "on the bony bit of my elbow": the place is said after "of"
+        if re.match(r" (?:bit|part|side|end|top|edge|area|spot|patch) of\b", clause[m.end(1):]) \
+                or (re.match(r" of (?:the|my|your|that|this) ", clause[m.end(1):])
+                    and w in ("base", "foot", "bottom", "rim", "lip", "underside", "corner")):
+            continue  # "on the bony bit of my elbow", "round the base of the lamp": said after
         if heard:
             _add(out, parse, (m.start(1), m.end(1)), heard, split_side(heard[0])[1])
         else:
@@ -137,6 +139,11 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
         side, word = m.group(1), m.group(2)
         if word == "back" and info.objects and not info.person:
             continue  # "right into the back by the tiles": the far side of the surface
+        if not side and word in info.objects and not info.person:
+            continue  # "the arm of the bench" in an object scene: the armrest, not a body
+        if not info.person and info.objects and re.match(r" of (?:the|that|this|your|my) ",
+                                                         clause[m.end():]):
+            continue  # "round the foot of the microscope": a part of the thing named next
         if word == "skin" or (word == "back" and not (
                 re.search(r"\b(?:my|your|his|her|the|whole|entire)\s+$", clause[:m.start()])
                 and not re.match(r" (?:of|to|toward|towards|up|down|off|away|out|in|there"
@@ -211,8 +218,10 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
     if info.objects:
         for m in re.finditer(r"[a-z0-9]+", clause):
             w = m.group(0)
-            if w in FUNCTION_WORDS and w not in info.object_words and not re.search(
-                    r"\b(?:the|a|an|that|this|my|your|of)\s+$", clause[:m.start()]):
+            prev_word = clause[:m.start()].split()[-1:]
+            if w in FUNCTION_WORDS and not (prev_word and (
+                    prev_word[0] in ("the", "a", "an", "that", "this", "my", "your", "of")
+                    or prev_word[0] in info.objects)):
                 continue  # "can you go faster": a modal, not the biscuit tin's "can"
             if w in info.objects and not any(a <= m.start() < b for a, b in taken):
                 # group adjacent words of one multi-word name ("coffee mug")

@@ -261,7 +261,7 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
      "stressed"),  # "I'm under a lot of pressure at work"
     (r"\b(slow|speed|calm|ease|settle|turn) (?:her|him|them) (down|up|off)\b", r"\1 it \2"),
     (r"\b(?:step on it|put your foot down|chop chop|get cracking|shake a leg|look lively"
-     r"|get on with it|get a (?:shift|move|wiggle|spurt) on|look sharp)\b", "faster"),
+     r"|get on with it|get a (?:shift|move|wiggle|wriggle|spurt|hurry) on|look sharp)\b", "faster"),
     (r"\b(?:gently|lightly|softly|carefully) does it\b", "be gentler"),
     (r"\bslowly does it\b", "go slower"),
     (r"\bdriving me (?:up the wall|round the bend|mad|crazy|nuts|bonkers|potty)\b", "annoying"),

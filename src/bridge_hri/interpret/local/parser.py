@@ -84,6 +84,15 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             stage_span = (stage_span[0], max(stage_span[1], inside[0].end))
             used.append(stage_span)
             stage_spans.append(stage_span)
+    if stage is not None and not stage_target and find_cues(clause, list(used)):
+        # "after I've taken a bite you can go back to the bowl faster": where the stage goes
+        dest_of = [mm for mm in mentions if mm.names and re.search(
+            r"\b(?:back|return\w*|go|head\w*|come|get) (?:back )?(?:down |up |over )?to"
+            r" (?:the |my |your )?$", clause[:mm.start])]
+        if dest_of:
+            stage_target = dest_of[0].names
+            mentions = [mm for mm in mentions if mm is not dest_of[0]]
+            used.append((dest_of[0].start, dest_of[0].end))
     for mm in mentions:
         used.append((mm.start, mm.end))
     mention_spans = {(mm.start, mm.end) for mm in mentions}
@@ -127,6 +136,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                     and re.search(r"\b(?:up|higher)(?: \w+){0,3} $",
                                   clause[:m.start()]):
                 continue  # "hold it a bit higher off my arm": a height (the frame's up, below)
+            if sign == -1 and re.match(r"scraping|brushing against|catching", m.group(0)) \
+                    and any(c[0] == "force" for c in cues):
+                continue  # "you're scraping the bowl really hard": too much force there
             if sign == -1 and cues and m.group(0) == "mind":
                 continue  # "mind my ribs there, a bit gentle": where the gentler goes
             if sign == 1 and wall and m.start() <= wall.start() <= m.end() + 1:
@@ -414,6 +426,11 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             continue
         if pt.SELF.search(prefix) and not pt.ADDRESS.search(prefix + " " + suffix):
             continue
+        made = re.search(r"\bmake (?:the|my|your|this|that) (\w+)"
+                         r" (?:a (?:bit|little|lot) |much )?$", prefix)
+        if made and made.group(1) not in pt.MOTION_SUBJECTS and made.group(1) not in info.objects \
+                and made.group(1) not in lx.BODY_WORDS and made.group(1) not in lx.QUANTITY_NOUNS:
+            continue  # "make the disinfectant stronger": some other thing, not the motion
         if re.search(r"\b(?:if|in case|otherwise|or else|or) you (?!(?:were|could|would|did"
                      r"|might|went|got|tried)\b)(?:\w+ )?$", prefix) \
                 and not re.match(r"^(?:if|in case)\b", clause):
@@ -467,7 +484,11 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             if not wps and stage_target:  # no such stage around that place: the task's own
                 wps = info.stages_for(stage)
             wps = first_or_last(clause, stage, wps, info.stages.get("start", ()))
-            if quantity == "force" and wps and all(info.f[w - 1] <= 0 for w in wps):
+            in_air = bool(wps) and all(info.f[w - 1] <= 0 for w in wps)
+            if quantity == "force" and in_air and amb:
+                out.append(Intent("velocity", s, k, graded, "stage", stage=stage, waypoints=wps))
+                continue  # "take it easy heading back": easy in the air is slowly
+            if quantity == "force" and in_air:
                 wps = _landing(info, wps, stage)  # force in the air: where it touches down
             if wps:
                 out.append(Intent(quantity, s, k, graded, "stage", stage=stage, waypoints=wps,
@@ -696,6 +717,12 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         # "go easy near the laptop, you're zooming past it": the easing is slowing down there
         intents = [replace(it, quantity="velocity", ambiguous=False) if it.ambiguous else it
                    for it in intents if not (it.quantity == "velocity" and it.where == "global")]
+    if not pt.FORCE_TALK.search(text) and any(
+            it.quantity == "velocity" and it.where == "global" and any(
+                a.ambiguous and a.where == "global" and a.sign == it.sign for a in intents)
+            for it in intents):
+        # "you're going at a right old lick, ease up": the easing is the slowing down
+        intents = [it for it in intents if not (it.ambiguous and it.where == "global")]
     if any(it.ambiguous for it in intents) and not pt.FORCE_TALK.search(text) \
             and not any(it.quantity == "velocity" for it in intents) \
             and any(m.group(0) not in ("easy", "easier", "easily")
@@ -780,7 +807,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             and not re.search(r"\b(?:not|never|no|but)\b", text):
         p.ack = True
         return p
-    if not p.intents and p.reference is None and pt.LIFE.search(text) and not p.mentioned:
+    if not p.intents and p.reference is None and (pt.LIFE.search(text) or (
+            pt.FEELING.match(text) and not has_cue(text))) and not p.mentioned:
         return p  # how the person has been lately: small talk, nothing to ask about
     if not p.intents and p.reference is None:
         short = len(text.split()) <= 4 and not pt.SMALLTALK.search(text)

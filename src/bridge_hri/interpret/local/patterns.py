@@ -46,6 +46,9 @@ ATTRACT_STRONG = rx(r"(?<=itch is )(?:more |further |more like )?(?:over |up |do
                     r"|concentrate (?:more )?(?:on|near|around|at)"
                     r"|focus (?:more )?(?:near|around|at)"
                     r"|over to|aim for|head (?:for|to)|lean in|come in|move in|hug(?:ging)?"
+                    r"|(?:get|go|come|tuck|work|wipe|dust|clean|move) in"
+                    r" (?:a bit |a little |much )?"
+                    r"(?:tighter|closer|nearer|snugger)"
                     r"|(?:stay|keep|get|come|be) (?:nice and |really |very |right |in )?close"
                     r"(?= *$| please| there| by| in| for)"
                     r"|(?:get|go|reach|work|wipe|clean|scrub|dust) (?:\w+ly )?(?:right )?(?:down )?"
@@ -141,7 +144,8 @@ STAGES = (
                    r"|on the way (?:back|out|away)|(?:on|during) (?:the |your )?(?:way back|return"
                    r"|retreat|withdrawal)|going back|moving away from me|away from me after"
                    r"|on your way (?:back|out)"
-                   r"|(?:head|go|com|get|mov)\w* back to (?:your|the) (?:spot|place|corner|base"
+                   r"|(?:(?:head|go|com|get|mov)\w*|on (?:the|your) way) back to (?:your|the)"
+                   r" (?:spot|place|corner|base"
                    r"|home"
                    r"|parking spot|rest position|starting point|start position)"
                    r"|(?:on|during|for) (?:the|your|each) (?:trip|journey|ride|run) (?:back|home)"
@@ -196,7 +200,8 @@ STAGES = (
                     r"|(?:on|during) (?:the |your )?(?:approach|way in|way to me|way over)"
                     r"|com(?:e|ing) (?:toward|towards|to|at) me|before (?:you )?(?:touch|reach)\w*"
                     r"|com(?:e|ing) in|mov(?:e|ing) in"
-                    r"|on (?:the|your) way (?:back )?to (?:my|the|your) \w+"
+                    r"|on (?:the|your) way (?:back )?to (?:my|the|your)"
+                    r" (?!(?:spot|place|corner|base|home|start|parking|rest|starting)\b)\w+"
                     r"|(?:the|your) (?:trip|journey|run|move) (?:in|over|to me|toward me"
                     r"|towards me|(?:up |over |down )?to (?:my|the) \w+)"
                     r"|(?:getting|get|coming|come) (?:over )?to (?:me|you)\b"
@@ -324,7 +329,8 @@ NEG = rx(r"not|never|stop(?! (?:at|by|on|in|there|here|for|over)\b)|quit|nor|wit
          r"|no reason to|need not|no point")
 ENOUGH = rx(r"enough")
 # ("when you have finished and are moving away" is one stage, not two clauses)
-SPLIT = re.compile(r"\s*(?:,|;|\band\b(?! a half)(?! (?:are |you are |you |it is |it )?(?:moving"
+SPLIT = re.compile(r"\s*(?:,|;|(?<!coming )\band\b(?! a half)"
+                   r"(?! (?:are |you are |you |it is |it )?(?:moving"
                    r"|going|pulling|coming|heading|backing|lifting|getting) (?:away|off|back|out"
                    r"|clear)\b)|(?<!everywhere )(?<!everything )\bbut\b"
                    r"|\balso\b|\bplus\b|\bthen\b"
@@ -381,6 +387,11 @@ LIFE = re.compile(r"^(?:oh |well |you know,? |actually,? )*(?:i|we) (?:have been
                   r"|month|year|morning|afternoon|weekend)|lately|recently"
                   r"|these days|all week|since (?:the|my|last|monday|tuesday|wednesday|thursday"
                   r"|friday|saturday|sunday|then)|for (?:days|weeks|months|ages|a while))\b")
+# the person's likes and dislikes in life ("ugh, I hate Mondays"): small talk, unless about this
+FEELING = re.compile(r"^(?:(?:ugh|oh|well|honestly|god|gosh)\s*,?\s*)*(?:i|we) (?:really )?(?:hate"
+                     r"|love|adore|miss|can not stand|dread|loathe|enjoy)"
+                     r" (?!(?:it|this|that|the way|how|when|what|you|your|the feeling|the pressure"
+                     r"|the speed|the pace|being)\b)")
 CONTENT = rx(r"(?:speed|pace|pressure|force|it|this|that|everything) (?:is|feels|seems) "
              r"(?:fine|good|perfect|great|right|nice|okay|just right|comfortable|lovely|ideal)"
              r"|i like (?:the|this|that|it|how)|(?:fast|slow|gentle|soft|firm|hard) enough"
