@@ -520,6 +520,52 @@ ROUND_FOURTEEN_OLDER_SETS_PHENOMENA = [
 ]
 
 
+HANDS = "cases/heldout20/scenes/hand-washing.yaml"
+SIDE = "cases/heldout20/scenes/side-drying.yaml"
+TANK = "cases/heldout20/scenes/fish-tank-glass.yaml"
+RADIATOR = "cases/heldout20/scenes/hall-radiator-shelf.yaml"
+ROUND_FIFTEEN_HELDOUT20_PHENOMENA = [
+    # rubbing a place raw is far too hard there (but "you'll rub it raw" is a reason)
+    ("bathing", "You're rubbing my elbow raw.", {"left elbow.force": "down"}),
+    # a question about some other thing is small talk; "feels ever so strange" is asked about
+    ("bathing", "Is the dog still out in the garden?", {}),
+    ("bathing", "My elbow feels ever so strange.", {"clarify": "yes"}),
+    # "the right one" washing both hands; fingers are on the hand; a side said after a place
+    (HANDS, "Slower on the right one.", {"right wrist.velocity": "down",
+                                         "right hand.velocity": "down"}),
+    (HANDS, "Closer to my fingers on the right, please.", {"right hand.attract": "up"}),
+    # the front and the back of the person in a frame; "work round" towards a side is no detour
+    (SIDE, "A bit more to the front of me.", {"shift": "forward"}),
+    (SIDE, "Work round towards my back a little.", {"shift": "back"}),
+    (SIDE, "When the cloth is actually on me, slow down.",
+     {"wp.velocity": "3,4,5,8,9,10", "wp.velocity.dir": "down"}),
+    (SIDE, "Harder on my hit bone.", {"right hip.force": "up"}),
+    # the trip from the bowl is the way to the person; whisking the spoon away is the way back
+    ("feeding", "The journey over from the bowl could be slower.",
+     {"wp.velocity": "5,6,12,13,19,20", "wp.velocity.dir": "down"}),
+    ("feeding", "Once I've had a mouthful, whisk the spoon away faster.",
+     {"wp.velocity": BACK_TRIP, "wp.velocity.dir": "up"}),
+    ("feeding", "you're pressing the spoon to hard on my lip", {"mouth.force": "down"}),
+    ("feeding", "Quit hurrying me.", {"velocity": "down"}),
+    # "phone" is the telephone's name, not a damaged "photo"
+    (RADIATOR, "Slower round the phone.", {"telephone.velocity": "down"}),
+    # idioms for too fast; sliding off a place is moving away from it
+    ("scratching", "You're going like the wind, calm down.", {"velocity": "down"}),
+    ("scratching", "You're right on the wrist bone, slide off it.", {"left wrist.attract": "down"}),
+]
+
+
+def test_oops_the_other_way_after_a_shift() -> None:
+    first = ("Move left a bit.", "global:\n    shift:\n        left: 0.01\nMoving left.")
+    assert effects(ask(TANK, "Oops, the other way from that.", (first,))) == {"shift.left": "down"}
+
+
+def test_not_quite_that_fast_takes_the_last_change_partly_back() -> None:
+    first = ("Quicker.", "global:\n    velocity: 2.0\nQuicker.")
+    got = ask("scratching", "Mm, not quite that fast.", (first,)).modification.velocity
+    assert 0.5 < got < 1.0
+
+
 # every table above: (scene, utterance, the effects a correct reply has)
 @pytest.mark.parametrize(("scene", "utterance", "expected"), [
     *PUSHING_A_TOOL_INTO_A_PLACE_IS_FORCE_THERE,
@@ -536,6 +582,7 @@ ROUND_FOURTEEN_OLDER_SETS_PHENOMENA = [
     *ROUND_TWELVE_HELDOUT18_PHENOMENA,
     *ROUND_THIRTEEN_HELDOUT19_PHENOMENA,
     *ROUND_FOURTEEN_OLDER_SETS_PHENOMENA,
+    *ROUND_FIFTEEN_HELDOUT20_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

@@ -12,6 +12,7 @@ import re
 import time
 from collections.abc import Iterable
 from dataclasses import replace
+from functools import lru_cache
 
 from bridge_hri.editing import DEFAULT, EditParams
 from bridge_hri.errors import ConfigError
@@ -83,6 +84,11 @@ _NEWS = re.compile(r"^(?:oh,? |look,? |hey,? )?(?:there is|there are|there was|t
                    r"|is that (?:the|my|a|our) \w+"
                    r"|i saw|i can see|someone is|somebody is|the \w+ is|my \w+ is|it is raining"
                    r"|that is (?:the|my|a|our|your) \w+ (?:at|on|in|by|outside)"
+                   # a question about some other thing ("is the telly still on in the other room?")
+                   r"|(?:is|are|was|were|has|have) (?:the|my|our|your) (?!(?:robot|arm|spoon|cloth"
+                   r"|brush|sponge|towel|pressure|speed)\b)\w+ (?:still |already )?(?:on|off|ready"
+                   r"|open|closed|here|there|back|working|done|running|coming|boiled|in|out"
+                   r"|outside|asleep|awake|up|home|about|around)\b"
                    r"|(?:the|my) (?:doctor|nurse|physio|daughter|son|wife|husband|carer)"
                    r" (?:said|says|told me|thinks|reckons)"
                    r")\b")
@@ -107,7 +113,8 @@ _NOT_NAMES = frozenset("""
 hmm hmmm mm mmm ow oww ouch oops ooh oh ah ahh aah eek whoa woah hey um uh er erm yikes argh ugh
 wow gosh jeez blimey crikey oi yo sorry excuse wait listen look well actually okay alright right
 yes yeah yep no nope nah please now so then also and but robot hello hi thanks cheers careful
-gosh goodness lord god heavens dear ooo aye ah ha
+gosh goodness lord god heavens dear ooo aye ah ha whoops whoopsie oopsie golly crumbs bother drat
+blast cor lordy jeepers
 mate buddy pal love darling sweetheart friend machine sir madam honey
 honestly seriously frankly really truly basically personally obviously clearly anyway oof ugh meh
 bless cripes golly goodness gracious heck drat
@@ -159,6 +166,12 @@ def _on_side(names: Iterable[str], side: str, info: SceneInfo) -> tuple[str, ...
     """The landmarks for the parts of ``names`` on ``side`` ("the left one")."""
     return tuple(dict.fromkeys(n for name in names
                                for n in info.body_part(split_side(name)[1], side)))
+
+
+@lru_cache(maxsize=64)
+def _known_with(names: tuple[str, ...]) -> frozenset[str]:
+    """The parser's known words and a scene's names for its things (synonyms and plurals)."""
+    return frozenset(_KNOWN) | frozenset(names)
 
 
 def _other_side(text: str, prior: Modification | None, info: SceneInfo) -> tuple[str, ...]:
@@ -346,7 +359,9 @@ class LocalInterpreter:
         if _vocative(utterance, info):
             return Modification(), "", 0.7  # said to someone else: not for the robot
         extra = tuple(dict.fromkeys((*info.object_words, *sorted(info.surface))))
-        norm = normalize(utterance, _KNOWN, extra, _KNOWN_RX)
+        # (every name the scene's things go by is never repaired: "phone" is the telephone's,
+        # not a damaged "photo")
+        norm = normalize(utterance, _known_with(tuple(sorted(info.objects))), extra, _KNOWN_RX)
         text = norm.text
         if _RELAYED.match(text):
             return Modification(), "", 0.7  # for someone else to do

@@ -64,7 +64,7 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r" (?:straight |right )?(?:back (?:out|off|away|home)|back(?= to)|off|away|out)\b", +1),
     (r"speed (?:it |things |this )?(?:up|along)|(?:zip|zipping|whizz|whizzing|zoom|zooming|race"
      r"|racing|breeze|breezing) (?:along|past|through|by)|hurry(?: up)?|rush(?:ing|ed)?"
-     r"|pick up the pace"
+     r"|pick up the pace|hurr(?:ying|ied|ies)(?= me| us| him| her)"
      r"|spend (?:a bit |a little |much |a lot )?less time|do not linger|do not dwell"
      r"|(?:a bit |a little |much |a lot )?less time(?= (?:on|at|near|around|in|by|with))"
      r"|(?:not|do not stay|do not spend) (?:so|as|that) long"
@@ -108,8 +108,8 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"(?! \w+ly| gentl| soft| light)", +1),
     (r"(?:press|push)(?:ing)?(?: (?:a|a bit|a little|a tad|a touch|slightly|just|somewhat|much"
      r"|a lot|way|bit|little|tad|touch|notch))* (?:less|lighter|softer)", -1),
-    (r"(?:press|push|scrap|scrub|rubb|grind|dig)(?:ing|es|e|s)? (?:too much|so much|too hard"
-     r"|so hard|way too much)", -1),
+    (r"(?:press|push|scrap|scrub|rubb|grind|dig)(?:ing|es|e|s)?(?: (?:it|that|the \w+))?"
+     r" (?:too much|so much|too hard|so hard|way too much)", -1),
     (r"(?:press|push)(?:ing|es)? (?:a lot|that much|really hard|very hard)", +1),
     (r"press(?:ing)? (?:down )?(?:harder|more(?! \w+ly| gentl| soft| light| careful)|firmer|in)"
      r"|push(?:ing)? (?:harder|more(?! \w+ly| gentl| soft| light)"
@@ -155,7 +155,8 @@ FINAL_CUES = (r"(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|r
               r"|(?:dragg?|tugg?)(?:ing|s|ed)? (?:on|at)|pull(?:ing|s|ed)? at"
               r"|taking (?:forever|too long|ages|so long)|too long"
               r"|takes? (?:an age|ages|forever|an eternity|a lifetime)"
-              r"|(?:press|push|scrap|scrub|rubb|grind|dig)(?:ing|es|e|s)? (?:too much|so much"
+              r"|(?:press|push|scrap|scrub|rubb|grind|dig)(?:ing|es|e|s)?(?: (?:it|that|the \w+))?"
+              r" (?:too much|so much"
               r"|too hard|so hard|way too much)"
               r"|like a (?:snail|turtle|tortoise)|snail pace|sluggish|" + JAB + "|" + MASH +
               r"|(?:a bit of a|such a|a real|all a|in a|in such a|too much of a) (?:rush|hurry)"
@@ -189,7 +190,7 @@ ATTRACT = (r"closer|nearer|close|near|toward(?:s)?|approach|in closer|come in|mo
            r"|lean in|stay (?:on|with)|focus (?:on|more on)|concentrate on|more on|over to"
            r"|go to|move to|aim for|head (?:for|to)")
 REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sweep|mop|scrub)"
-         r" a?round|steer clear"
+         r" a?round(?! (?:to|towards?|the front|the back|more|further)\b)|steer clear"
     r"|(?<!scrubbing )(?<!rubbing )(?<!scratching )(?<!working )(?<!wiping )(?<!polishing )away"
          r"|leave (?:the|my|that|this|your) (?:\w+ ){1,2}alone|skip|miss(?: out)?(?= (?:the|my))"
          r"|pull(?:ing)? (?:\w+ ){0,2}back|short of|stop before"
@@ -213,7 +214,7 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sw
          r"|(?:a bit|a little|bit|quite|rather|very|really|awfully|pretty|a touch) (?:close|near)"
          r"(?= (?:to|by)\b)|(?:further|farther|more) (?:back|away) from"
          r"|not (?:right|directly|exactly|straight) on(?= (?:the|my|your) )"
-         r"|(?:move|get|come|lift|ease) off (?:it|that|there|of it)\b"
+         r"|(?:move|get|come|lift|ease|shift|slide|step|edge|inch) off (?:it|that|there|of it)\b"
          r"|(?:less|not so much|not as much|not too much)(?: time)? (?:on|at|around|near)"
          r"(?= (?:my|the|your) )"
          r"|not (?:quite |really |all )(?:so|too|that) (?:close|near)"
@@ -313,7 +314,8 @@ OBJECT_SYNONYMS: Mapping[str, tuple[str, ...]] = {
     "mirror": ("looking glass",), "toolbox": ("tools",), "clock": ("timer",),
     "spool": ("reel", "bobbin"), "spools": ("reels", "bobbins"), "reel": ("spool", "bobbin"),
     "reels": ("spools", "bobbins"), "thread": ("cotton",), "scissors": ("shears",),
-    "armrest": ("arm", "arms"), "headboard": ("head",), "microscope": ("scope",),
+    "telephone": ("phone", "landline", "receiver"), "armrest": ("arm", "arms"),
+    "headboard": ("head",), "microscope": ("scope",),
     "umbrella": ("brolly", "parasol"), "parasol": ("umbrella", "brolly"),
 }
 
@@ -365,6 +367,8 @@ OTHER_WAY = (r"(?:the )?other way(?: around| round)?|(?:the )?opposite(?: way| d
 PARTIAL_UNDO = (r"too much|(?:a bit|a little|slightly|just a bit) too (?:much|far)|overdid it"
                 r"|(?:a|a little|just a) bit much|a little much"
                 r"|not (?:quite )?(?:that|so|as|this) (?:much|far)|went too far|that is too far"
+                r"|not (?:quite )?(?:that|this) (?:quick|fast|slow|hard|soft|gentle|firm|rough"
+                r"|light|heavy|strong)\b"
                 r"|too far|back a (?:little|bit)|go back (?:a little|a bit|slightly|partway)"
                 r"|(?:a bit|a little|halfway) back|tone it down|dial it (?:back|down)"
                 r"|back it (?:off|down)|rein it in"
@@ -385,7 +389,8 @@ LESS = (r"less|a bit less|a little less|turn it down|not as much|fewer"
         r"|them)(?! down| up)|(?:reduce|decrease|lessen|cut back|scale back|scale down)(?= |$)")
 
 # An utterance with these and no cue is an unclear request about the motion (ask, never act).
-UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quite|very|kind of) )?"
+UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quite|very|kind of"
+           r"|ever so|really|so|a little bit|all) )?"
            r"(?:weird|strange|odd|off|wrong|bad|funny|not right|uncomfortable|iffy|dodgy|peculiar"
            r"|unusual|not normal)"
            r"|something about .* (?:is|feels|seems) (?:a bit )?(?:off|wrong|not right|weird|odd)"

@@ -39,7 +39,10 @@ old poor bad good dodgy gammy weak tired aching achy painful injured swollen bru
 _LOCATOR = re.compile(r" (?:on|of|in) (?:this|that|my|the|your) (?:left |right )?")
 # a side said alone, after a sided place: "softer on the left one"
 _OTHER_SIDE = re.compile(r"\b(?:on|at|near|around|by|for|to) (?:the|my|your) (left|right)"
-                         r"(?: one| side)?(?= *$| please| too| as well| though| instead)")
+                         r"(?: one| side)?(?= *$| please| too| as well| though| instead|,)")
+# a side said with "one" and no place ("on the left one, a bit faster" washing both hands)
+_SIDE_ONE = re.compile(r"\b(?:on|at|near|around|by|for|to|with|do) (?:the|my|your|that)"
+                       r" (left|right) (?:one|side)\b")
 _HEAD_VERB = re.compile(r" (?:back|off|over|home|out|away|for|to|toward|towards|in|on|straight"
                         r"|across|along)\b")
 
@@ -139,6 +142,11 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
         side, word = m.group(1), m.group(2)
         if word == "back" and info.objects and not info.person:
             continue  # "right into the back by the tiles": the far side of the surface
+        if word == "back" and not side and "back" in info.frame_dirs \
+                and not info.body_part("back", None) and re.search(
+                    r"\b(?:towards?|round|round to|over to|to|more to) (?:my|the|your) $",
+                    clause[:m.start()]):
+            continue  # "round towards my back" drying a side: the frame's back, not a place
         if not side and word in info.objects and not info.person:
             continue  # "the arm of the bench" in an object scene: the armrest, not a body
         if not info.person and info.objects and re.match(r" of (?:the|that|this|your|my) ",
@@ -212,8 +220,24 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                 continue
             base = split_side(said[-1])[1]  # "harder on the right shoulder, softer on the left"
             names = tuple(info.body_part(base, m.group(1)))
-            if names and names != (said[-1],):
+            both_said = {split_side(n)[0] for n in said} >= {"left", "right"}
+            if names and (names != (said[-1],) or both_said):
+                # ("my fingers on the left": the left one of the places said, not both)
+                both = [mm for mm in out if set(names) < set(mm.names) and {
+                    split_side(n)[0] for n in mm.names} >= {"left", "right"}]
+                out = [mm for mm in out if mm not in both]
+                dropped = {n for mm in both for n in mm.names} - set(names)
+                parse.mentioned_names[:] = [n for n in parse.mentioned_names if n not in dropped]
                 _add(out, parse, m.span(1), names, f"{m.group(1)} {base}")
+                taken.append(m.span(1))
+    elif not said and not info.objects and not out:
+        for m in _SIDE_ONE.finditer(clause):
+            names = tuple(n for n in info.person if split_side(n)[0] == m.group(1))
+            if names and len(names) < len(info.person):
+                bases = {split_side(n)[1] for n in names}
+                shown = f"{m.group(1)} {next(iter(bases))}" if len(bases) == 1 else \
+                    f"{m.group(1)} side"
+                _add(out, parse, m.span(1), names, shown)
                 taken.append(m.span(1))
     if info.objects:
         for m in re.finditer(r"[a-z0-9]+", clause):

@@ -61,7 +61,7 @@ _CONTRACTIONS = (
      r"[a-z]+ing\b)", " is"),
     (r"'s(?= (?:too|to|two|so|very|really|a bit|a little|not|fine|good|way|much|quite|perfect|great"
      r"|okay|ok|better|worse|off|wrong|weird|strange|still|just|kind of|getting|going"
-     r"|right (?:at|by|on|in|next|up|against|over)|nearly|almost|at|by|near|close|in my"
+     r"|right (?:at|by|on|in|next|up|against|over)|nearly|almost|at|by|near|close|in my|actually"
      r"|on my|over my|against))", " is"),
     (r"'s\b", ""), (r"\bgonna\b", "going to"),
     (r"\bwanna\b", "want to"), (r"\bgotta\b", "have to"), (r"\bya\b", "you"),
@@ -227,7 +227,9 @@ for _w in sorted(BODY_WORDS, key=len):  # the shortest body word for each sound
 
 
 _TOO_RE = re.compile(r"(?:^|(?<=\bis )|(?<=\bare )|(?<=\bam )|(?<=\bwas )|(?<=\bwere )|(?<=ing )"
-                     r"|(?<=\bway )|(?<=\bfar )|(?<=\bfeels )|(?<=\bseems )|(?<=\bbit )|(?<=\bit ))"
+                     r"|(?<=\bway )|(?<=\bfar )|(?<=\bfeels )|(?<=\bseems )|(?<=\bbit )|(?<=\bit )"
+                     r"|(?<=ing (?:it|me) )|(?<=ing the \w{3} )|(?<=ing the \w{4} )"
+                     r"|(?<=ing the \w{5} )|(?<=ing the \w{6} ))"
                      r"(?:to|two)(?= (?:much|fast|slow|hard|rough|close|near|gentle|soft|high"
                      r"|low|strong|quick|far|light|heavy|firm|weak|little|tight|deep|intense"
                      r"|slowly|quickly|roughly|firmly|heavily)\b(?! down| up| it| things| off))")
@@ -274,7 +276,14 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b(?:it is |this is |that is )?(?:like )?watching paint dry\b", "too slow"),
     (r"\b(?:at this rate )?(?:we will|we are going to) be here (?:all day|all night|till christmas"
      r"|until christmas|forever|for ever|till doomsday|all week)\b", "too slow"),
-    (r"^(?:oof|ooh|oops|eek|yikes|argh|aargh|crikey|blimey),? ", ""),
+    (r"^(?:oof|ooh|oops|whoops|whoopsie|eek|yikes|argh|aargh|crikey|blimey),? ", ""),
+    (r"\b(?:like the clappers|like the wind|like a rocket|like a mad thing|hell for leather)\b",
+     "too fast"),
+    (r"\bhit bones?\b", "hip bone"),
+    # "you're scrubbing my wrist raw": far too hard there
+    # (not "you'll rub it raw": a warning, the reason for another change)
+    (r"\b((?:are|is|am|been|keep|keeps) (?:scrub|rubb|scrap|wip|scour)\w*"
+     r"(?: it| me| (?:my|the) \w+)?) raw\b", r"\1 far too hard"),
     (r"\bon my account\b", ""),
     (r"\bdragg?(?:ing|s)? (?:your|its|their) feet\b", "going too slow"),
     (r"\byou (?:have |have got |got )?(?:good|lovely|gentle|magic) hands\b", "that is lovely"),
@@ -304,7 +313,7 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b(my|the|your) (?:lift|lest|loft)(?= (?:" + "|".join(sorted(BODY_WORDS, key=len,
                                                                   reverse=True)) + r")\b)",
      r"\1 left"),
-    (r"(?<!\bthe )(?<!\blong )(?<!\bsome )(?<!\bbit )(?<!\bfar )(?<!\ball )"
+    (r"(?<!\bthe )(?<!\blong )(?<!\bsome )(?<!\bbit )(?<!\bfar )(?<!\ball )(?<!\bother )"
      r"(?<!\bany )(?<!\bno )(?<!\bone )(?<!\bthis )(?<!\bthat )(?<!\bwhich )\bway from\b",
      "away from"),  # heard "mover way from", "move way from"
 ))

@@ -80,6 +80,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             clause[stage_span[0]:inside[0].start])
         if inside and dest:
             stage_target = inside[0].names
+            if stage == "approach" and re.match(r"from\b", dest.group(0)):
+                stage = "retreat"  # "the trip up from the bowl": leaving the bowl
             mentions = [mm for mm in mentions if mm is not inside[0]]
             stage_span = (stage_span[0], max(stage_span[1], inside[0].end))
             used.append(stage_span)
@@ -146,7 +148,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             if sign == 1 and cues and arrival and arrival.start() <= m.start() < arrival.end():
                 continue  # "ease off once you get over to my elbow": where, not a move
             if sign == -1 and cues and m.group(0) == "away" and re.search(
-                    r"\b(?:tak|put|bring|mov|lift|pull|draw)\w* (?:it|that|the \w+) $",
+                    r"\b(?:tak|put|bring|mov|lift|pull|draw|whip|whisk|snatch|zip)\w*"
+                    r" (?:it|that|the \w+) $",
                     clause[:m.start()]):
                 continue  # "take the spoon away nice and slowly": how it leaves, not a move
             if sign == 1 and cues and m.group(0) == "over to" and _me_next(clause[m.end():]) \
@@ -491,7 +494,11 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             if quantity == "force" and in_air:
                 wps = _landing(info, wps, stage)  # force in the air: where it touches down
             if wps:
-                out.append(Intent(quantity, s, k, graded, "stage", stage=stage, waypoints=wps,
+                said = stage
+                if stage_target and info.person and not set(stage_target) & set(info.person):
+                    # leaving the bowl is coming to the person, and going to it is going back
+                    said = {"retreat": "approach", "approach": "retreat"}.get(stage, stage)
+                out.append(Intent(quantity, s, k, graded, "stage", stage=said, waypoints=wps,
                                   ambiguous=amb))
                 continue
         if scope_names and not explicit_global:

@@ -116,6 +116,8 @@ class SceneInfo:
             names = self.landmarks.resolve(base, None)
         if not names and base in _FACE_PARTS:  # "too close to my nose": the face is the mouth
             names = self.landmarks.resolve("face", None)
+        if not names and base in ("fingers", "toes"):  # "my fingers" washing the hands
+            names = self.body_part("hand" if base == "fingers" else "foot", side)
         return names
 
     def find_objects(self, words: Sequence[str]) -> tuple[list[str], str | None]:
