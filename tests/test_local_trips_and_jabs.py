@@ -566,6 +566,52 @@ def test_not_quite_that_fast_takes_the_last_change_partly_back() -> None:
     assert 0.5 < got < 1.0
 
 
+HIP_GEL = "cases/heldout21/scenes/hipgel.yaml"
+LEG_SHAVE = "cases/heldout21/scenes/legshave.yaml"
+HANDRAIL = "cases/heldout21/scenes/handrail.yaml"
+ROLLATOR = "cases/heldout21/scenes/rollator.yaml"
+ROUND_SIXTEEN_HELDOUT21_PHENOMENA = [
+    # a stop with "now" or "a second" between it and its reason, after "hold on", stops
+    ("bathing", "please stop now I need to sneeze", {"stop": "yes"}),
+    ("bathing", "hold on, stop a second, the doorbell's going", {"stop": "yes"}),
+    # "harder than I'd like" is too hard
+    ("bathing", "You're pressing harder than I'd like.", {"force": "down"}),
+    # sliding off a place is a complaint: back onto it
+    (HIP_GEL, "You keep sliding off my hip, stay on it.", {"right hip.attract": "up"}),
+    # what someone else said, a thing owned for years, a story from long ago: nothing to do
+    (HIP_GEL, "My daughter says I should rest more.", {}),
+    (ROLLATOR, "I've had this frame for years.", {}),
+    (HANDRAIL, "We had this rail fitted back in the day.", {}),
+    # a reason after "ever so"; back to your spot at the end is the last way back
+    (LEG_SHAVE, "Keep clear of my kneecap, it's ever so sore.", {"right knee.attract": "down"}),
+    (LEG_SHAVE, "Don't hang about going back to your spot at the end.",
+     {"wp.velocity": "13,14,15", "wp.velocity.dir": "up"}),
+    # drawing everything back a distance; a thing hugged tighter is closer, not harder
+    (HANDRAIL, "Draw it all back a couple of centimetres.", {"shift": "back"}),
+    (ROLLATOR, "Hug the right handle tighter.", {"right handle.attract": "up"}),
+    # is it supposed to do that: asked about; "right we can ..." is no side
+    (ROLLATOR, "Is it supposed to be going that fast near the basket?", {"clarify": "yes"}),
+    (HANDRAIL, "right we can go quicker now", {"velocity": "up"}),
+    # "not directly on" a place is a second change, not an exception to the first
+    ("scratching", "Softer, and not directly on the wrist bone.",
+     {"force": "down", "left wrist.attract": "down"}),
+    # jabbing the spoon in is into the mouth
+    ("feeding", "Stop jabbing the spoon in so hard.", {"mouth.force": "down"}),
+]
+
+
+def test_same_when_coming_in_extends_the_last_change_to_the_approach() -> None:
+    first = ("Faster on the way back.", "waypoint 14:\n    velocity: 2.0\nFaster.")
+    got = effects(ask(HIP_GEL, "Same when you're coming in, please.", (first,)))
+    assert got == {"wp.velocity": "1,2,7,8", "wp.velocity.dir": "up"}
+
+
+def test_i_said_harder_not_faster_takes_the_faster_back() -> None:
+    first = ("Faster, please.", "global:\n    velocity: 2.0\nFaster.")
+    m = ask("scratching", "No, no, I said harder, not faster.", (first,)).modification
+    assert m.velocity == pytest.approx(0.5) and m.force > 1.0
+
+
 # every table above: (scene, utterance, the effects a correct reply has)
 @pytest.mark.parametrize(("scene", "utterance", "expected"), [
     *PUSHING_A_TOOL_INTO_A_PLACE_IS_FORCE_THERE,
@@ -583,6 +629,7 @@ def test_not_quite_that_fast_takes_the_last_change_partly_back() -> None:
     *ROUND_THIRTEEN_HELDOUT19_PHENOMENA,
     *ROUND_FOURTEEN_OLDER_SETS_PHENOMENA,
     *ROUND_FIFTEEN_HELDOUT20_PHENOMENA,
+    *ROUND_SIXTEEN_HELDOUT21_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

@@ -68,11 +68,18 @@ _HALT_THERE = re.compile(r"^(?:(?:okay|ok|right|alright|please|just|now|oh|wait)
                          r"|for (?:a|one) (?:second|moment|minute)|i need|i have to|i want|i must"
                          r"|hang on|hold on|wait)\b", re.IGNORECASE)
 # "stop stop stop i need to cough", "stop, I have to sneeze": said twice, or with a reason
-_URGENT = re.compile(r"^(?:(?:oh|ow|ouch|no|wait|whoa|woah|please)[\s,!.]+)*"
+# (also after "hang on" and with "now" / "a sec" between: "hang on stop a sec the phone's going",
+# "please stop now i need the loo")
+_URGENT_LEAD = r"(?:(?:oh|ow|ouch|no|wait|whoa|woah|please|hang on|hold on|okay|ok|sorry)[\s,!.]+)*"
+_URGENT = re.compile(rf"^{_URGENT_LEAD}"
                      r"(?:(?:stop|halt)\b[\s,!.]*){2,}"
-                     r"|^(?:(?:oh|ow|ouch|no|wait|whoa|woah|please)[\s,!.]+)*(?:stop|halt)[\s,!.]+"
+                     rf"|^{_URGENT_LEAD}(?:stop|halt)"
+                     r"(?:[\s,!.]+(?:now|please|right now|a sec|a second|a moment|a minute|a mo"
+                     r"|for a (?:sec|second|moment|minute|mo)|a bit))*[\s,!.]+"
                      r"(?:i need|i have to|i want|i am going to|i'm going to|i've got to|i have got"
-                     r" to|i gotta|let me|i must|i think i)\b", re.IGNORECASE)
+                     r" to|i gotta|let me|i must|i think i|i can't|i cannot|the \w+(?:'s| is| are)"
+                     r"|there's|there is|someone|somebody|my \w+(?:'s| is| are)|it hurts"
+                     r"|that hurts|you're hurting|you are hurting)\b", re.IGNORECASE)
 _SEGMENTS = re.compile(r"[,.!;:?]+")
 # "you can stop fussing, I'm quite comfy": reassurance about the person, not a halt (a bare
 # "stop fussing" still stops: a false stop is safe, a missed one is not)

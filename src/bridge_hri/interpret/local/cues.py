@@ -33,6 +33,10 @@ def polarity(prefix: str, suffix: str, sign: int, cue: str = "") -> int | None:
             r"(?:that|so|as|too|quite so) $", prefix):
         # ("you don't need to scrape the bowl that hard": past the five-word window)
         flip = not flip  # (not "so lean on it a bit more": "so" before a verb is "therefore")
+    if re.match(r"\s*than (?:i would like|i like|i want|i need|i can (?:take|stand|bear|manage)"
+                r"|is necessary|necessary|is needed|needed|i am used to|i would want|it should be"
+                r"|it needs to be)\b", suffix):
+        return -sign  # "you're scrubbing it harder than I'd like": too hard
     if re.search(r"\bless\s+$", prefix) or re.search(r"\bless (?:a bit |so )?$", pre):
         flip = not flip
     elif not comparative and re.match(r"\s*(?:(?:on|onto|against|into|at) )?(?:(?:the|my|your) "
@@ -131,6 +135,8 @@ _FIRST = re.compile(r"\b(?:at|in) the (?:very )?(?:start|beginning)\b|\bat first
                     r"|\b(?:you )?first (?:come|go|move|head|get|approach|bring|reach)\b"
                     r"|\bthe first time\b")
 _LAST = re.compile(r"\bat the (?:very )?end\b|\bthe (?:last|final) time\b"
+                   r"|\bback to (?:your|the) (?:spot|place|corner|base|home|start|parking spot"
+                   r"|rest position|starting point|start position)\b"
                    r"|\b(?:the )?(?:last|final) (?:bite|spoonful|mouthful|wipe|stroke|pass"
                    r"|scratch|row|one|round|go|sweep|run|lap|swipe)\b"
                    r"|\b(?:you )?(?:finally|last) (?:leave|go|move|head|come|pull)\b")

@@ -102,6 +102,9 @@ _CORRECTION = re.compile(r"^(?:oh )?(?:(?:no|nope|nah|wrong|oops|sorry|not that|
                          r"|not (?:my|the|your) \w+(?: \w+)?,)"
                          r"|\bi (?:meant|said|wanted|asked for|was talking about)\b"
                          r"|\b(?:wrong|other) (?:place|spot|one|side)\b")
+# "I said harder, not faster": the last change was the wrong one, this one instead
+_INSTEAD = re.compile(r"\bi (?:said|meant|wanted|asked for) (?:\w+ )?\w+,? not\b"
+                      r"|\bnot \w+(?: \w+)?,? i (?:said|meant|wanted|asked for)\b")
 # "mostly round where the remote is" after a change: more of that change, there
 _MOSTLY = re.compile(r"^(?:well,? |oh,? |yes,? |yeah,? |erm,? |um,? )*(?:mostly|mainly|especially"
                      r"|particularly|just|only)(?: just)? (?:round|around|at|near|by|on|over|where"
@@ -420,6 +423,8 @@ class LocalInterpreter:
             if last is not None:  # "the other way, I meant lighter" after "harder on my elbow"
                 mod = _at_last_scope(intents, last) or mod
             fixed = correct(last, mod) if last is not None else None
+            if fixed is None and last is not None and _INSTEAD.search(text):
+                fixed = last.inverse().then(mod)  # "I said harder, not faster": that one instead
             if fixed is not None:  # "no, I meant slower": the last change back, then this one
                 return (fixed.clamped(lx.K_MIN, lx.K_MAX),
                         assurance(_said_intents(intents, p, info), seed, self.verbosity), conf)

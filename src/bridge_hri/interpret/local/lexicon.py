@@ -30,7 +30,8 @@ GRADES: tuple[tuple[str, float], ...] = (
      r"|dramatically|enormously|immensely|incredibly|unbelievably|insanely|ridiculously"
      r"|hugely|as much as (?:you can|possible)", 3.0),
     (r"quite a bit|a fair bit|a good bit|a fair amount|a good amount|quite a lot", 1.9),
-    (r"(?:a )?(?:little |wee |small )?bit|a little|^little(?= \w+er\b| more\b| less\b)"
+    (r"(?:a )?(?:little |wee |small )?bit|a little|(?:^|(?<=pressure )|(?<=speed ))little"
+     r"(?= \w+er\b| more\b| less\b)"
      r"|slightly|somewhat|a touch"
      r"|just a little"
      r"|a smidge|kind of|kinda|sort of|a little more|a little less|mildly|gradually|moderately"
@@ -401,6 +402,9 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quit
            r"|stop(?:ping|s)? and start(?:ing|s)?|jerky|juddering|stuttering|go smoothly"
            r"|(?:sort|kind) of,? no$|(?:was not|is not|not) (?:very |that |so )?nice\b"
            r"|\bawkward\b|not (?:really |quite )?hitting the spot"
+           r"|^(?:is|was) (?:it|that|this|the \w+) (?:meant|supposed) to (?:be )?"
+           r"(?:do|doing|go|going"
+           r"|move|moving|feel|press)|^should (?:it|that|this|you) be (?:doing|going|moving)"
            r"|^(?:oh,? |ugh,? )?i (?:really )?(?:hate|do not like|can not stand|dislike)"
            r" (?:this|that"
            r"|it(?: when you do that)?|how (?:that|this|it) feels)$"

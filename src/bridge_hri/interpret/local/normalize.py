@@ -277,6 +277,8 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b(?:at this rate )?(?:we will|we are going to) be here (?:all day|all night|till christmas"
      r"|until christmas|forever|for ever|till doomsday|all week)\b", "too slow"),
     (r"^(?:oof|ooh|oops|whoops|whoopsie|eek|yikes|argh|aargh|crikey|blimey),? ", ""),
+    (r"^(?:right|alright|all right)(?: then| so| okay)?,? (?=(?:you|i|we|can|could|let|now|so"
+     r"|well)\b)", ""),  # "right you can go faster then": a discourse word, not a side
     (r"\b(?:like the clappers|like the wind|like a rocket|like a mad thing|hell for leather)\b",
      "too fast"),
     (r"\bhit bones?\b", "hip bone"),

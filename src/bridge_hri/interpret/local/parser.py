@@ -193,6 +193,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 continue  # "skip lunch today": nothing here named to keep off
             s = 1 if sign == 2 else sign
             pre = clause[:m.start()]
+            if sign == -1 and m.group(0).startswith("off") and pt.DRIFT.search(pre):
+                s = 1  # "you're drifting off the hip": come back onto it
             if sign == 1 and (re.search(r"\b(?:not|no|never|stop|do not)\b(?: \w+){0,4}\s*$", pre)
                              or re.search(r"\b(?:too|so) far(?: up| down| over| in)?\s*$", pre)
                              or lx.complaint_before(pre, strict=True)):
@@ -425,6 +427,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         if quantity in seen:
             continue
         prefix, suffix = clause[:a], clause[b:]
+        if quantity == "force" and re.fullmatch(r"tight(?:er|ly)?", clause[a:b]) \
+                and re.search(r"\b(?:hug|cling|stick|keep|stay|get|go|tuck)\w*\b", prefix):
+            continue  # "hug the left handle a bit tighter": closer, not harder
         if raw_question and not re.search(r"\b(?:too|so)\b", prefix):
             continue
         if pt.SELF.search(prefix) and not pt.ADDRESS.search(prefix + " " + suffix):
@@ -501,7 +506,12 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 out.append(Intent(quantity, s, k, graded, "stage", stage=said, waypoints=wps,
                                   ambiguous=amb))
                 continue
-        if scope_names and not explicit_global:
+        into_person = quantity == "force" and not scope_names and len(info.person) == 1 \
+            and re.search(r"\b(?:shov|jab|pok|ram|jam|stab|push|prod)\w* (?:the \w+|it) in\b",
+                          clause)  # "don't shove the spoon in so hard": into the mouth
+        if into_person and not explicit_global:
+            out.append(Intent(quantity, s, k, graded, "landmark", info.person, ambiguous=amb))
+        elif scope_names and not explicit_global:
             out.append(Intent(quantity, s, k, graded, "landmark", scope_names, ambiguous=amb))
         else:
             out.append(Intent(quantity, s, k, graded, explicit_global=explicit_global,
@@ -555,6 +565,9 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     for i, c in enumerate(clauses):
         if pt.KEEP.search(c):
             continue  # "coming back down the arm is fine": nothing to change there
+        if re.fullmatch(r"(?:but )?not (?:\w+ )?\w+(?:er|ly)", c) and re.search(
+                r"\bi (?:said|meant|wanted|asked for)\b", text) and i > 0:
+            continue  # "I said harder, not faster": the change misheard, not a request
         drop = pt.FORGET.match(c)
         if drop and groups:  # "faster, actually no, forget the speed, just lighter"
             q = "velocity" if drop.group(1) in ("speed", "pace") else "force"
@@ -578,6 +591,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                 continue  # "a bit to my left, no, sorry, my right"
         if groups and pt.EXCEPT_LEAD.match(c) and not has_cue(c) and has_place(c, info) \
                 and not re.search(r"\bnot (?:quite |really )?(?:so|too|that|as) (?:close|near)"
+                                  r"|\bnot (?:right|directly|exactly|straight|bang) on\b"
                                   r"|\b(?:away|distance"
                                   r"|room|space|clear of)\b", c):  # "not so close to X": a move
             probe = Parse()
@@ -780,6 +794,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                 it.quantity == "position" and it.mode == "attract" for it in intents):
         intents = []  # "something's not right with how it's coming to my mouth": ask
         p.unclear = True
+    if pt.PAST_STORY.match(text) or pt.OWNED.match(text):
+        intents = []  # a story from long ago, not a request
     p.intents = merge(intents)
     if p.intents:
         for kind, rx in (("undo", pt.UNDO), ("other_way", pt.OTHER), ("partial_undo", pt.PARTIAL)):
@@ -814,6 +830,10 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             and not re.search(r"\b(?:not|never|no|but)\b", text):
         p.ack = True
         return p
+    if not p.intents and p.reference is None and (pt.OWNED.match(text) or pt.REPORTED.match(text)
+                                                  or pt.PAST_STORY.match(text)):
+        p.missing, p.mentioned, p.mentioned_names = [], [], []
+        return p  # a story: what the person has had, or did long ago
     if not p.intents and p.reference is None and (pt.LIFE.search(text) or (
             pt.FEELING.match(text) and not has_cue(text))) and not p.mentioned:
         return p  # how the person has been lately: small talk, nothing to ask about

@@ -50,6 +50,7 @@ ATTRACT_STRONG = rx(r"(?<=itch is )(?:more |further |more like )?(?:over |up |do
                     r"|(?:get|go|come|tuck|work|wipe|dust|clean|move) in"
                     r" (?:a bit |a little |much )?"
                     r"(?:tighter|closer|nearer|snugger)"
+                    r"|(?:stay|keep) (?:right )?on (?:it|them|there)(?= *$| please|,)"
                     r"|(?:stay|keep|get|come|be) (?:nice and |really |very |right |in )?close"
                     r"(?= *$| please| there| by| in| for)"
                     r"|(?:get|go|reach|work|wipe|clean|scrub|dust) (?:\w+ly )?(?:right )?(?:down )?"
@@ -108,8 +109,9 @@ SHIFT = rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|furt
            r"(?! of (?!(?:me|my)\b))"
            r"|(?:toward|towards|to|nearer|nearer to|closer to|up to|down to) the (?:very )?"
            r"(top|bottom)(?! of (?:my|your))"
-           r"|(?:move|go|shift|slide|scoot|come|step|a bit|a little|more|further|farther|pull)"
-           r"(?: it| things| everything| yourself| the \w+| the whole (?:thing|lot))?"
+           r"|(?:move|go|shift|slide|scoot|come|step|a bit|a little|more|further|farther|pull|bring"
+           r"|draw|ease|nudge|inch|edge)"
+           r"(?: it| it all| things| everything| yourself| the \w+| the whole (?:thing|lot))?"
            r" (back|backward|backwards)(?! to)"
            r"|(?:move|shift|slide|scoot|push) (?:it|things|everything|the \w+) "
            r"(forward|forwards|ahead)")
@@ -150,7 +152,7 @@ STAGES = (
                    r"|on the way (?:back|out|away)|(?:on|during) (?:the |your )?(?:way back|return"
                    r"|retreat|withdrawal)|going back|moving away from me|away from me after"
                    r"|on your way (?:back|out)"
-                   r"|(?:(?:head|go|com|get|mov)\w*|on (?:the|your) way) back to (?:your|the)"
+                   r"|(?:(?:head|go|com|get|mov)\w*|on (?:the|your) way|going) back to (?:your|the)"
                    r" (?:spot|place|corner|base"
                    r"|home"
                    r"|parking spot|rest position|starting point|start position)"
@@ -216,7 +218,8 @@ STAGES = (
                     r"|(?:the \w+|it|you) (?:comes?|moves?|goes?|gets?|is coming|are coming)"
                     r" (?:up |over |in |down )?(?:to|toward|towards) me\b"
                     r"|(?:go|going|head|heading|come|coming|move|moving|get|getting) back"
-                    r" (?:down |up |over )?to (?:my|the|your) \w+"
+                    r" (?:down |up |over )?to (?:my|the|your)"
+                    r" (?!(?:spot|place|corner|base|home|start|parking|rest|starting)\b)\w+"
                     r"|^(?:and |then |when )?(?:coming|heading|moving|going|getting|on the way)"
                     r" (?:over |in |across |up |down )?(?:to|toward|towards) (?:me|my \w+|the \w+)"
                     r"|(?:coming|heading|on the way|on your way) over(?! to| there| here)"
@@ -299,7 +302,9 @@ STAGE_LEAD = re.compile(r"^(?:and |but |so |then )?(?:just |right |only |even |e
                         r"|end|beginning|finish)|at first|to begin with"
                         r"|(?:coming|heading|moving|going|getting|bringing|carrying|pulling"
                         r"|backing|taking|lifting|leaving) )\b")
-EXTEND = rx(r"too|as well|also|likewise|same (?:for|at|with|on|near|around|goes for|there|here"
+EXTEND = rx(r"too|as well|also|likewise"
+            r"|^(?:and )?(?:the )?same(?= (?:when|while|as|on|for|again)\b)"
+            r"|same (?:for|at|with|on|near|around|goes for|there|here"
             r"|thing)|the same|that goes for|do (?:that|it|this|the same) (?:for|at|on|near|around)"
             r"|^(?:and|also|plus) (?:at|on|near|around|for|by|with)")
 # said of a named body part, a complaint to ask about ("my wrist is a bit sore")
@@ -310,7 +315,8 @@ REASON = re.compile(r"^(?:because |as |since |cause |cos |coz )?"
                     r"(?:it|they|that|this|my \w+(?: \w+)?|the skin|the skin \w+ \w+)"
                     r"(?: (?:is|are|feels|feel|gets|get|has been|have been|was|seems)"
                     r"(?: getting)?)?"
-                    r"(?: (?:a bit|a little|really|very|so|quite|rather|pretty|kind of|still|all))*"
+                    r"(?: (?:a bit|a little|really|very|so|quite|rather|pretty|kind of|still|all"
+                    r"|ever so|awfully|terribly))*"
                     r" (?:" + _SORE + r"|itchy"
                     r"|arthritic|fragile|delicate|painful|hurting|ticklish|swollen|sunburnt"
                     r"|sunburned|healing|weak|injured|broken|bad|not great|dry|flaky|cracked"
@@ -360,9 +366,10 @@ SMALLTALK = rx(r"love|like|nice|pretty|beautiful|lovely|favou?rite|bought|gift|o
                r"|thanks|thank you|hello|hi")
 THIRD_PARTY = re.compile(
     r"^(?:i|he|she|they|we|my (?!arm|wrist|elbow|hand|skin|forearm|shoulder|mouth|face)\w+"
-    r"|our \w+|his \w+|her \w+|people|everyone|somebody|someone)\b(?!.*\b(?:you|it|this|that"
+    r"|our \w+|his \w+|her \w+|people|everyone|somebody|someone)\b(?!.*\b(?:you(?! know\b)|it"
+    r"|this|that"
     r"|want|would like|like it|need|needs|prefer|wish|could use|please|robot|said|say|mean|meant"
-    r"|have to|had to|keep"
+    r"|have to|had to|keep|can|could|should|shall"
     r"|asked|told|think|guess|suppose|hope)\b)")
 # a story about another time, said of no one here ("the nurse was rough with me yesterday")
 ELEWHEN_TIME = (r"yesterday|last (?:week|night|month|year|weekend|christmas|summer)|years ago"
@@ -390,6 +397,21 @@ journey return retreat exit entry session
 """.split())  # noqa: SIM905
 ELSEWHEN = re.compile(r"^(?!.*\b(?:you|your|it|this|robot|today|now|again|still)\b).*\b(?:"
                       + ELEWHEN_TIME + r")\b")
+# what the person has owned or had done ("I've had this walker since my hip operation")
+OWNED = re.compile(r"^(?:oh,? |well,? )?(?:i|we) (?:have had|had|have owned|bought|got)"
+                   r" (?:this|that"
+                   r"|these|those|my|the|our) \w+(?: \w+)? (?:since|for|from|when|after|years)\b")
+# what someone else said about the person ("the physio said I should be walking by Christmas")
+REPORTED = re.compile(r"^(?:oh,? |well,? )?(?:the|my|our) (?:doctor|nurse|physio|physiotherapist"
+                      r"|daughter|son|wife|husband|carer|gp|consultant|surgeon|optician|dentist"
+                      r"|vicar|neighbour) (?:said|says|told me|thinks|reckons|wants me)\b"
+                      r"(?!.*\b(?:you|robot)\b)")
+# a story from long ago ("my late husband put this banister up in nineteen seventy-four")
+PAST_STORY = re.compile(r"^(?!.*\b(?:please|could|can|would|will|let|make|you(?! know\b)|go|be)\b)"
+                        r".*\b(?:in (?:nineteen|twenty|eighteen) [a-z]+(?: [a-z]+)?|in \d{4}"
+                        r"|\d+ years ago|years ago|when i was (?:young|little|a \w+)"
+                        r"|back in the day"
+                        r"|donkey'?s years)\b")
 # how the person has been, over days ("I have been feeling much better this week"): small talk
 LIFE = re.compile(r"^(?:oh |well |you know,? |actually,? )*(?:i|we) (?:have been|am|was|feel|have"
                   r"|had|have had|got) (?!.*\b(?:you|your|it|this(?! (?:week|month|year|morning"

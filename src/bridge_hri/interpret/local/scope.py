@@ -196,7 +196,7 @@ _TASK_OBJECT = re.compile(r"^(?:wipe|clean|dust|scrub|polish|wash|sweep|erase|mo
 
 
 _SURFACE_HEADS = ("board", "table", "top", "desk", "shelf", "counter", "screen", "window",
-                  "wall", "floor", "door", "mirror", "glass")
+                  "wall", "floor", "door", "mirror", "glass", "rail", "sill", "ledge")
 
 
 # words of a scene description that name nothing one could work at
