@@ -89,9 +89,7 @@ _NEWS = re.compile(r"^(?:oh,? |look,? |hey,? )?(?:there is|there are|there was|t
                    r"|brush|sponge|towel|pressure|speed)\b)\w+ (?:still |already )?(?:on|off|ready"
                    r"|open|closed|here|there|back|working|done|running|coming|boiled|in|out"
                    r"|outside|asleep|awake|up|home|about|around)\b"
-                   r"|(?:the|my) (?:doctor|nurse|physio|daughter|son|wife|husband|carer)"
-                   r" (?:said|says|told me|thinks|reckons)"
-                   r")\b")
+                   r"|" + pt.SAID_BY + r")\b")
 _PAST = re.compile(r"\b(?:last (?:night|week|weekend|year|month)|yesterday|the other day|^i used to"
                    r"|years ago|on the (?:telly|tv|radio|news))\b")
 # a remark about things in general ("these hospital beds are so uncomfortable")

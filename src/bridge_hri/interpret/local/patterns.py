@@ -402,10 +402,10 @@ OWNED = re.compile(r"^(?:oh,? |well,? )?(?:i|we) (?:have had|had|have owned|boug
                    r" (?:this|that"
                    r"|these|those|my|the|our) \w+(?: \w+)? (?:since|for|from|when|after|years)\b")
 # what someone else said about the person ("the physio said I should be walking by Christmas")
-REPORTED = re.compile(r"^(?:oh,? |well,? )?(?:the|my|our) (?:doctor|nurse|physio|physiotherapist"
-                      r"|daughter|son|wife|husband|carer|gp|consultant|surgeon|optician|dentist"
-                      r"|vicar|neighbour) (?:said|says|told me|thinks|reckons|wants me)\b"
-                      r"(?!.*\b(?:you|robot)\b)")
+SAID_BY = (r"(?:the|my|our) (?:doctor|nurse|physio|physiotherapist|daughter|son|wife|husband"
+           r"|carer|gp|consultant|surgeon|optician|dentist|vicar|neighbour)"
+           r" (?:said|says|told me|thinks|reckons|wants me)")
+REPORTED = re.compile(r"^(?:oh,? |well,? )?" + SAID_BY + r"\b(?!.*\b(?:you|robot)\b)")
 # a story from long ago ("my late husband put this banister up in nineteen seventy-four")
 PAST_STORY = re.compile(r"^(?!.*\b(?:please|could|can|would|will|let|make|you(?! know\b)|go|be)\b)"
                         r".*\b(?:in (?:nineteen|twenty|eighteen) [a-z]+(?: [a-z]+)?|in \d{4}"
