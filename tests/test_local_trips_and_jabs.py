@@ -612,6 +612,47 @@ def test_i_said_harder_not_faster_takes_the_faster_back() -> None:
     assert m.velocity == pytest.approx(0.5) and m.force > 1.0
 
 
+TOILET_SHELF = "cases/heldout23/scenes/bathroom-toilet-shelf.yaml"
+HEARTH = "cases/heldout22/scenes/fireside-hearth.yaml"
+FEET = "cases/heldout23/scenes/b-foot-drying.yaml"
+ROUND_SEVENTEEN_HELDOUT22_23_PHENOMENA = [
+    # "don't stop" is carry on; "coming up nicely" is getting clean, no move
+    ("feeding", "Don't you stop on my account, I'm only sneezing.", {}),
+    (TOILET_SHELF, "Keep going, it's coming up nicely.", {}),
+    # questions and guesses about other things, and stories told in passing, are small talk
+    ("feeding", "Is that somebody at the window?", {}),
+    (HEARTH, "That'll be the window cleaner.", {}),
+    ("scratching", "My sister's moved to Spain, did I tell you?", {}),
+    # lighting a candle is not lighter pressure
+    (TOILET_SHELF, "Could you light the candle later?", {}),
+    # the return leg is the way back, the trip up to his mouth the way there
+    ("feeding", "Slow the return leg a touch.", {"wp.velocity": BACK_TRIP,
+                                                 "wp.velocity.dir": "down"}),
+    ("feeding", "Slower on the trip up to his mouth.", {"wp.velocity": "5,6,12,13,19,20",
+                                                        "wp.velocity.dir": "down"}),
+    ("feeding", "less press your near the bowl", {"bowl.force": "down"}),
+    # "I don't want it down my chin" is a reason, not a move
+    ("feeding", "Go steady when you bring it up, I don't want it down my chin.",
+     {"wp.velocity": "5,6,12,13,19,20", "wp.velocity.dir": "down"}),
+    # the first move toward a place, too sudden: the approach, slower
+    ("scratching", "The first move toward my arm is too sudden.",
+     {"wp.velocity": "1,2", "wp.velocity.dir": "down"}),
+    # dislikes and "not that way" with nothing before are asked about
+    ("scratching", "I don't care for that much.", {"clarify": "yes"}),
+    ("scratching", "No, not that way.", {"clarify": "yes"}),
+    (HEARTH, "Steady past the log basket.", {"log basket.velocity": "down"}),
+    # "at this rate" is no place
+    (FEET, "You'll rub my feet raw at this rate, ease off.", {"force": "down"}),
+]
+
+
+def test_the_speed_as_the_answer_to_what_is_too_much() -> None:
+    said = ("It's all a bit much.", "global:\n    clarification: true\nWhat feels like too much?")
+    asked = "What feels like too much?"
+    got = effects(ask("feeding", "Just the pressure.", (said,), pending=asked))
+    assert got == {"force": "down"}
+
+
 # every table above: (scene, utterance, the effects a correct reply has)
 @pytest.mark.parametrize(("scene", "utterance", "expected"), [
     *PUSHING_A_TOOL_INTO_A_PLACE_IS_FORCE_THERE,
@@ -630,6 +671,7 @@ def test_i_said_harder_not_faster_takes_the_faster_back() -> None:
     *ROUND_FOURTEEN_OLDER_SETS_PHENOMENA,
     *ROUND_FIFTEEN_HELDOUT20_PHENOMENA,
     *ROUND_SIXTEEN_HELDOUT21_PHENOMENA,
+    *ROUND_SEVENTEEN_HELDOUT22_23_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

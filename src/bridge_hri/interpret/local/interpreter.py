@@ -81,7 +81,8 @@ _EVEN = re.compile(r"\b(?:even|still|again)\b")
 _CARRY_ON = re.compile(r"\b(?:keep going|carry on|continue|go on|keep it up)\b")
 # a statement of what is somewhere, with no request in it
 _NEWS = re.compile(r"^(?:oh,? |look,? |hey,? )?(?:there is|there are|there was|there were|i see"
-                   r"|is that (?:the|my|a|our) \w+"
+                   r"|is that (?:the|my|a|our|someone|somebody|anyone) ?\w*"
+                   r"|(?:that|it) (?:will|must|might|would) be (?:the|my|our) \w+"
                    r"|i saw|i can see|someone is|somebody is|the \w+ is|my \w+ is|it is raining"
                    r"|that is (?:the|my|a|our|your) \w+ (?:at|on|in|by|outside)"
                    # a question about some other thing ("is the telly still on in the other room?")
@@ -560,6 +561,17 @@ class LocalInterpreter:
             if names:
                 p.intents = [Intent("force", -1, lx.DEFAULT_K, False, "landmark", names)]
                 return p, ()
+        noun = re.fullmatch(r"(?:(?:it is |it was |just |oh )?the )?(speed|pace|pressure|force)"
+                            r"(?: mostly| mainly| really)?", text)
+        if noun and not p.intents and re.search(r"\b(?:much|too|uncomfortable|rough|hard|fast"
+                                                 r"|not nice|not right|hurts?|sore)\b",
+                                                 f"{prev_text} {qtext}"):
+            # "it's all a bit much" - "what feels like too much?" - "the speed": less of it
+            quantity = lx.QUANTITY_NOUNS[noun.group(1)]
+            up = re.search(r"\b(?:not enough|too (?:little|slow|gentle|soft|light|weak))\b",
+                           prev_text)
+            p.intents = [Intent(quantity, 1 if up else -1, lx.DEFAULT_K, False)]
+            return p, ()
         if prev:
             both = parse(f"{prev_text} {text}", info)
             if both.intents:

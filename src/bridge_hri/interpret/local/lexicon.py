@@ -79,6 +79,7 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r"|takes? (?:an age|ages|forever|an eternity|a lifetime)"
      r"|like a (?:snail|turtle|tortoise)|snail pace", +1),
     (r"(?:go|going|take it|nice and|keep it|more) stead(?:y|ily|ier)"
+     r"|^(?:and |just )?steady(?= (?:past|round|around|by|over|near|at|as|when|with)\b|$)"
      r"|slow(?:ed|s|ing)? (?:it |things |this |yourself )?down|take (?:your|its|it|more|the) time"
      r"|spend (?:a bit |a little |much |a lot |some )?(?:more|extra|longer) time|linger(?:ing)?"
      r"|hang(?:ing)? (?:about|around)"
@@ -88,7 +89,8 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r"|wait (?:a|one) (?:second|moment|minute|bit|sec|mo)(?= (?:before|between|after))"
      r"|decelerate|ease (?:off|up) (?:on )?the (?:speed|pace)", -1),
     (r"fast(?:er)?|quick(?:er|ly)?|rapid(?:ly)?|speedi(?:er|ly)|speedy|brisk(?:er|ly)?"
-     r"|swift(?:er|ly)?|hast(?:y|ier)|zippier|sluggish|snappier|fastest|quickest", +1),
+     r"|swift(?:er|ly)?|hast(?:y|ier)|zippier|sluggish|snappier|fastest|quickest"
+     r"|abrupt(?:ly)?|sudden(?:ly)?", +1),
     (r"slow(?:er|ly|est)?|leisurely|unhurried|steadier|dawdl(?:e|ing)|dither(?:ing)?"
      r"|creep(?:ing|s)?(?= (?:about|along|around|round|past|by|over|up|in)\b)", -1),
 )
@@ -138,7 +140,9 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"|heav(?:ier|y|ily)"
      r"|rough(?:er|ly)?|intense|vigorous(?:ly)?|(?<!in )tight(?:er|ly)?|forceful(?:ly)?|brutal"
      r"|hardest|firmest|strongest|deepest", +1),
-    (r"timid(?:ly)?|tentative(?:ly)?|gentl(?:e|er|y|est)|soft(?:er|ly|est)?|light(?:er|ly|est)?|weak(?:er)?|tender(?:ly)?|eas(?:ier|ily)"
+    (r"timid(?:ly)?|tentative(?:ly)?|gentl(?:e|er|y|est)|soft(?:er|ly|est)?"
+     r"|light(?:er|ly|est)?(?! the\b| a\b| my\b| up\b| it\b| some\b)|weak(?:er)?|tender(?:ly)?"
+     r"|eas(?:ier|ily)"
      r"|delicate(?:ly)?|feather(?:y)?|softl?i?er|smoother", -1),
     (r"(?:barely|hardly|scarcely|not really|not even) touch(?:ing|es)?(?: me| it| my \w+)?", +1),
     (r"(?:can ?not|barely|hardly|scarcely|do not|can only just) feel (?:it|that|anything|you"
@@ -363,9 +367,11 @@ RESET = (r"(?:how|the way|where|what) (?:it|things|everything|you|they) (?:was|w
          r"|all the way back(?= *$| to (?:how|the way|the start|the beginning|normal))"
          r"|reset (?:everything|it|all|the lot)|(?:the|your) original settings?")
 OTHER_WAY = (r"(?:the )?other way(?: around| round)?|(?:the )?opposite(?: way| direction)?"
+             r"|not that way"
              r"|wrong (?:way|direction)|other direction|reverse direction"
              r"|i (?:meant|said) the opposite")
 PARTIAL_UNDO = (r"too much|(?:a bit|a little|slightly|just a bit) too (?:much|far)|overdid it"
+                r"|overdoing it|overdone it|overdo it"
                 r"|(?:a|a little|just a) bit much|a little much"
                 r"|not (?:quite )?(?:that|so|as|this) (?:much|far)|went too far|that is too far"
                 r"|not (?:quite )?(?:that|this) (?:quick|fast|slow|hard|soft|gentle|firm|rough"
@@ -402,6 +408,9 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quit
            r"|stop(?:ping|s)? and start(?:ing|s)?|jerky|juddering|stuttering|go smoothly"
            r"|(?:sort|kind) of,? no$|(?:was not|is not|not) (?:very |that |so )?nice\b"
            r"|\bawkward\b|not (?:really |quite )?hitting the spot"
+           r"|(?:is|that is|it is) not (?:really |quite )?doing it(?: for me)?\b"
+           r"|i do not (?:really )?care for (?:that|this|it)"
+           r"|i do not (?:think i )?(?:like|enjoy) (?:that|this|it)(?: very much| much| at all)?$"
            r"|^(?:is|was) (?:it|that|this|the \w+) (?:meant|supposed) to (?:be )?"
            r"(?:do|doing|go|going"
            r"|move|moving|feel|press)|^should (?:it|that|this|you) be (?:doing|going|moving)"
@@ -456,7 +465,7 @@ _COMPLAINT = re.compile(
     r"\b(?:too|overly|way too|far too|(?<!ever )so|excessively"
     r"|(?:is|are|am|feels|feel|seems|seem|was|were|going|moving|pressing|being|getting|looks)"
     r"(?: (?:quite|very|really|pretty|kind of|kinda|a bit|a little|a touch|a tad|rather|way"
-    r"|sort of|super|that"
+    r"|sort of|super|that|still"
     r"|(?!(?:only|really|nearly|actually|usually|normally|finally|probably|lovely)\b)\w+ly))?"
     r"|(?<!when )(?<!while )(?<!whenever )(?<!as )(?<!if )(?<!once )(?<!before )(?<!after )"
     r"(?<!until )(?<!since )"

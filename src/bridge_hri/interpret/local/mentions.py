@@ -33,6 +33,7 @@ morning afternoon evening night weekend week day minute moment while corner
 trip journey ride run lap round return approach retreat descent exit very hairdresser hairdressers
 dentist doctors surgery shops shop clinic chemist pharmacy church pub market bank library
 old poor bad good dodgy gammy weak tired aching achy painful injured swollen bruised stiff tender
+rate minute second moment
 """.split())  # noqa: SIM905
 
 
@@ -142,6 +143,10 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
         side, word = m.group(1), m.group(2)
         if word == "back" and info.objects and not info.person:
             continue  # "right into the back by the tiles": the far side of the surface
+        if word == "leg" and re.search(r"\b(?:return|homeward|outward|first|last|final|next|other"
+                                       r"|way back|second) $", clause[:m.start()]) \
+                and not info.body_part("leg", None):
+            continue  # "the return leg": a part of the trip, not a leg
         if word == "back" and not side and "back" in info.frame_dirs \
                 and not info.body_part("back", None) and re.search(
                     r"\b(?:towards?|round|round to|over to|to|more to) (?:my|the|your) $",

@@ -151,7 +151,7 @@ CONFUSIONS = {
     "fore arm": "forearm", "four arm": "forearm", "for arm": "forearm", "jen tell": "gentle",
     "gent ler": "gentler", "jen tler": "gentler", "gentle or": "gentler", "shoulda": "shoulder",
     "shoal der": "shoulder", "mount": "mouth", "stap": "stop", "stob": "stop",
-    "lite": "light", "lyte": "light", "liter": "lighter",
+    "lite": "light", "lyte": "light", "liter": "lighter", "moor": "more",
     "preshure": "pressure", "presure": "pressure", "pressures": "pressure",
 }
 # Real words that are damage only where a quantity noun goes ("too much precious on my elbow",
@@ -282,6 +282,9 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b(?:like the clappers|like the wind|like a rocket|like a mad thing|hell for leather)\b",
      "too fast"),
     (r"\bhit bones?\b", "hip bone"),
+    (r"\bspeed of(?= (?:a bit|a little|a touch|would you|please)\b| *$)", "speed up"),
+    (r"\bback of(?= (?:from|a bit|a little|a touch|slightly)\b)", "back off"),  # heard "back of"
+    (r"\bpress your(?= (?:in|on|at|near|round|around|by|please|there)\b| *$)", "pressure"),
     # "you're scrubbing my wrist raw": far too hard there
     # (not "you'll rub it raw": a warning, the reason for another change)
     (r"\b((?:are|is|am|been|keep|keeps) (?:scrub|rubb|scrap|wip|scour)\w*"

@@ -76,7 +76,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         dest = inside and re.search(
             r"\b(?:to|toward|towards|from|leave|leaving|reach|reaching|near|at|off|onto|on|into|of"
             r"|approach|approaching|off of)"
-            r" (?:my |the |your )?$",
+            r" (?:my |the |your |her |his |their )?$",
             clause[stage_span[0]:inside[0].start])
         if inside and dest:
             stage_target = inside[0].names
@@ -265,6 +265,11 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                                            and re.search(r"\b(?:coming|going|getting|moving"
                                                          r"|lifting|rising|come|go)\b", clause))):
                 continue  # "firmer down by the handle"; "the dog hair isn't coming up"
+            if m.group(0) in ("up", "down") and (re.search(
+                    r"\bwant (?:it|that|this|them|food|anything|any) $", clause[:m.start()])
+                    or re.match(r" (?:lovely|nicely|well|clean|a treat|beautifully|great|good"
+                                r"|shiny|sparkling|brilliant)\b", clause[m.end():])):
+                continue  # "I don't want it down my front", "it's coming up lovely"
             if m.group(0) in ("up", "down") and (re.match(r" (?:there|here|until|till|to when)\b",
                                                           clause[m.end():]) or (cues and re.match(
                     r" (?:onto|on to|into) (?:the|my|your)\b", clause[m.end():]))):
@@ -563,8 +568,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     marks: list[int] = []  # where the person corrected themselves ("faster, no, I mean slower")
     instead: list[int] = []  # "..., slower I mean": the change said just before is replaced
     for i, c in enumerate(clauses):
-        if pt.KEEP.search(c):
-            continue  # "coming back down the arm is fine": nothing to change there
+        if pt.KEEP.search(c) or pt.CARRY_ON.match(c):
+            continue  # "coming back down the arm is fine", "don't stop": nothing to change
         if re.fullmatch(r"(?:but )?not (?:\w+ )?\w+(?:er|ly)", c) and re.search(
                 r"\bi (?:said|meant|wanted|asked for)\b", text) and i > 0:
             continue  # "I said harder, not faster": the change misheard, not a request
@@ -830,8 +835,12 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             and not re.search(r"\b(?:not|never|no|but)\b", text):
         p.ack = True
         return p
+    if not p.intents and pt.CARRY_ON.match(text):
+        p.ack, p.reference = True, None  # "don't stop on my account, I'm only coughing"
+        return p
     if not p.intents and p.reference is None and (pt.OWNED.match(text) or pt.REPORTED.match(text)
-                                                  or pt.PAST_STORY.match(text)):
+                                                  or pt.PAST_STORY.match(text)
+                                                  or pt.STORY_TAG.search(text)):
         p.missing, p.mentioned, p.mentioned_names = [], [], []
         return p  # a story: what the person has had, or did long ago
     if not p.intents and p.reference is None and (pt.LIFE.search(text) or (

@@ -149,6 +149,7 @@ STAGES = (
                    r"|your \w+)(?: back)? (?:away|back|out|off)"
                    r"|(?:are|get|is|have got) (?:off|clear)(?= |$))"
                    r"(?: (?:from|out of|off of|off|away from) (?:me|my \w+|the \w+))?"
+                   r"|the (?:return|homeward|way back) leg"
                    r"|on the way (?:back|out|away)|(?:on|during) (?:the |your )?(?:way back|return"
                    r"|retreat|withdrawal)|going back|moving away from me|away from me after"
                    r"|on your way (?:back|out)"
@@ -211,8 +212,8 @@ STAGES = (
                     r"|com(?:e|ing) in|mov(?:e|ing) in"
                     r"|on (?:the|your) way (?:back )?to (?:my|the|your)"
                     r" (?!(?:spot|place|corner|base|home|start|parking|rest|starting)\b)\w+"
-                    r"|(?:the|your) (?:trip|journey|run|move) (?:in|over|to me|toward me"
-                    r"|towards me|(?:up |over |down )?to (?:my|the) \w+)"
+                    r"|(?:the|your) (?:trip|journey|run|move) (?:in|to me|toward me"
+                    r"|towards me|(?:up |over |down )?to (?:my|the|her|his|their) \w+|over)"
                     r"|(?:getting|get|coming|come) (?:over )?to (?:me|you)\b"
                     r"|(?:coming|getting) over to (?:my|the|your) \w+"
                     r"|(?:the \w+|it|you) (?:comes?|moves?|goes?|gets?|is coming|are coming)"
@@ -236,6 +237,8 @@ STAGES = (
                     r"|(?:the (?:bit|part) )?where you (?:come|swoop|move|head|sweep)\w*"
                     r"(?: (?:swooping|sweeping|rushing|flying))? in"
                     r"|(?:com|swoop|mov)\w* in to land"
+                    r"|the (?:initial|first|opening) (?:move|movement|swing|reach)"
+                    r"(?: (?:toward|towards|to) (?:me|my \w+))?"
                     r"|(?:bring|bringing|carry|carrying|brought)\w* (?:it|that|the \w+) in"
                     r"(?= to (?:me|him|her|them|my \w+)| towards?\b| (?:a (?:bit|little|lot) |much "
                     r")?(?:\w+er|\w+ly)\b|$)"
@@ -406,6 +409,9 @@ SAID_BY = (r"(?:the|my|our) (?:doctor|nurse|physio|physiotherapist|daughter|son|
            r"|carer|gp|consultant|surgeon|optician|dentist|vicar|neighbour)"
            r" (?:said|says|told me|thinks|reckons|wants me)")
 REPORTED = re.compile(r"^(?:oh,? |well,? )?" + SAID_BY + r"\b(?!.*\b(?:you|robot)\b)")
+# a story told in passing ("..., did I tell you?")
+STORY_TAG = re.compile(r"\b(?:did i (?:tell|mention)|have i told you|i was telling you"
+                       r"|guess what)\b")
 # a story from long ago ("my late husband put this banister up in nineteen seventy-four")
 PAST_STORY = re.compile(r"^(?!.*\b(?:please|could|can|would|will|let|make|you(?! know\b)|go|be)\b)"
                         r".*\b(?:in (?:nineteen|twenty|eighteen) [a-z]+(?: [a-z]+)?|in \d{4}"
@@ -428,6 +434,9 @@ CONTENT = rx(r"(?:speed|pace|pressure|force|it|this|that|everything) (?:is|feels
              r"(?:fine|good|perfect|great|right|nice|okay|just right|comfortable|lovely|ideal)"
              r"|i like (?:the|this|that|it|how)|(?:fast|slow|gentle|soft|firm|hard) enough"
              r"|(?:thanks|thank you)(?: so much| very much| a lot)?")
+CARRY_ON = re.compile(r"^(?:oh,? |no,? )?(?:do not|do not you|no need to|you do not need to"
+                      r"|you need not|you do not have to) stop\b"
+                      r"(?! (?:\w+ing|at|by|near|on the|there|here))")
 ACK = re.compile(r"^(?:oh |yes |yeah |okay |ah |ahh |wow |great |good |mmm |oh yes )*(?:that is |"
                  r"this is |it is |now |(?:that|this|it) (?:feels|seems|looks|is getting) )?"
                  r"(?:much |way |a lot |so |even )?(?:good|great|better|perfect|fine|nice|"
