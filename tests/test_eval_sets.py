@@ -83,6 +83,7 @@ SETS = {
     "heldout21": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
     "heldout22": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
     "heldout23": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
+    "heldout24": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
 }
 # exactly one gold reply per utterance (heldout6 has one utterance twice, with the same reply;
 # heldout17 one utterance in two writers' files, and one merged reply passes both cases; heldout20
@@ -90,13 +91,15 @@ SETS = {
 ONE_REPLY = ("heldout2", "heldout3", "heldout4", "heldout5", "heldout7", "heldout8",
              "heldout9", "heldout10", "heldout11", "dev4", "dev5", "heldout12", "heldout13",
              "heldout14", "heldout15", "heldout16", "heldout18",
-             "heldout19", "heldout21", "heldout22", "heldout23")
+             "heldout19", "heldout21", "heldout22", "heldout23",
+             "heldout24")
 # gold written to the strict parser; heldout4's ignore replies carry a sentence (its writers' brief
 # allowed one), which the lenient parser reads as no change
 STRICT = ("heldout2", "heldout3", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9",
           "heldout10", "heldout11", "dev4", "dev5", "heldout12", "heldout13", "heldout14",
           "heldout15", "heldout16", "heldout17", "heldout18",
-          "heldout19", "heldout20", "heldout21", "heldout22", "heldout23")
+          "heldout19", "heldout20", "heldout21", "heldout22", "heldout23",
+          "heldout24")
 
 
 def earlier(split: str) -> tuple[str, ...]:
