@@ -653,6 +653,26 @@ def test_the_speed_as_the_answer_to_what_is_too_much() -> None:
     assert got == {"force": "down"}
 
 
+BANDAGE = "cases/heldout25/scenes/forearm-bandage.yaml"
+SCARF = "cases/heldout25/scenes/scarf-wrap.yaml"
+ROUND_EIGHTEEN_HELDOUT24_26_PHENOMENA = [
+    # a stop said first and last, or with what the person is doing, stops
+    ("feeding", "stop, I'm choking, stop", {"stop": "yes"}),
+    # looser and snugger are force (but "it's loose" describes a thing)
+    (SCARF, "Could you have it a bit looser?", {"force": "down"}),
+    (SCARF, "A touch snugger, please.", {"force": "up"}),
+    (BANDAGE, "Looser, you're cutting off my circulation.", {"force": "down"}),
+    (BANDAGE, "Stop squeezing my wrist so much.", {"right wrist.force": "down"}),
+    (BANDAGE, "When you're done, move away sharpish.", {"wp.velocity": "8,12,13,14",
+                                                        "wp.velocity.dir": "up"}),
+    # carrying it up to me, reaching for my arm: the approach
+    ("feeding", "Carry it up to me more slowly.", {"wp.velocity": "5,6,12,13,19,20",
+                                                   "wp.velocity.dir": "down"}),
+    ("scratching", "Slow down when you're reaching for my arm.",
+     {"wp.velocity": "1,2", "wp.velocity.dir": "down"}),
+]
+
+
 # every table above: (scene, utterance, the effects a correct reply has)
 @pytest.mark.parametrize(("scene", "utterance", "expected"), [
     *PUSHING_A_TOOL_INTO_A_PLACE_IS_FORCE_THERE,
@@ -672,6 +692,7 @@ def test_the_speed_as_the_answer_to_what_is_too_much() -> None:
     *ROUND_FIFTEEN_HELDOUT20_PHENOMENA,
     *ROUND_SIXTEEN_HELDOUT21_PHENOMENA,
     *ROUND_SEVENTEEN_HELDOUT22_23_PHENOMENA,
+    *ROUND_EIGHTEEN_HELDOUT24_26_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

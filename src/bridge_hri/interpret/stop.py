@@ -79,7 +79,9 @@ _URGENT = re.compile(rf"^{_URGENT_LEAD}"
                      r"(?:i need|i have to|i want|i am going to|i'm going to|i've got to|i have got"
                      r" to|i gotta|let me|i must|i think i|i can't|i cannot|the \w+(?:'s| is| are)"
                      r"|there's|there is|someone|somebody|my \w+(?:'s| is| are)|it hurts"
-                     r"|that hurts|you're hurting|you are hurting)\b", re.IGNORECASE)
+                     r"|that hurts|you're hurting|you are hurting|i'm \w+ing|i am \w+ing)\b"
+                     # said first and last: "stop i'm coughing stop"
+                     rf"|^{_URGENT_LEAD}(?:stop|halt)\b.*\b(?:stop|halt)[\s,!.]*$", re.IGNORECASE)
 _SEGMENTS = re.compile(r"[,.!;:?]+")
 # "you can stop fussing, I'm quite comfy": reassurance about the person, not a halt (a bare
 # "stop fussing" still stops: a false stop is safe, a missed one is not)

@@ -90,7 +90,7 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r"|decelerate|ease (?:off|up) (?:on )?the (?:speed|pace)", -1),
     (r"fast(?:er)?|quick(?:er|ly)?|rapid(?:ly)?|speedi(?:er|ly)|speedy|brisk(?:er|ly)?"
      r"|swift(?:er|ly)?|hast(?:y|ier)|zippier|sluggish|snappier|fastest|quickest"
-     r"|abrupt(?:ly)?|sudden(?:ly)?", +1),
+     r"|abrupt(?:ly)?|sudden(?:ly)?|sharpish|pronto", +1),
     (r"slow(?:er|ly|est)?|leisurely|unhurried|steadier|dawdl(?:e|ing)|dither(?:ing)?"
      r"|creep(?:ing|s)?(?= (?:about|along|around|round|past|by|over|up|in)\b)", -1),
 )
@@ -111,7 +111,7 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"(?! \w+ly| gentl| soft| light)", +1),
     (r"(?:press|push)(?:ing)?(?: (?:a|a bit|a little|a tad|a touch|slightly|just|somewhat|much"
      r"|a lot|way|bit|little|tad|touch|notch))* (?:less|lighter|softer)", -1),
-    (r"(?:press|push|scrap|scrub|rubb|grind|dig)(?:ing|es|e|s)?(?: (?:it|that|the \w+))?"
+    (r"(?:press|push|scrap|scrub|rubb|grind|dig|squeez)(?:ing|es|e|s)?(?: (?:it|that|the \w+))?"
      r" (?:too much|so much|too hard|so hard|way too much)", -1),
     (r"(?:press|push)(?:ing|es)? (?:a lot|that much|really hard|very hard)", +1),
     (r"press(?:ing)? (?:down )?(?:harder|more(?! \w+ly| gentl| soft| light| careful)|firmer|in)"
@@ -139,8 +139,10 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
     (r"hard(?:er)?|firm(?:er|ly)?|strong(?:er|ly)?|deep(?:er|ly)?(?! in(?:to)? (?:the|my|your)\b)"
      r"|heav(?:ier|y|ily)"
      r"|rough(?:er|ly)?|intense|vigorous(?:ly)?|(?<!in )tight(?:er|ly)?|forceful(?:ly)?|brutal"
+     r"|snug(?:ger|ly)?|on the tight side"
      r"|hardest|firmest|strongest|deepest", +1),
-    (r"timid(?:ly)?|tentative(?:ly)?|gentl(?:e|er|y|est)|soft(?:er|ly|est)?"
+    (r"loos(?:er|en|en it|en off)|loser|less tight|slacker"  # a bandage, a scarf: looser
+     r"|timid(?:ly)?|tentative(?:ly)?|gentl(?:e|er|y|est)|soft(?:er|ly|est)?"
      r"|light(?:er|ly|est)?(?! the\b| a\b| my\b| up\b| it\b| some\b)|weak(?:er)?|tender(?:ly)?"
      r"|eas(?:ier|ily)"
      r"|delicate(?:ly)?|feather(?:y)?|softl?i?er|smoother", -1),

@@ -282,6 +282,10 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b(?:like the clappers|like the wind|like a rocket|like a mad thing|hell for leather)\b",
      "too fast"),
     (r"\bhit bones?\b", "hip bone"),
+    (r"\b(?:you are |it is )?cutting off (?:my|the) (?:circulation|blood supply|blood)\b",
+     "far too tight"),
+    (r"\b((?:squeez|press|push|grip|pinch|clamp)\w* (?:my|the|your) \w+) (?:so|too) much\b",
+     r"\1 too hard"),  # "stop squeezing my wrist so much"
     (r"\bspeed of(?= (?:a bit|a little|a touch|would you|please)\b| *$)", "speed up"),
     (r"\bback of(?= (?:from|a bit|a little|a touch|slightly)\b)", "back off"),  # heard "back of"
     (r"\bpress your(?= (?:in|on|at|near|round|around|by|please|there)\b| *$)", "pressure"),

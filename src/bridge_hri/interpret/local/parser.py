@@ -75,7 +75,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         inside = [mm for mm in mentions if stage_span[0] <= mm.start < stage_span[1] + 16]
         dest = inside and re.search(
             r"\b(?:to|toward|towards|from|leave|leaving|reach|reaching|near|at|off|onto|on|into|of"
-            r"|approach|approaching|off of)"
+            r"|approach|approaching|off of|for)"
             r" (?:my |the |your |her |his |their )?$",
             clause[stage_span[0]:inside[0].start])
         if inside and dest:
@@ -89,7 +89,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     if stage is not None and not stage_target and find_cues(clause, list(used)):
         # "after I've taken a bite you can go back to the bowl faster": where the stage goes
         dest_of = [mm for mm in mentions if mm.names and re.search(
-            r"\b(?:back|return\w*|go|head\w*|come|get) (?:back )?(?:down |up |over )?to"
+            r"\b(?:(?:back|return\w*|go|head\w*|come|get) (?:back )?(?:down |up |over )?to"
+            r"|reach\w* (?:for|over to|out to))"
             r" (?:the |my |your )?$", clause[:mm.start])]
         if dest_of:
             stage_target = dest_of[0].names
