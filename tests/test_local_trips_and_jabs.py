@@ -670,6 +670,10 @@ ROUND_EIGHTEEN_HELDOUT24_26_PHENOMENA = [
                                                    "wp.velocity.dir": "down"}),
     ("scratching", "Slow down when you're reaching for my arm.",
      {"wp.velocity": "1,2", "wp.velocity.dir": "down"}),
+    # "that's not right on my elbow" is a complaint to ask about, not "not directly on it";
+    # a feeling down my back says where the feeling is, not a move
+    ("bathing", "It's not right on my wrist, love.", {"clarify": "yes"}),
+    ("bathing", "That sends an odd tingle up my arm.", {"clarify": "yes"}),
 ]
 
 

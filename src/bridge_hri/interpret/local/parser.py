@@ -268,6 +268,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 continue  # "firmer down by the handle"; "the dog hair isn't coming up"
             if m.group(0) in ("up", "down") and (re.search(
                     r"\bwant (?:it|that|this|them|food|anything|any) $", clause[:m.start()])
+                    or re.search(r"\b(?:feeling|sensation|pain|ache|tingl\w*|shivers?|chill|twinge"
+                                 r"|itch|tickle)(?: \w+)? $", clause[:m.start()])
                     or re.match(r" (?:lovely|nicely|well|clean|a treat|beautifully|great|good"
                                 r"|shiny|sparkling|brilliant)\b", clause[m.end():])):
                 continue  # "I don't want it down my front", "it's coming up lovely"
