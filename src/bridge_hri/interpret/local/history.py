@@ -8,30 +8,33 @@ change (:meth:`Modification.power`), so scope and quantity carry over exactly.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Iterator
 
-from bridge_hri.interpret.base import Context
+from bridge_hri.interpret.base import Context, Exchange
 from bridge_hri.interpret.local.lexicon import DEFAULT_K
 from bridge_hri.modification import LandmarkChange, Modification, WaypointChange
 
 LOOKBACK = 4  # how many turns back "more" / "undo" may reach past questions and small talk
 
 
-def last_change(context: Context) -> Modification | None:
-    """The most recent change the robot made (skipping questions, stops and ignored turns)."""
-    for ex in reversed(context.history[-LOOKBACK:]):
+def _changes(exchanges: Iterable[Exchange]) -> Iterator[Modification]:
+    """The changes the robot made in ``exchanges`` (not questions, stops or ignored turns)."""
+    for ex in exchanges:
         mod = ex.reply.modification
         if not mod.is_identity() and not mod.stop and not mod.clarification:
-            return mod.without_flags()
-    return None
+            yield mod.without_flags()
+
+
+def last_change(context: Context) -> Modification | None:
+    """The most recent change the robot made (skipping questions, stops and ignored turns)."""
+    return next(_changes(reversed(context.history[-LOOKBACK:])), None)
 
 
 def all_changes(context: Context) -> Modification | None:
     """Every change the robot made in the session, composed (None when it made none)."""
     total: Modification | None = None
-    for ex in context.history:
-        mod = ex.reply.modification
-        if not mod.is_identity() and not mod.stop and not mod.clarification:
-            total = mod.without_flags() if total is None else total.then(mod.without_flags())
+    for mod in _changes(context.history):
+        total = mod if total is None else total.then(mod)
     return total
 
 

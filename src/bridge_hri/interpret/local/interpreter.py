@@ -173,7 +173,7 @@ def _on_side(names: Iterable[str], side: str, info: SceneInfo) -> tuple[str, ...
 @lru_cache(maxsize=64)
 def _known_with(names: tuple[str, ...]) -> frozenset[str]:
     """The parser's known words and a scene's names for its things (synonyms and plurals)."""
-    return frozenset(_KNOWN) | frozenset(names)
+    return _KNOWN | frozenset(names)
 
 
 def _other_side(text: str, prior: Modification | None, info: SceneInfo) -> tuple[str, ...]:

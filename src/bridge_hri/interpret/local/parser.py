@@ -430,6 +430,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     scope_names = tuple(n for i, mm in enumerate(mentions) if i not in position_targets
                         for n in mm.names)
     scope_missing = any(not mm.names for i, mm in enumerate(mentions) if i not in position_targets)
+    # "don't shove the spoon in so hard": into the person's one place (the mouth)
+    jabbed_in = len(info.person) == 1 and not scope_names and re.search(
+        r"\b(?:shov|jab|pok|ram|jam|stab|push|prod)\w* (?:the \w+|it) in\b", clause) is not None
     seen: set[str] = set()
     for quantity, sign, a, b, noun in cues:
         if quantity in seen:
@@ -514,10 +517,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 out.append(Intent(quantity, s, k, graded, "stage", stage=said, waypoints=wps,
                                   ambiguous=amb))
                 continue
-        into_person = quantity == "force" and not scope_names and len(info.person) == 1 \
-            and re.search(r"\b(?:shov|jab|pok|ram|jam|stab|push|prod)\w* (?:the \w+|it) in\b",
-                          clause)  # "don't shove the spoon in so hard": into the mouth
-        if into_person and not explicit_global:
+        if quantity == "force" and jabbed_in and not explicit_global:
             out.append(Intent(quantity, s, k, graded, "landmark", info.person, ambiguous=amb))
         elif scope_names and not explicit_global:
             out.append(Intent(quantity, s, k, graded, "landmark", scope_names, ambiguous=amb))
@@ -802,8 +802,9 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                 it.quantity == "position" and it.mode == "attract" for it in intents):
         intents = []  # "something's not right with how it's coming to my mouth": ask
         p.unclear = True
-    if pt.PAST_STORY.match(text) or pt.OWNED.match(text):
-        intents = []  # a story from long ago, not a request
+    story = bool(pt.PAST_STORY.match(text) or pt.OWNED.match(text))
+    if story:
+        intents = []  # a story from long ago, or of what the person has had: not a request
     p.intents = merge(intents)
     if p.intents:
         for kind, rx in (("undo", pt.UNDO), ("other_way", pt.OTHER), ("partial_undo", pt.PARTIAL)):
@@ -841,8 +842,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     if not p.intents and pt.CARRY_ON.match(text):
         p.ack, p.reference = True, None  # "don't stop on my account, I'm only coughing"
         return p
-    if not p.intents and p.reference is None and (pt.OWNED.match(text) or pt.REPORTED.match(text)
-                                                  or pt.PAST_STORY.match(text)
+    if not p.intents and p.reference is None and (story or pt.REPORTED.match(text)
                                                   or pt.STORY_TAG.search(text)):
         p.missing, p.mentioned, p.mentioned_names = [], [], []
         return p  # a story: what the person has had, or did long ago

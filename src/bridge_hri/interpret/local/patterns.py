@@ -377,9 +377,11 @@ THIRD_PARTY = re.compile(
     r"|have to|had to|keep|can|could|should|shall"
     r"|asked|told|think|guess|suppose|hope)\b)")
 # a story about another time, said of no one here ("the nurse was rough with me yesterday")
-ELEWHEN_TIME = (r"yesterday|last (?:week|night|month|year|weekend|christmas|summer)|years ago"
-                r"|the other day|when i was (?:young|little|a \w+)|as a (?:child|kid|boy|girl)"
-                r"|back in the day|a (?:week|month|year) ago|this morning|earlier today"
+# long ago: in a story told of another time ("when I was young", "years ago")
+LONG_AGO = r"years ago|when i was (?:young|little|a \w+)|back in the day"
+ELEWHEN_TIME = (r"yesterday|last (?:week|night|month|year|weekend|christmas|summer)|" + LONG_AGO
+                + r"|the other day|as a (?:child|kid|boy|girl)"
+                r"|a (?:week|month|year) ago|this morning|earlier today"
                 r"|these days|nowadays|in the old days|at work|at home|on the bus|on the news")
 # a sentence about some other thing ("the traffic was slow", "life moves so fast"): its subject
 # is neither the robot, its tool, the motion, the person's body nor anything in the scene
@@ -417,9 +419,7 @@ STORY_TAG = re.compile(r"\b(?:did i (?:tell|mention)|have i told you|i was telli
 # a story from long ago ("my late husband put this banister up in nineteen seventy-four")
 PAST_STORY = re.compile(r"^(?!.*\b(?:please|could|can|would|will|let|make|you(?! know\b)|go|be)\b)"
                         r".*\b(?:in (?:nineteen|twenty|eighteen) [a-z]+(?: [a-z]+)?|in \d{4}"
-                        r"|\d+ years ago|years ago|when i was (?:young|little|a \w+)"
-                        r"|back in the day"
-                        r"|donkey'?s years)\b")
+                        r"|\d+ years ago|" + LONG_AGO + r"|donkey'?s years)\b")
 # how the person has been, over days ("I have been feeling much better this week"): small talk
 LIFE = re.compile(r"^(?:oh |well |you know,? |actually,? )*(?:i|we) (?:have been|am|was|feel|have"
                   r"|had|have had|got) (?!.*\b(?:you|your|it|this(?! (?:week|month|year|morning"
