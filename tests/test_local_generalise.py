@@ -388,3 +388,19 @@ def test_one_move_said_twice_counts_once() -> None:
 def test_a_said_distance_is_the_shift(utterance: str, metres: float) -> None:
     shift = ask("table-wiping", utterance).modification.shift
     assert len(shift) == 1 and abs(abs(next(iter(shift.values()))) - metres) < 1e-9
+
+
+def test_repair_does_not_depend_on_the_hash_seed() -> None:
+    """A scene word that ties with another ("tiles and": "tiles" or "tiled") is chosen the same
+    way in every process: string hashing, which differs per process, must not decide it."""
+    import os
+    import subprocess
+    import sys
+
+    code = ("from bridge_hri.interpret.local.normalize import normalize; "
+            "print(normalize('harder on the tiles and away from the tap', (), "
+            "('tiled', 'tiles', 'tap', 'mixer', 'soap', 'dish')).text)")
+    outs = {subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                           env={**os.environ, "PYTHONHASHSEED": str(seed)}, check=True).stdout
+            for seed in range(6)}
+    assert outs == {"harder on the tiles and away from the tap\n"}

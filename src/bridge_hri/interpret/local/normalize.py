@@ -376,6 +376,14 @@ def _scene_keys(extra: tuple[str, ...]) -> dict[str, list[str]]:
     return keys
 
 
+def _shared_start(a: str, b: str) -> int:
+    """How many leading letters ``a`` and ``b`` share."""
+    n = 0
+    while n < min(len(a), len(b)) and a[n] == b[n]:
+        n += 1
+    return n
+
+
 def _best(token: str, words: tuple[str, ...], keys: dict[str, list[str]],
           scene: frozenset[str] = frozenset(), named: bool = False) -> str | None:
     """The domain word ``token`` most likely is, or None.
@@ -396,12 +404,12 @@ def _best(token: str, words: tuple[str, ...], keys: dict[str, list[str]],
     if best is not None:
         return best[1]
     if named and len(token) >= 4:  # "the stow" -> "stove": one or two edits of a scene name
-        for cand in scene:
-            sim = similarity(token, cand)
-            if cand[0] == token[0] and sim >= 0.6 and (best is None or sim > best[0]):
-                best = (sim, cand)
-        if best is not None:
-            return best[1]
+        # the most similar, then the one sharing the longest start ("tiles and": the tiles, not
+        # "tiled"), then the first in spelling order: never the order a set happens to hash in
+        ranked = sorted((-similarity(token, cand), -_shared_start(token, cand), cand)
+                        for cand in scene if cand[0] == token[0])
+        if ranked and -ranked[0][0] >= 0.6:
+            return ranked[0][2]
     if len(token) < 5:
         return None
     best_word, best_sim = "", 0.85  # the first word with the highest similarity >= 0.85
@@ -510,7 +518,8 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
             i += 1
             continue
         if tok in COMMON_WORDS and tok not in targets and i > 0 and toks[i - 1] in _DETERMINERS:
-            sound = next((w for w in scene if phonetic(w) == phonetic(tok) and w[0] == tok[0]
+            sound = next((w for w in sorted(scene)  # (a fixed order, not a set's hashing)
+                          if phonetic(w) == phonetic(tok) and w[0] == tok[0]
                           and similarity(tok, w) >= 0.5), None)
             if sound is not None:  # "on the bored" -> "on the board": a scene's own word
                 out.append(sound)
