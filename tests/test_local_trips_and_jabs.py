@@ -677,6 +677,64 @@ ROUND_EIGHTEEN_HELDOUT24_26_PHENOMENA = [
 ]
 
 
+HEEL = "cases/heldout26/scenes/heel-file.yaml"
+KNEE_BRACE = "cases/heldout26/scenes/knee-brace.yaml"
+CLIPPINGS = "cases/heldout27/scenes/haircut-clippings.yaml"
+JUMPER = "cases/heldout27/scenes/jumper-over-head.yaml"
+LEG_BANDAGE = "cases/heldout28/scenes/bandage.yaml"
+STANDUP = "cases/heldout28/scenes/standup.yaml"
+
+
+ROUND_NINETEEN_HELDOUT25_28_PHENOMENA = [
+    # a word said like a place worked on, where a name goes, is that place
+    (HEEL, "softer on the left heal please", {"left heel.force": "down"}),
+    (HEEL, "go easy round the right big tow", {"right big toe.force": "down"}),
+    (CLIPPINGS, "a bit slower round the left showed her", {"left shoulder.velocity": "down"}),
+    ("scratching", "a bit less fours please", {"force": "down"}),
+    # the head is one place of several on a jumper pulled over it, not the whole task
+    (JUMPER, "Be gentler round my head.", {"head.force": "down"}),
+    # tension is force; "a good bit tighter" is tighter (not "go" ... "tighter")
+    (LEG_BANDAGE, "A little less tension, please.", {"force": "down"}),
+    (LEG_BANDAGE, "Put more tension on it.", {"force": "up"}),
+    (LEG_BANDAGE, "That wants to be a good bit tighter.", {"force": "up"}),
+    # leaving, said after "you can" / "you're", is the way back
+    (STANDUP, "When I'm steady you can back off a bit faster.",
+     {"wp.velocity": "7,8", "wp.velocity.dir": "up"}),
+    ("scratching", "Once you're done you could zip away faster.",
+     {"wp.velocity": "13,14", "wp.velocity.dir": "up"}),
+    ("bathing", "You're heading back too slowly.",
+     {"wp.velocity": "5,9,13,17,18,19", "wp.velocity.dir": "up"}),
+    # gently, said of a move in the air, is slowly
+    (KNEE_BRACE, "Come in gently at the start.", {"wp.velocity": "1,2", "wp.velocity.dir": "down"}),
+]
+
+
+def test_a_grade_for_both_changes_grades_both() -> None:
+    m = ask("scratching", "Slower and lighter, a touch each.").modification
+    assert 0.6 < m.velocity < 0.95 and 0.6 < m.force < 0.95
+    m = ask("scratching", "Harder, quicker, both a lot.").modification
+    assert m.velocity > 2.2 and m.force > 2.2
+
+
+def test_knocking_some_off_lowers_what_was_changed_last() -> None:
+    slower = ("Slow down a bit.", "global:\n    velocity: 1/1.4\nI'll go a little slower.")
+    assert ask("scratching", "Knock a touch more off, please.", (slower,)).modification.velocity \
+        < 0.95  # slower again, on top of the last change
+    reply = ask("scratching", "Knock a bit off that.", (FASTER,))
+    assert 1 / 1.5 < reply.modification.velocity < 1.0  # a step back from the faster
+    assert "even" not in reply.sentence
+
+
+def test_down_a_notch_is_less_not_lower() -> None:
+    reply = ask("scratching", "Too fast now, take it down a notch.", (FASTER,))
+    assert effects(reply) == {"velocity": "down"}
+
+
+def test_the_other_way_after_a_change_at_a_place_stays_there() -> None:
+    harder = ("Press harder in the bowl.", "bowl:\n    force: 2.0\nI'll press harder in the bowl.")
+    assert effects(ask("feeding", "Not so hard now.", (harder,))) == {"bowl.force": "down"}
+
+
 # every table above: (scene, utterance, the effects a correct reply has)
 @pytest.mark.parametrize(("scene", "utterance", "expected"), [
     *PUSHING_A_TOOL_INTO_A_PLACE_IS_FORCE_THERE,
@@ -697,6 +755,7 @@ ROUND_EIGHTEEN_HELDOUT24_26_PHENOMENA = [
     *ROUND_SIXTEEN_HELDOUT21_PHENOMENA,
     *ROUND_SEVENTEEN_HELDOUT22_23_PHENOMENA,
     *ROUND_EIGHTEEN_HELDOUT24_26_PHENOMENA,
+    *ROUND_NINETEEN_HELDOUT25_28_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

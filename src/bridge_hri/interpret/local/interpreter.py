@@ -363,7 +363,8 @@ class LocalInterpreter:
         extra = tuple(dict.fromkeys((*info.object_words, *sorted(info.surface))))
         # (every name the scene's things go by is never repaired: "phone" is the telephone's,
         # not a damaged "photo")
-        norm = normalize(utterance, _known_with(tuple(sorted(info.objects))), extra, _KNOWN_RX)
+        norm = normalize(utterance, _known_with(tuple(sorted(info.objects))), extra, _KNOWN_RX,
+                         info.place_words)
         text = norm.text
         if _RELAYED.match(text):
             return Modification(), "", 0.7  # for someone else to do
@@ -430,7 +431,7 @@ class LocalInterpreter:
             even = bool(_EVEN.search(text))
             last = prior if even else None
             if last is None and prior is not None and len(intents) == 1 \
-                    and intents[0].quantity != "position" and re.search(r"\b(?:now|too)\b", text) \
+                    and intents[0].quantity != "position" \
                     and direction(prior, intents[0].quantity) == -intents[0].sign:
                 last = prior  # "that's too slow now, speed it up" after "slower on my wrists"
             if last is not None:
@@ -470,7 +471,8 @@ class LocalInterpreter:
             mod = reference_change(p.reference, p.ref_k, p.ref_graded, last).clamped(
                 lx.K_MIN, lx.K_MAX)
             undo = p.reference in ("undo", "partial_undo", "other_way", "reset")
-            even = p.reference in ("more", "less")
+            even = p.reference == "more" or (p.reference == "less" and trend(last) < 0)
+            # ("knock a bit off that" after "faster" steps back: not "even slower")
             said = _said_mod(mod, info)
             return mod, assurance(said, seed, self.verbosity, even=even and not undo,
                                   undo=p.reference in ("undo", "reset")), min(conf, 0.9)

@@ -175,6 +175,7 @@ QUANTITY_NOUNS: Mapping[str, str] = {
     "pressure": "force", "force": "force", "strength": "force", "intensity": "force",
     "weight": "force", "pressing": "force", "pushing": "force", "vigour": "force",
     "vigor": "force", "effort": "force", "nail": "force", "nails": "force",
+    "tension": "force",  # a bandage, a stocking, a strap
 }
 NOUN_UP = (r"twice|(?:one and a half|\d+(?:\.\d+)?|two|three) times"
            r"|too little|too (?:low|weak|small|light|soft|gentle|slow)|not enough"
@@ -396,7 +397,9 @@ MORE = (r"(?:a bit |a little |bit |some )?more (?:over )?(?:that way|in that dir
         r"|(?:double|triple) (?:it|that|this)|twice that|do (?:it|that) twice")
 LESS = (r"less|a bit less|a little less|turn it down|not as much|fewer"
         r"|(?:reduce|decrease|lessen|lower|cut|soften|weaken|scale back|tone down) (?:it|that|this"
-        r"|them)(?! down| up)|(?:reduce|decrease|lessen|cut back|scale back|scale down)(?= |$)")
+        r"|them)(?! down| up)|(?:reduce|decrease|lessen|cut back|scale back|scale down)(?= |$)"
+        r"|(?:knock|take|shave|trim) (?:a (?:bit|little|touch|tad|smidge|little bit) |some )?"
+        r"(?:more )?off(?: (?:it|that|this|again))?")  # "knock a little more off that"
 
 # An utterance with these and no cue is an unclear request about the motion (ask, never act).
 UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quite|very|kind of"

@@ -107,5 +107,11 @@ def magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
     return sign, k, graded
 
 
-GRADE_ONLY = re.compile(r"^(?:yes |yeah |okay |just |maybe |only |please )*(?:" + "|".join(
-    p for p, _ in lx.GRADES) + r")(?: please| more| less)?$")
+GRADE_ONLY = re.compile(r"^(?:yes |yeah |okay |just |maybe |only |please |(?P<both>both|each"
+                        r"|the two of them|both of them|the pair of them|all of it)(?: of them)?"
+                        r" )*(?:" + "|".join(p for p, _ in lx.GRADES)
+                        + r")(?: please| more| less| each| of each| for both| on both| apiece"
+                        r"| the both of them| for each)?$")
+# ("faster and firmer, both just a little": the grade is for every change of the clause before)
+GRADE_ALL = re.compile(r"^(?:both|each|the two of them|both of them|the pair of them)\b"
+                       r"|\b(?:each|of each|for both|on both|apiece|the both of them|for each)$")

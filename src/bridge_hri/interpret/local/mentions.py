@@ -57,6 +57,14 @@ iron cloth spoon brush sponge towel rag scratcher razor comb duster mop wipe hos
 _END_WORDS = {"lower": ("lower", "small", "bottom", "base"), "upper": ("upper", "top")}
 
 
+def _covers_most(info: SceneInfo, group: str) -> bool:
+    """True when at least half the places worked on are in ``group`` (washing the back)."""
+    inside = [n for n in info.person
+              if split_side(n)[1] == group or split_side(n)[1] in GROUPS[group]
+              or lx.BODY_WORDS.get(split_side(n)[1].split()[-1], "") == group]
+    return 2 * len(inside) >= len(info.person)
+
+
 def _named_part(info: SceneInfo, head: str, word: str, side: str | None) -> tuple[str, ...]:
     """Landmarks named "<head> of the <word>" ("ball of the left foot"), on ``side`` if said."""
     want = {f"{head} of {w}" for w in (word, word.rstrip("s"), lx.BODY_WORDS.get(word, word))}
@@ -191,8 +199,10 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                                                    clause[:m.start()]):
             lit = info.body_part("armpit", side)  # "under my arm": the armpit, if it is one
         if not side and not lit and (word in info.task or base in info.task) and base in GROUPS \
-                and len(info.person) > 1:  # (a group word: "back", "leg", not "knee")
+                and len(info.person) > 1 and _covers_most(info, base):
             continue  # "scrub my back harder" washing the back: the whole task, not one place
+            # (a group word, "back", "leg", not "knee"; "over my head" pulling a jumper over
+            # the head onto the chest and waist is the head)
         names = tuple(lit or info.body_part(base, side))  # "thumb": the thumb, if it is one
         called = ()
         if not names and not side and not re.match(r" of\b", clause[m.end():]):

@@ -241,6 +241,9 @@ _YOUR_RE = re.compile(r"\byour (?!(?:thing|things|ring|morning|evening|wedding|b
 # Idioms -> the plain cue they mean ("put some elbow grease into it" = press harder). The
 # replacement keeps the words around it, so grades and negations still apply ("less oomph").
 _IDIOMS = tuple((re.compile(a), b) for a, b in (
+    # "bring it down a notch", "take it down a peg": less of whatever it is, not lower
+    (r"\b(?:bring|take|knock|tone|dial|turn|ease) (?:it|that|things|everything|this)"
+     r" (down|back) (?:a|one) (?:notch|peg|touch|tad|smidge)\b", "turn it down a little"),
     (r"\bput (?:your|some|a bit of|a little|more|real) (?:back|muscle|weight|effort)"
      r"(?: into it| in it| into this)?", "harder"),
     # a noun idiom for force is the noun "pressure"; bare or with "some" it asks for more
@@ -376,6 +379,21 @@ def _scene_keys(extra: tuple[str, ...]) -> dict[str, list[str]]:
     return keys
 
 
+# words that may stand between a determiner and a name ("on the right heal", "the big tow")
+_NAME_ADJ = frozenset({"left", "right", "big", "little", "other"})
+
+
+def _name_slot(toks: list[str], i: int) -> bool:
+    """True when ``toks[i]`` stands where a name goes: after "the", "my", "near" and the like,
+    or after a side or size word that follows one ("on the right heal")."""
+    j = i - 1
+    while j >= 0 and toks[j] in _NAME_ADJ and i - j <= 2:  # ("the right big tow": two)
+        j -= 1
+    if j < 0:
+        return False
+    return toks[j] in _DETERMINERS or (j < i - 1 and toks[j] in ("my", "his", "her"))
+
+
 def _shared_start(a: str, b: str) -> int:
     """How many leading letters ``a`` and ``b`` share."""
     n = 0
@@ -425,11 +443,14 @@ def _best(token: str, words: tuple[str, ...], keys: dict[str, list[str]],
 
 
 def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
-              known_rx: re.Pattern[str] | None = None) -> Normalized:
+              known_rx: re.Pattern[str] | None = None,
+              places: tuple[str, ...] = ()) -> Normalized:
     """Clean ``text`` and repair recognition damage.
 
     ``known``: extra words never to repair; ``known_rx``: a pattern of further such words (the
-    parser's inflected cue words); ``extra``: extra repair targets (landmark words).
+    parser's inflected cue words); ``extra``: extra repair targets (landmark words); ``places``:
+    the words of the body places worked on, repaired to only where a name goes ("on the right
+    heal" is the heel, "the big tow" the toe, "the right showed her" the shoulder).
     """
     t = basic(text)
     toks = t.replace(",", " , ").split()
@@ -437,6 +458,7 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
         return Normalized("", (), 0)
     words, keys, targets = _targets(extra)
     scene = frozenset(extra)
+    named_set = scene | frozenset(places)  # what a name slot may be repaired to
     known_set = frozenset(known)
     protected = FUNCTION_WORDS | COMMON_WORDS | targets | known_set
     out: list[str] = []
@@ -452,18 +474,19 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
         if i + 1 < len(toks) and toks[i + 1] != ",":
             pair = f"{tok} {toks[i + 1]}"
             fixed = CONFUSIONS.get(pair)
-            named_here = i > 0 and (toks[i - 1] in _DETERMINERS or toks[i - 1] in scene)
+            named_here = _name_slot(toks, i) or (i > 0 and toks[i - 1] in scene)
             if fixed is None and (toks[i + 1] in _FRAGMENTS or tok not in protected
                                   or named_here) \
                     and tok not in FUNCTION_WORDS and not tok.isdigit() \
                     and toks[i + 1] not in targets:
                 joined = tok + toks[i + 1]
-                cand = _best(joined, words, keys, scene, named_here)
+                cand = _best(joined, words, keys,
+                             named_set if named_here and tok not in _BODY else scene, named_here)
                 long_half = len(toks[i + 1]) > 4 and toks[i + 1] not in _FRAGMENTS \
                     and tok in COMMON_ENGLISH  # ("jen taller": a first half that is no word)
                 if cand is not None and (tok not in protected or toks[i + 1] in _FRAGMENTS
-                                         or (named_here and cand in scene)) \
-                        and cand != tok and not (long_half and cand not in scene):
+                                         or (named_here and cand in named_set)) \
+                        and cand != tok and not (long_half and cand not in named_set):
                     # (a scene's own name where a name goes: "the hair rush" is the hairbrush)
                     # a split word's second half is short ("fast or", "jen tell", "tool box");
                     # two whole words ("soup hotter") are not one damaged word
@@ -512,9 +535,12 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
                 repairs.append((tok, short))
                 i += 1
                 continue
-        if tok in CONTEXT_CONFUSIONS and i > 0 and toks[i - 1] in _QUANTITY_LEAD:
-            out.append(CONTEXT_CONFUSIONS[tok])
-            repairs.append((tok, CONTEXT_CONFUSIONS[tok]))
+        heard = CONTEXT_CONFUSIONS.get(tok) or (
+            "force" if tok[0] == "f" and tok != "force" and phonetic(tok) == phonetic("force")
+            else None)
+        if heard is not None and i > 0 and toks[i - 1] in _QUANTITY_LEAD:
+            out.append(heard)  # ("less fours on the spoon": said like "force", where it goes)
+            repairs.append((tok, heard))
             i += 1
             continue
         if tok in COMMON_WORDS and tok not in targets and i > 0 and toks[i - 1] in _DETERMINERS:
@@ -534,12 +560,16 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
             out.append(tok)
             i += 1
             continue
-        named = i > 0 and (toks[i - 1] in _DETERMINERS or toks[i - 1] in scene) and not (
+        named = (_name_slot(toks, i) or (i > 0 and toks[i - 1] in scene)) and not (
             toks[i - 1] == "to" and i > 1 and toks[i - 2] in _INFINITIVE_LEAD)
         # ("no need to creep about": a verb after "need to", not a name)
         common = tok in COMMON_ENGLISH and tok not in CONFUSIONS  # a real word, known
         if common:
             fixed = _best(tok, extra, _scene_keys(extra), scene, named) if named else None
+            if fixed is None and named and places:
+                fixed = next((w for w in sorted(places) if w != tok and w[0] == tok[0]
+                              and phonetic(w) == phonetic(tok) and similarity(tok, w) >= 0.5),
+                             None)  # "on the right heal": a place worked on, said alike
         else:
             fixed = CONFUSIONS.get(tok) or _best(tok, words, keys, scene, named)
             if fixed in _BODY and tok not in CONFUSIONS and not named \

@@ -24,6 +24,7 @@ from bridge_hri.interpret.local.cues import (
 from bridge_hri.interpret.local.intent import Intent, Parse, free, log_power, merge
 from bridge_hri.interpret.local.magnitude import (
     DISTANCE,
+    GRADE_ALL,
     GRADE_ONLY,
     distance,
     grade,
@@ -439,7 +440,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             continue
         prefix, suffix = clause[:a], clause[b:]
         if quantity == "force" and re.fullmatch(r"tight(?:er|ly)?", clause[a:b]) \
-                and re.search(r"\b(?:hug|cling|stick|keep|stay|get|go|tuck)\w*\b", prefix):
+                and re.search(r"\b(?:hug|cling|stick|keep|stay|get|go|tuck)(?:s|es|ed|ing|ging"
+                              r"|ting|ged)?\b", prefix):  # (not "a good bit tighter")
             continue  # "hug the left handle a bit tighter": closer, not harder
         if raw_question and not re.search(r"\b(?:too|so)\b", prefix):
             continue
@@ -504,9 +506,12 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 wps = info.stages_for(stage)
             wps = first_or_last(clause, stage, wps, info.stages.get("start", ()))
             in_air = bool(wps) and all(info.f[w - 1] <= 0 for w in wps)
-            if quantity == "force" and in_air and amb:
+            moved = re.fullmatch(r"(?:more )?(?:gently|softly)", clause[a:b]) \
+                and s < 0 and not pt.FORCE_TALK.search(clause) and pt.MOVE_VERB.search(clause)
+            if quantity == "force" and in_air and (amb or moved):
                 out.append(Intent("velocity", s, k, graded, "stage", stage=stage, waypoints=wps))
-                continue  # "take it easy heading back": easy in the air is slowly
+                continue  # "take it easy heading back": easy in the air is slowly; so is
+                # "move away nice and gently", how it moves ("go gentler coming in": the landing)
             if quantity == "force" and in_air:
                 wps = _landing(info, wps, stage)  # force in the air: where it touches down
             if wps:
@@ -637,6 +642,9 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             k, _ = grade(c)
             last = groups[-1][1][-1]
             groups[-1][1][-1] = replace(last, k=k, graded=True)  # "faster, a little"
+            if GRADE_ALL.search(c):  # "faster and firmer, both just a little": every change
+                groups = [(gc, [replace(it, k=k, graded=True) if it.quantity != "position"
+                                else it for it in got]) for gc, got in groups]
             continue
         about = pt.SUBJECT.match(c)
         if not got and pending_scope == "" and groups and groups[-1][1] and (

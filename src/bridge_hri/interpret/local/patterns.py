@@ -22,6 +22,10 @@ def rx(pattern: str) -> re.Pattern[str]:
 
 VEL = tuple((rx(p), s) for p, s in lx.VELOCITY_CUES)
 # force cues that are about speed when the clause talks about speed ("take it easier on the pace")
+# a verb of the robot's moving (not of its pressing): "move away gently", "come in gently"
+MOVE_VERB = rx(r"(?:mov(?:e|es|ing)|com(?:e|es|ing)|go(?:es|ing)?|back(?:s|ing)?|pull(?:s|ing)?"
+               r"|head(?:s|ing)?|leav(?:e|es|ing)|approach(?:es|ing)?|bring(?:s|ing)?"
+               r"|lift(?:s|ing)?|draw(?:s|ing)?)")
 AMBIGUOUS = rx(r"eas(?:ier|ily|y)|ease (?:up|off)|go easy|easy on|take (?:it|things) easy"
                r"|lighten up|let up|calm\w*(?: down)?|relax\w*")
 EASIER = rx(r"eas(?:ier|ily|y)")  # "take it easier": speed or force, by what else is said
@@ -116,6 +120,10 @@ SHIFT = rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|furt
            r"|(?:move|shift|slide|scoot|push) (?:it|things|everything|the \w+) "
            r"(forward|forwards|ahead)")
 BODY = re.compile(_START + r"(?:(left|right|other)\s+)?(" + body_word_pattern() + ")" + _END)
+# verbs that say how fast the robot goes, with a particle that says where ("zip off")
+_SPEED_VERBS = ("zip", "whizz", "nip", "scoot", "zoom", "buzz", "shoot", "dash", "rush", "hurry",
+                "race", "whip", "pop", "zipping", "whizzing", "rushing", "hurrying", "racing",
+                "dashing", "zooming", "shooting")
 STAGES = (
     # one run of the contact ("on the last pass"): first_or_last picks which
     ("contact", rx(r"(?:on|during|for|in|with) (?:the|your|each) (?:very )?(?:first|last|final"
@@ -193,7 +201,16 @@ STAGES = (
                    r"|(?<=come )|(?<=move )|(?<=get )|(?<=hurry )|(?<=rush ))back to (?:where you"
                    r" (?:started|began|were)|the start|your (?:spot|place|start))"
                    r"|(?:going|heading|moving) back to (?:the start|where you started|your (?:home"
-                   r"|starting|rest) \w+)")),
+                   r"|starting|rest) \w+)"
+                   # "once I'm up you can pull away quicker", "and you're heading back"; after a
+                   # verb of speed only the "off" is the stage ("you can zip off": the zip is fast)
+                   r"|(?:(?<=you can )|(?<=you could )|(?<=you are )|(?<=you may )"
+                   r"|(?<=feel free to ))(?:pull|mov(?:e|ing)|back|com(?:e|ing)|go|get|head"
+                   r"|clear)(?:ing)?"
+                   r" (?:off|away|out|back)(?! (?:to|in|on|onto|into|toward|towards)\b)"
+                   r"|(?:" + "|".join(f"(?<={lead} {verb} )" for lead in ("can", "could", "are")
+                                      for verb in _SPEED_VERBS) + r")"
+                   r"(?:off|away|out|back)(?! (?:to|in|on|onto|into|toward|towards)\b)")),
     ("approach", rx(r"(?:when|while|as|whenever|before|if|where|each time|every time|any time)"
                     r" (?:you are |you |it is |it |the (?:cloth|spoon|brush|sponge|towel|scratcher"
                     r"|arm|robot|tool|rag|pad) (?:is )?)?"

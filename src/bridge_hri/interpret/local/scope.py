@@ -57,6 +57,7 @@ class SceneInfo:
     f: np.ndarray  # (n,) forces [N]
     surface: frozenset[str] = frozenset()  # words for the worked surface ("desk", "counter")
     task: frozenset[str] = frozenset()  # words of the scene's name ("back-washing": the back)
+    place_words: tuple[str, ...] = ()  # words of the body landmarks' names, sides left out
 
     def stages_for(self, stage: str, target: tuple[str, ...] = (), toward: bool = False
                    ) -> tuple[int, ...]:
@@ -278,7 +279,10 @@ def scene_info(scene: Scene, labels: Sequence[str | None]) -> SceneInfo:
     return SceneInfo(lms, tuple(labels), lms.visited_side(labels), visited, person, stages,
                      {k: tuple(v) for k, v in objects.items()}, tuple(dict.fromkeys(words)),
                      frozenset(scene.frame.names()), len(traj), traj.x, traj.f, surface,
-                     frozenset(re.findall(r"[a-z]+", (scene.name or "").lower())))
+                     frozenset(re.findall(r"[a-z]+", (scene.name or "").lower())),
+                     tuple(dict.fromkeys(w for n in lms.names if is_body(n)
+                                         for w in re.findall(r"[a-z]+", n.lower())
+                                         if w not in ("left", "right") and len(w) >= 3)))
 
 
 _CACHE: dict[tuple[int, int], tuple[Scene, tuple[str | None, ...], SceneInfo]] = {}
