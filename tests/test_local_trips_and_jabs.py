@@ -735,6 +735,100 @@ def test_the_other_way_after_a_change_at_a_place_stays_there() -> None:
     assert effects(ask("feeding", "Not so hard now.", (harder,))) == {"bowl.force": "down"}
 
 
+NAILS = "cases/heldout30/scenes/nail-filing.yaml"
+COLLAR = "cases/heldout30/scenes/collarbone-cream.yaml"
+PET_MAT = "cases/heldout30/scenes/pet-corner-mat.yaml"
+TAPING = "cases/heldout29/scenes/shoulder-taping.yaml"
+BAR = "cases/heldout29/scenes/pub-bar-top.yaml"
+SALON = "cases/heldout29/scenes/salon-station.yaml"
+
+
+ROUND_TWENTY_HELDOUT29_30_PHENOMENA = [
+    # knuckles and fingertips are on the hand, so "my hand" filing nails is all of them
+    (NAILS, "Faster on my left hand.", {"left wrist.velocity": "up", "left knuckles.velocity": "up",
+                                        "left fingertips.velocity": "up"}),
+    (NAILS, "Closer to the ends of my left fingers.", {"left fingertips.attract": "up"}),
+    # a carer's "his wrist", "her elbow", and a dialect's "me elbow", are the person's
+    ("bathing", "Be gentler on his wrist, he bruises.", {"left wrist.force": "down"}),
+    ("bathing", "Keep a little further off her elbow.", {"left elbow.attract": "down"}),
+    ("bathing", "Gentler on me elbow.", {"left elbow.force": "down"}),
+    # "there" points past a reason to the place said before it
+    ("bathing", "Mind my wrist, I bruise easily, softer there.", {"left wrist.force": "down"}),
+    # a wait between bites is the whole round; an interjection is no name
+    ("feeding", "I'm waiting forever between bites, speed it up.", {"velocity": "up"}),
+    ("scratching", "Man, that's too slow.", {"velocity": "up"}),
+    ("feeding", "He doesn't seem very happy with that.", {"clarify": "yes"}),
+    ("scratching", "No, that's not it.", {"clarify": "yes"}),
+    # an engineer's terse settings and stages
+    ("scratching", "Pressure times two.", {"force": "up"}),
+    ("scratching", "Retract slower.", {"wp.velocity": "13,14", "wp.velocity.dir": "down"}),
+    ("scratching", "Before you start scratching, come in slower.",
+     {"wp.velocity": "1,2", "wp.velocity.dir": "down"}),
+    (TAPING, "a bit further for ward please", {"shift": "forward"}),
+    (TAPING, "Move towards the back a little.", {"shift": "back"}),  # on a person: their back
+    (BAR, "Shift the whole thing left a bit.", {"shift": "left"}),
+    # asides, stories, and a wipe asked for are no change of speed
+    ("bathing", "Sorry, I was just talking to the nurse.", {}),
+    ("bathing", "We used to go dancing every Friday.", {}),
+    (SALON, "Give the kettle a quick wipe too.", {}),
+    ("scratching", "It's crawling along.", {"velocity": "up"}),
+    # force: heavy-handed, "I won't break" (why, when another change is said), bony bits
+    ("bathing", "Bit heavy-handed today.", {"force": "down"}),
+    ("scratching", "Dig in, I won't break.", {"force": "up"}),
+    ("scratching", "Faster, I won't break.", {"velocity": "up"}),
+    (COLLAR, "Gentler over the bony bits.", {"force": "down"}),
+    (PET_MAT, "Ease up on the pressing a bit.", {"force": "down"}),
+    # places: the throat is the neck, "my next" where a neck is a landmark; a reason why a move
+    # is wanted is no move of its own
+    (COLLAR, "Not so close to my throat.", {"neck.attract": "down"}),
+    (COLLAR, "keep clear of my next", {"neck.attract": "down"}),
+    (COLLAR, "Further toward my right shoulder, you're stopping short.",
+     {"right shoulder.attract": "up"}),
+    # stages: the way back up; the everywhere of a purpose is not the whole motion
+    (PET_MAT, "On your way back up, slow down.",
+     {"wp.velocity": "16,17", "wp.velocity.dir": "down"}),
+    (PET_MAT, "Slower by the water bowl so you don't splash it everywhere.",
+     {"water bowl.velocity": "down"}),
+    ("feeding", "Whip back to the bowl quicker.",
+     {"wp.velocity": BACK_TRIP, "wp.velocity.dir": "up"}),
+]
+
+
+def test_a_setting_in_percent_is_that_share() -> None:
+    assert ask("scratching", "Speed to 60 percent.").modification.velocity == pytest.approx(0.6)
+
+
+def test_even_closer_after_a_move_is_more_of_that_move() -> None:
+    closer = ("Move closer to the treat tin.",
+              "treat tin:\n    attract: 2.0\nI'll move closer to the treat tin.")
+    assert effects(ask(PET_MAT, "Even closer than that.", (closer,))) == {"treat tin.attract": "up"}
+    assert effects(ask(PET_MAT, "A bit further away.", (closer,))) == {"treat tin.attract": "down"}
+
+
+def test_more_on_top_of_that_repeats_the_last_change() -> None:
+    faster = ("Go a little faster.", "global:\n    velocity: 1.5\nI'll go a little faster.")
+    assert effects(ask(COLLAR, "And a bit more on top of that.", (faster,))) == {"velocity": "up"}
+
+
+def test_the_same_on_the_other_hand_moves_to_its_twin() -> None:
+    left = ("Softer on my left hand.", "left fingertips:\n    force: 1/2.0\nI'll be gentler.")
+    got = effects(ask(NAILS, "Now the same on the other hand.", (left,)))
+    assert got == {"right fingertips.force": "down"}
+
+
+def test_the_same_going_up_to_her_is_the_way_to_the_person() -> None:
+    back = ("Faster going back to the bowl.",
+            "waypoint 8:\n    velocity: 2.0\nwaypoint 9:\n    velocity: 2.0\nI'll go faster.")
+    got = effects(ask("feeding", "The same going up to her.", (back,)))
+    assert got == {"wp.velocity": "5,6,12,13,19,20", "wp.velocity.dir": "up"}
+
+
+def test_i_meant_slower_for_her_not_softer_takes_the_softer_back() -> None:
+    softer = ("Softer.", "global:\n    force: 1/2.0\nI'll be gentler.")
+    got = effects(ask("feeding", "No, I meant slower for her, not softer.", (softer,)))
+    assert got == {"force": "up", "velocity": "down"}
+
+
 # every table above: (scene, utterance, the effects a correct reply has)
 @pytest.mark.parametrize(("scene", "utterance", "expected"), [
     *PUSHING_A_TOOL_INTO_A_PLACE_IS_FORCE_THERE,
@@ -756,6 +850,7 @@ def test_the_other_way_after_a_change_at_a_place_stays_there() -> None:
     *ROUND_SEVENTEEN_HELDOUT22_23_PHENOMENA,
     *ROUND_EIGHTEEN_HELDOUT24_26_PHENOMENA,
     *ROUND_NINETEEN_HELDOUT25_28_PHENOMENA,
+    *ROUND_TWENTY_HELDOUT29_30_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

@@ -66,7 +66,11 @@ _PART_NOUNS = ("crease", "bone", "blade", "joint", "pit", "tip", "area", "region
 # everyday names of a part on a chain ("belly button" sits on the stomach, "ribs" on the chest)
 _PART_ALIASES: Mapping[str, str] = {"belly": "stomach", "tummy": "stomach", "navel": "stomach",
                                     "abdomen": "stomach", "ribs": "chest", "rib": "chest",
-                                    "ribcage": "chest", "breastbone": "chest"}
+                                    "ribcage": "chest", "breastbone": "chest",
+                                    "knuckles": "hand", "knuckle": "hand", "palm": "hand",
+                                    "fingertips": "fingers", "fingertip": "fingers",
+                                    "fingernails": "fingers", "toenails": "toes",
+                                    "heel": "foot", "sole": "foot", "instep": "foot"}
 
 
 def part_of(base: str) -> str:

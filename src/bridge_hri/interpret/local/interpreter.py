@@ -78,6 +78,15 @@ _NO = re.compile(rf"^{_NO_WORD}(?:,? {_NO_WORD})*$")
 _RESUME = re.compile(r"^(?:okay |ok |alright |please |you can )*(?:keep going|continue|go on|"
                      r"carry on|resume|start again|go ahead|proceed|you can go)(?: now| please)*$")
 _EVEN = re.compile(r"\b(?:even|still|again)\b")
+# "the other side", "the other hand" (a sided part: the last change's places, other side)
+_THE_OTHER = re.compile(r"\bthe other (?:side|one|(hand|foot|arm|leg|wrist|elbow|knee|ankle"
+                        r"|shoulder|hip|ear|eye|cheek|heel|thigh|calf|shin|collarbone))\b")
+# "even closer (than that)", "a bit further away": a move said with no place
+_BARE_NEARER = re.compile(r"^(?:and |but |no,? |yes,? |ooh,? |oh,? )*(?:(?:a bit|a little|a touch"
+                          r"|much|even|slightly|way|a lot|still) )*(?:go |get |come |move )?"
+                          r"(closer|nearer|in closer|further away|farther away|further off"
+                          r"|further back|further|farther)(?: still| again| please| than that"
+                          r"| than before| than this)*$")
 _CARRY_ON = re.compile(r"\b(?:keep going|carry on|continue|go on|keep it up)\b")
 # a statement of what is somewhere, with no request in it
 _NEWS = re.compile(r"^(?:oh,? |look,? |hey,? )?(?:there is|there are|there was|there were|i see"
@@ -102,7 +111,8 @@ _CORRECTION = re.compile(r"^(?:oh )?(?:(?:no|nope|nah|wrong|oops|sorry|not that|
                          r"|\bi (?:meant|said|wanted|asked for|was talking about)\b"
                          r"|\b(?:wrong|other) (?:place|spot|one|side)\b")
 # "I said harder, not faster": the last change was the wrong one, this one instead
-_INSTEAD = re.compile(r"\bi (?:said|meant|wanted|asked for) (?:\w+ )?\w+,? not\b"
+_INSTEAD = re.compile(r"\bi (?:said|meant|wanted|asked for) (?:\w+ )?\w+"
+                      r"(?: (?:for|on|at|with|near) (?:her|him|them|me|my \w+|the \w+))?,? not\b"
                       r"|\bnot \w+(?: \w+)?,? i (?:said|meant|wanted|asked for)\b")
 # "mostly round where the remote is" after a change: more of that change, there
 _MOSTLY = re.compile(r"^(?:well,? |oh,? |yes,? |yeah,? |erm,? |um,? )*(?:mostly|mainly|especially"
@@ -120,6 +130,7 @@ blast cor lordy jeepers
 mate buddy pal love darling sweetheart friend machine sir madam honey
 honestly seriously frankly really truly basically personally obviously clearly anyway oof ugh meh
 bless cripes golly goodness gracious heck drat
+man dude lad lass pet duck chuck hun hen boss chief petal flower nay naw ta righto
 """.split())  # noqa: SIM905
 
 
@@ -183,7 +194,7 @@ def _other_side(text: str, prior: Modification | None, info: SceneInfo) -> tuple
         return ()
     side = re.search(r"\b(?:my|the) (left|right)(?: one| side)?\b", text)
     named = side.group(1) if side else None
-    if named is None and re.search(r"\bthe other (?:side|one)\b", text):
+    if named is None and _THE_OTHER.search(text):
         sides = {split_side(n)[0] for n in prior.landmarks} - {None}
         if len(sides) == 1:
             named = "right" if sides == {"left"} else "left"
@@ -401,6 +412,16 @@ class LocalInterpreter:
         if p.reference == "partial_undo" and prior is not None and trend(prior) < 0 \
                 and re.search(r"\bstill\b", text):
             p.reference = "more"  # "still too much" after "less pressure": more of the same
+        bare = _BARE_NEARER.match(text)
+        if bare and prior is not None and p.reference is None and not p.mentioned_names \
+                and direction(prior, "attract") and all(
+                    it.quantity == "position" and it.mode == "attract" and not it.names
+                    for it in p.intents):
+            # "even closer than that" after "closer to the tin": the last move, more or less
+            toward = bare.group(1) in ("closer", "nearer", "in closer")
+            p.intents = []
+            p.reference = "more" if toward == (direction(prior, "attract") > 0) else "partial_undo"
+            p.ref_k, p.ref_graded = grade(text)
         if p.intents:
             intents = p.intents
             whole = set(info.person) or set(info.visited)
@@ -449,8 +470,9 @@ class LocalInterpreter:
         if _RESUME.search(text) and context.last is not None and context.last.reply.stop:
             s = {"full": "Okay, I'll carry on.", "short": "Carrying on.", "silent": ""}
             return Modification(), s[self.verbosity], 0.85  # resume after a stop: no change
-        if p.reference in ("more", "extend") and prior is not None and not p.mentioned_names \
-                and re.search(r"\bthe other (?:side|one)\b", text) \
+        other = _THE_OTHER.search(text)
+        if p.reference in ("more", "extend") and prior is not None and other is not None \
+                and (not p.mentioned_names or other.group(1)) \
                 and (ext := extend(prior, _other_side(text, prior, info))) is not None:
             # "same again on the other side" after "keep clear of my left ear"
             return ext, assurance(_said_mod(ext, info), seed, self.verbosity), min(conf, 0.85)

@@ -92,7 +92,8 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r"|swift(?:er|ly)?|hast(?:y|ier)|zippier|sluggish|snappier|fastest|quickest"
      r"|abrupt(?:ly)?|sudden(?:ly)?|sharpish|pronto", +1),
     (r"slow(?:er|ly|est)?|leisurely|unhurried|steadier|dawdl(?:e|ing)|dither(?:ing)?"
-     r"|creep(?:ing|s)?(?= (?:about|along|around|round|past|by|over|up|in)\b)", -1),
+     r"|creep(?:ing|s)?(?= (?:about|along|around|round|past|by|over|up|in)\b)"
+     r"|crawl(?:ing|s)?(?= (?:about|along|around|round|past|by|over|like)\b|$)|at a crawl", -1),
 )
 # jabbing the spoon into the lips is too much force there (said as a complaint, also negated)
 JAB_VERBS = r"jab|pok|prod|stab|ram|jam|shov"
@@ -102,6 +103,11 @@ MASH = (r"(?:mash|squash|squish|crush|yank|wrench|tug)(?:es|ed|ing|s|g|ged|ging)
         r"(?: (?:it|that|the \w+))?"
         r"(?: (?:over|onto|on|into|against|at))?")
 FORCE_CUES: tuple[tuple[str, int], ...] = (
+    # "I won't break", "I'm not made of glass": more force is fine
+    (r"i (?:will|would) not break|i am not (?:made of (?:glass|china)|going to break|(?:that |so )?"
+     r"(?:fragile|delicate))|(?:you|it) (?:will|would) not break me", +1),
+    # "rub it in properly": rubbing in, said with "properly" or "really", is firmer
+    (r"(?<=rub it in )(?:properly|really well|good and proper|more firmly)", +1),
     # dragging on a place is pulling on the skin there: less force (said as a complaint, also
     # negated: "don't drag on it like that")
     (r"(?:(?:dragg?|tugg?)(?:ing|s|ed)? (?:on|at)|pull(?:ing|s|ed)? at)"
@@ -135,9 +141,9 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
     (MASH + r"(?= (?:my|the|your) )", -1),
     (r"(?:be )?careful(?:ly)? (?:on|with|around|at|of)(?= (?:my|your|me)\b)"
      r"|ease (?:up|off)|go easy|easy (?:on|with)|back off (?:the )?(?:pressure|force)|lighten up"
-     r"|let up|take (?:it|things) easy", -1),
+     r"|let up|take (?:it|things) easy|heavy handed", -1),  # ("heavy-handed": too hard, FINAL)
     (r"hard(?:er)?|firm(?:er|ly)?|strong(?:er|ly)?|deep(?:er|ly)?(?! in(?:to)? (?:the|my|your)\b)"
-     r"|heav(?:ier|y|ily)"
+     r"|heav(?:ier|y|ily)(?! handed)"
      r"|rough(?:er|ly)?|intense|vigorous(?:ly)?|(?<!in )tight(?:er|ly)?|forceful(?:ly)?|brutal"
      r"|snug(?:ger|ly)?|on the tight side"
      r"|hardest|firmest|strongest|deepest", +1),
@@ -166,6 +172,9 @@ FINAL_CUES = (r"(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|r
               r" (?:too much|so much"
               r"|too hard|so hard|way too much)"
               r"|like a (?:snail|turtle|tortoise)|snail pace|sluggish|" + JAB + "|" + MASH +
+              r"|heavy handed|i (?:will|would) not break|i am not (?:made of (?:glass|china)"
+              r"|going to break|(?:that |so )?(?:fragile|delicate))|(?:you|it) (?:will|would) not"
+              r" break me"
               r"|(?:a bit of a|such a|a real|all a|in a|in such a|too much of a) (?:rush|hurry)"
               r"|(?:can ?not|barely|hardly|scarcely|do not|can only just) feel"
               r" (?:(?:the|your|this|that) )?\w+")
@@ -210,7 +219,8 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sw
          r"|(?:keep|stay|get) (?:it )?out of(?= (?:the|my|your) )"
          r"|(?:keep|stay|hold)(?: it)? back from|mind(?= (?:the|my|your) )"
          r"|(?:stay|keep|get|move|come)(?: (?:it|that|the \w+))?"
-         r"(?: (?:a bit|a little|well|right|further|farther|even))? off(?= (?:the|my|your|of) )"
+         r"(?: (?:a bit|a little|a touch|well|right|further|farther|even|more)){0,2}"
+         r" off(?= (?:the|my|your|of) )"
          r"|stay off|keep off"
          r"|(?:barg|bash|blund|crash|bump|knock|shov|nudg|push)\w*(?: into| against)?"
          r"(?= (?:the|my|your) \w+(?: \w+)? (?:about|around|over|aside|out of the way)\b)"
@@ -275,7 +285,7 @@ BODY_WORDS: Mapping[str, str] = {
     "lower lip": "mouth", "upper lip": "mouth", "tongue": "mouth", "gums": "mouth",
     "fingertips": "fingers", "fingertip": "fingers", "upper arms": "upper arm", "ear": "ear",
     "ears": "ear", "earlobe": "ear", "ankle bone": "ankle", "anklebone": "ankle",
-    "scalp": "head", "hairline": "forehead", "nape": "neck", "jawline": "jaw",
+    "scalp": "head", "hairline": "forehead", "nape": "neck", "throat": "neck", "jawline": "jaw",
     "temples": "forehead",
 }
 LIMB_BASES = frozenset({"fingers", "hand", "wrist", "forearm", "elbow", "upper arm", "shoulder",
@@ -448,7 +458,8 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quit
            r"|strange)|watch out|look out|watch it|mind (?:the|my|your)"
            r"|careful (?:of|with|around|near|by)|steady on|whoa+|woah+|easy (?:now|there)"
            r"|not (?:right|good|great|quite right|comfortable|nice|ideal|working)"
-           r"|weird|strange|odd|something is off|off somehow|i do not like|do not like"
+           r"|weird|strange|odd|something is off|off somehow|i do not like"
+           r"|do not (?:much |really |quite |particularly |at all )?like"
            r"|(?:can|could|would) you (?:change|adjust|fix|do something|tweak)"
            r"|change (?:it|that|this|something)"
            r"|adjust|fix (?:it|that|this)|different(?:ly)?|wrong"
@@ -462,6 +473,10 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quit
            r"|(?:a )?different (?:spot|place|area|way)|not (?:there|that spot|here)"
            r"|something (?:is )?(?:off|wrong|not right)|not (?:how|what) i (?:wanted|meant|asked"
            r"|expected|had in mind|like|want)|not (?:happy|pleased|satisfied)|unhappy|dissatisfied"
+           r"|not (?:look|seem|sound)(?:ing)? (?:too |very |that |so |all that |at all )?"
+           r"(?:happy|pleased|comfortable|comfy|keen|sure|right)"
+           r"|not (?:too|very|that|so|all that) (?:happy|pleased|comfortable|comfy|keen)"
+           r"|\b(?:that|this|it) is not it\b"
            r"|(?:not|never) (?:quite |really |exactly )?(?:what|how) (?:i|it should)"
            r"|not (?:clean|done) (?:yet|enough)|still (?:dirty|wet|itchy|itches)"
            r"|missed (?:a |some )?spots?|(?:missed|missing|skipped) (?:a bit|some|bits|a patch)"

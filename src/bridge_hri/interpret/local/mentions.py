@@ -34,6 +34,7 @@ trip journey ride run lap round return approach retreat descent exit very hairdr
 dentist doctors surgery shops shop clinic chemist pharmacy church pub market bank library
 old poor bad good dodgy gammy weak tired aching achy painful injured swollen bruised stiff tender
 rate minute second moment
+bony fleshy bones bone pressing pushing scrubbing rubbing wiping scratching brushing dusting
 """.split())  # noqa: SIM905
 
 

@@ -43,7 +43,8 @@ def similarity(a: str, b: str) -> float:
     return 1.0 - prev[-1] / max(len(a), len(b))
 
 _CONTRACTIONS = (
-    (r"\bcan't\b|\bcannot\b", "can not"), (r"\bwon't\b", "will not"), (r"\bain't\b", "is not"),
+    (r"\bt'other\b", "the other"), (r"\bcan't\b|\bcannot\b", "can not"),
+    (r"\bwon't\b", "will not"), (r"\bain't\b", "is not"),
     (r"\bshan't\b", "shall not"), (r"n't\b", " not"), (r"'re\b", " are"), (r"'m\b", " am"),
     (r"\b(it|that|this|there|what|he|she|who|where|how|here|something|everything|nothing"
      r"|someone|everyone|anything|one)'s\b", r"\1 is"), (r"'ll\b", " will"),
@@ -147,7 +148,8 @@ CONFUSIONS = {
     "quick her": "quicker", "slow her": "slower", "fast her": "faster", "hard her": "harder",
     "soft her": "softer", "light her": "lighter", "firm her": "firmer", "gentle her": "gentler",
     "fast or": "faster", "slow or": "slower", "hard or": "harder", "soft or": "softer",
-    "press sure": "pressure", "el bow": "elbow", "elle bow": "elbow",
+    "press sure": "pressure", "el bow": "elbow", "elle bow": "elbow", "for word": "forward",
+    "for ward": "forward", "four ward": "forward",
     "fore arm": "forearm", "four arm": "forearm", "for arm": "forearm", "jen tell": "gentle",
     "gent ler": "gentler", "jen tler": "gentler", "gentle or": "gentler", "shoulda": "shoulder",
     "shoal der": "shoulder", "mount": "mouth", "stap": "stop", "stob": "stop",
@@ -183,6 +185,14 @@ def _common_english() -> frozenset[str]:
 # expected), or to one of the scene's names where a name is expected ("the mog" -> "mug").
 COMMON_ENGLISH = _common_english()
 _BODY = frozenset(BODY_WORDS)
+# a carer speaking of the person: "her wrist", "his left elbow" are the person's, as "my" is
+# "on me elbow", "had me mouthful": said for "my"
+_ME_MY = re.compile(r"\bme(?= (?:left |right |poor |sore |bad )?(?:mouthful|spoonful|dinner|tea|"
+                    + "|".join(sorted(map(re.escape, BODY_WORDS), key=len, reverse=True))
+                    + r")\b)")
+_THIRD_BODY = re.compile(r"\b(?:his|her|their)(?= (?:left |right |poor |sore |bad )?(?:"
+                         + "|".join(sorted(map(re.escape, BODY_WORDS), key=len, reverse=True))
+                         + r")\b)")
 _BODY_KEYS: dict[str, str] = {}  # phonetic key -> body word (filled once phonetic() exists)
 _SHORT_GRADES = ("bit", "tad", "lot")
 # body words to try, the ones this domain talks about most first (ties go to them)
@@ -241,6 +251,13 @@ _YOUR_RE = re.compile(r"\byour (?!(?:thing|things|ring|morning|evening|wedding|b
 # Idioms -> the plain cue they mean ("put some elbow grease into it" = press harder). The
 # replacement keeps the words around it, so grades and negations still apply ("less oomph").
 _IDIOMS = tuple((re.compile(a), b) for a, b in (
+    (r"\b(?:and )?on top of (?:that|this|it all)(?= *(?:$|,)| please\b)", ""),  # "as well"
+    # "the ends of my fingers" are the fingertips
+    (r"\bthe (?:very )?(?:ends|tips|end|tip) of (my|the|your) ((?:left |right )?)fingers?\b",
+     r"\1 \2fingertips"),
+    # "give the basin a quick wipe": a wipe asked for, not a speed
+    (r"\ba (?:quick|fast|speedy|rapid) (?=(?:wipe|clean|dust|polish|scrub|rub|once over|going over"
+     r"|look|go|brush|tidy|swipe)\b)", "a "),
     # "bring it down a notch", "take it down a peg": less of whatever it is, not lower
     (r"\b(?:bring|take|knock|tone|dial|turn|ease) (?:it|that|things|everything|this)"
      r" (down|back) (?:a|one) (?:notch|peg|touch|tad|smidge)\b", "turn it down a little"),
@@ -357,7 +374,24 @@ def basic(text: str) -> str:
     t = re.sub(r"^(?:, )+|(?: ,)+$", "", re.sub(r"(?:, )+,", ",", t)).strip(" ,")
     t = t.replace(" ,", ",")
     t = _PERCENT_RE.sub(lambda m: f"{_number_value(m.group(1))} percent", t)
+    t = _SET_TO_RE.sub(_set_to, t)
+    t = _TIMES_RE.sub(r"\2 times the \1", t)
     return _TAKE_OFF_RE.sub(r"\1 less \2", t)
+
+
+# a terse setting: "force to fifty percent", "speed at 150 percent", "force times two"
+_QUANTITY = r"(speed|pace|velocity|force|pressure)"
+_SET_TO_RE = re.compile(r"\b" + _QUANTITY + r" (?:to|at|down to|up to) (\d+) percent\b")
+_TIMES_RE = re.compile(r"\b" + _QUANTITY + r" (?:times|x|multiplied by) (two|three|2|3|1\.5"
+                       r"|one and a half)\b")
+
+
+def _set_to(m: re.Match[str]) -> str:
+    """"force to 50 percent" -> "50 percent less force"; above 100, that much more."""
+    n = int(m.group(2))
+    if n == 100 or n <= 0:
+        return m.group(0)
+    return f"{abs(n - 100)} percent {'less' if n < 100 else 'more'} {m.group(1)}"
 
 
 @lru_cache(maxsize=64)
@@ -519,6 +553,13 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
                     repairs.append((f"{tok} {nxt_tok}", glued))
                     i += 2
                     continue
+            if body is None and places and nxt_tok in (",", *FUNCTION_WORDS):
+                body = next((w for w in sorted(places) if w[0] == tok[0] and w != tok
+                             and abs(len(w) - len(tok)) <= 1
+                             and similarity(tok, w) >= 0.5 and (
+                                 phonetic(tok).startswith(phonetic(w))
+                                 or phonetic(w).startswith(phonetic(tok)))), None)
+                # ("away from my next" where a neck is a place here; not "my next visit")
             if body is not None and similarity(tok, body) >= 0.4:
                 out.append(body)
                 repairs.append((tok, body))
@@ -552,7 +593,9 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
                 repairs.append((tok, sound))
                 i += 1
                 continue
-        if tok in protected or tok.isdigit() or len(tok) < 3:
+        if tok in protected or tok.isdigit() or len(tok) < 3 or (
+                len(tok) > 4 and tok.endswith("s") and tok[:-1] in scene):
+            # (a plural of a scene's own word is that word's plural: "the bowls", both bowls)
             out.append(tok)
             i += 1
             continue
@@ -582,4 +625,5 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
             out.append(tok)
             unknown += 0 if common else 1
         i += 1
-    return Normalized(" ".join(out).replace(" ,", ","), tuple(repairs), unknown)
+    text = _ME_MY.sub("my", _THIRD_BODY.sub("my", " ".join(out).replace(" ,", ",")))
+    return Normalized(text, tuple(repairs), unknown)

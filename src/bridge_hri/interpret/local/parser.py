@@ -100,7 +100,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     for mm in mentions:
         used.append((mm.start, mm.end))
     mention_spans = {(mm.start, mm.end) for mm in mentions}
-    explicit_global = bool(pt.GLOBAL.search(clause))
+    explicit_global = bool(pt.GLOBAL.search(pt.PURPOSE.split(clause, maxsplit=1)[0]))
+    # ("slower round the bowls so you don't slop water everywhere": the everywhere is the mess's)
     if pt.STOP_HERE.search(clause):
         parse.stop_here = True
         return []
@@ -112,7 +113,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         return []  # "put some starch on the collar", "a bit more on the spoon": not the motion
     if stage is not None and not cues and stage_span in used and not (
             re.match(r"(?:when|while|as|once|whenever|each time|every time)\b",
-                     clause[stage_span[0]:]) and stage_span[0] > 0):
+                     clause[stage_span[0]:]) and stage_span[0] > 0) \
+            and not re.search(r"\b(?:the same|same again|likewise|as well)\b|\btoo$", clause):
+        # ("and the same going up to her": the stage the last change is wanted at too)
         # no speed or force word: the stage words are a place or a move ("move toward my elbow")
         for sp in stage_spans:
             if sp in used:
@@ -627,6 +630,9 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                 and pt.THERE.search(clauses[i + 1]):
             pending_scope += f"at {place.group(1)} "  # "my wrist is sore, lighter there please"
             continue
+        if pt.UNBREAKABLE.search(c) and not has_cue(pt.UNBREAKABLE.sub(" ", c)) and (
+                any(g for _, g in groups) or any(has_cue(x) for x in clauses[i + 1:])):
+            continue  # "go a lot quicker, I won't break": why, with the change said beside it
         if not pending_scope and any(g for _, g in groups) and pt.REASON.match(c):
             continue  # "less pressure on my wrist, it's tender": the reason, not a new change
         if not pending_scope and pt.CONTACT_REASON.match(c) and any(
@@ -708,15 +714,22 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         prev = [it for it in groups[i - 1][1] if it.quantity != "position"
                 and it.where in ("landmark", "stage")]
         mind = bool(pt.MIND.match(groups[i - 1][0]))  # "mind my belly button, a bit softer"
+        back = i - 1
+        while not prev and back > 0 and pt.THERE.search(c) and not any(
+                it.names for it in groups[back][1]):  # "mind my ankle, I bruise like a
+            back -= 1  # peach, softer there": "there" points past the reason to the place
+            prev = [it for it in groups[back][1] if it.quantity != "position"
+                    and it.where in ("landmark", "stage")]
+            mind = bool(pt.MIND.match(groups[back][0]))
         if not prev and (pt.THERE.search(c) or pt.ON_IT.search(c) or mind):
             # "go nearer the dispenser and slower there", "keep clear of it and slower near it"
-            prev = [replace(it, quantity="velocity", mode="") for it in groups[i - 1][1]
+            prev = [replace(it, quantity="velocity", mode="") for it in groups[back][1]
                     if it.quantity == "position" and it.mode == "attract" and it.names
                     and not it.implicit]
         same = bool(prev) and all(any(it.quantity == q.quantity and it.sign == q.sign
                                           for q in prev) for it in got)
         if not got or not prev or own_scope(c, info) or not (
-                leads[i - 1] or pt.THERE.search(c) or same or pt.ON_IT.search(c) or mind) \
+                leads[back] or pt.THERE.search(c) or same or pt.ON_IT.search(c) or mind) \
                 or not all(it.where == "global" and not it.explicit_global
                            and it.quantity != "position" for it in got):
             continue
@@ -725,7 +738,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         leads[i] = True
     for i in range(len(groups) - 1):
         c, got = groups[i]
-        said_next = {n for it in groups[i + 1][1] if it.quantity != "position" for n in it.names}
+        said_next = {n for _, later in groups[i + 1:] for it in later
+                     if it.quantity != "position" for n in it.names}
         if got and pt.MIND.match(c) and all(
                 it.quantity == "position" and it.mode == "attract" and it.sign < 0
                 and set(it.names) & said_next for it in got):
@@ -851,7 +865,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         p.ack, p.reference = True, None  # "don't stop on my account, I'm only coughing"
         return p
     if not p.intents and p.reference is None and (story or pt.REPORTED.match(text)
-                                                  or pt.STORY_TAG.search(text)):
+                                                  or pt.STORY_TAG.search(text)
+                                                  or pt.ASIDE.search(text)):
         p.missing, p.mentioned, p.mentioned_names = [], [], []
         return p  # a story: what the person has had, or did long ago
     if not p.intents and p.reference is None and (pt.LIFE.search(text) or (

@@ -102,7 +102,8 @@ NOT_RIGHT = rx(r"(?:something|it|that|this)(?: is| feels| seems| looks)? (?:not 
 UP = rx(lx.UP_WORDS)
 DOWN = rx(lx.DOWN_WORDS)
 SHIFT = rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|further|farther"
-           r"|over|wipe|work|stay|keep)(?: \w+)?(?: to)? (?:the |your |my )?|to (?:the|your|my) )"
+           r"|over|wipe|work|stay|keep)(?: the whole (?:thing|lot|path|route|pattern|pass|run"
+           r"|line)| \w+)?(?: to)? (?:the |your |my )?|to (?:the|your|my) )"
            r"(left|right)(?! now| away| there| here)|(left|right)wards?"
            r"|(?:move|go|shift|slide|scoot|come|step|lean|more|bit|little|further|farther) "
            r"(forward|forwards|ahead)|^(?:a (?:bit|little|touch) |just |slightly )?(?:more )?"
@@ -141,7 +142,8 @@ STAGES = (
                    r"|the (?:actual |real )?(?:rubbing|washing|scrubbing|wiping|scratching"
                    r"|cleaning|massaging|drying|polishing|dusting|brushing|creaming|shaving"
                    r"|touching|working) (?:part|bit|stage|itself)")),
-    ("retreat", rx(r"on the way back from (?:my|the|your) \w+"
+    ("retreat", rx(r"on (?:the|your) way back (?:up|down)(?! to)"
+                   r"|on the way back from (?:my|the|your) \w+"
                    r"|(?:when|while|as|whenever|once|if|after|where)"
                    r" (?:you are |you have |you |we are |we have |it is "
                    r"|it has |it )?(?:mov(?:e|es|ing) away|go(?:ing)? away"
@@ -169,7 +171,8 @@ STAGES = (
                    r"|(?:whip|whisk|snatch|zip)\w* (?:it|the \w+) (?:away|back|off|out)"
                    r"|(?:whip|tak|bring|swing|carr|mov|zip|pull|send|whisk)\w* (?:it|the \w+) back"
                    r"(?= (?:down |over )?to )"
-                   r"|(?:nip|pop|zip|whizz|scoot|dash|hurr)\w* back(?= (?:down |over |up )?to )"
+                   r"|(?:nip|pop|zip|whizz|scoot|dash|hurr|whip|whisk)\w* back"
+                   r"(?= (?:down |over |up )?to )"
                    # ("don't hurry off": the stage is the "off", the hurrying is the speed)
                    r"|(?:(?<=rush )|(?<=rushing )|(?<=hurry )|(?<=hurrying )|(?<=dash )"
                    r"|(?<=race )|(?<=racing )|(?<=whizz )|(?<=shoot )|(?<=charge )"
@@ -210,8 +213,16 @@ STAGES = (
                    r" (?:off|away|out|back)(?! (?:to|in|on|onto|into|toward|towards)\b)"
                    r"|(?:" + "|".join(f"(?<={lead} {verb} )" for lead in ("can", "could", "are")
                                       for verb in _SPEED_VERBS) + r")"
-                   r"(?:off|away|out|back)(?! (?:to|in|on|onto|into|toward|towards)\b)")),
-    ("approach", rx(r"(?:when|while|as|whenever|before|if|where|each time|every time|any time)"
+                   r"(?:off|away|out|back)(?! (?:to|in|on|onto|into|toward|towards)\b)"
+                   # an engineer's words: "retract at half speed", "exit motion slower"
+                   r"|retract(?:s|ing|ion|ed)?|(?:the |on the )?(?:exit|egress|retraction)"
+                   r" (?:motion|move|movement|path|phase|segment)")),
+    ("approach", rx(r"where (?:you are |you )(?:first |just )?(?:com(?:e|es|ing)|mov(?:e|es|ing)"
+                    r"|go(?:es|ing)?|head(?:s|ing)?|approach(?:es|ing)?|get(?:s|ting)?)"
+                    r"(?: (?:in|over|closer|close|near|up|down))?"
+                    r"(?: (?:to|toward|towards|at|near|up to) (?:me|my \w+|the \w+))?"
+                    # ("the bit where you come over to me"; not "see where it is going on")
+                    r"|(?:when|while|as|whenever|before|if|each time|every time|any time)"
                     r" (?:you are |you |it is |it |the (?:cloth|spoon|brush|sponge|towel|scratcher"
                     r"|arm|robot|tool|rag|pad) (?:is )?)?"
                     r"(?:first |just |then |still )?"
@@ -226,12 +237,18 @@ STAGES = (
                     r"|on the way (?:in|to me|toward me|towards me|over|there)"
                     r"|(?:on|during) (?:the |your )?(?:approach|way in|way to me|way over)"
                     r"|com(?:e|ing) (?:toward|towards|to|at) me|before (?:you )?(?:touch|reach)\w*"
+                    r"|before (?:you )?(?:start|begin)\w*(?: (?:\w+ing|work|the \w+))?"
+                    r"|(?:the |on the )?(?:approach|entry|ingress) (?:motion|move|movement|path"
+                    r"|phase|segment)"
                     r"|com(?:e|ing) in|mov(?:e|ing) in"
                     r"|on (?:the|your) way (?:back )?to (?:my|the|your)"
                     r" (?!(?:spot|place|corner|base|home|start|parking|rest|starting)\b)\w+"
                     r"|(?:the|your) (?:trip|journey|run|move) (?:in|to me|toward me"
                     r"|towards me|(?:up |over |down )?to (?:my|the|her|his|their) \w+|over)"
                     r"|(?:getting|get|coming|come) (?:over )?to (?:me|you)\b"
+                    # a carer's "going up to her": the trip to the person
+                    r"|(?:go|going|come|coming|mov(?:e|ing)|head(?:ing)?|get(?:ting)?)"
+                    r" (?:up |over |across |back )?(?:to|toward|towards) (?:her|him|them)\b"
                     r"|(?:coming|getting) over to (?:my|the|your) \w+"
                     r"|(?:the \w+|it|you) (?:comes?|moves?|goes?|gets?|is coming|are coming)"
                     r" (?:up |over |in |down )?(?:to|toward|towards) me\b"
@@ -266,7 +283,10 @@ STAGES = (
                     r" (?:up |over |back )?"
                     r"from (?:the|my) (?!(?:mouth|lips|face|chin)\b)\w+"
                     r"|\bcome over(?= (?:a bit |a little |much |a lot )?(?:\w+er|\w+ly)\b)")),
-    ("between", rx(r"(?:in )?between (?:the )?(?:strokes|wipes|bites|passes|rows|scratches"
+    # (not "waiting ages between spoonfuls": that is the whole round, said as a wait)
+    ("between", rx(r"(?<!ages )(?<!wait )(?<!waiting )(?<!forever )(?<!pause )(?<!gap )"
+                   r"(?<!gaps )(?<!time )(?<!long )(?:in )?between (?:the )?(?:strokes|wipes|bites"
+                   r"|passes|rows|scratches"
                    r"|spoonfuls"
                    r"|mouthfuls|sweeps|laps|goes|rounds"
                    r"|each \w+|them|touches)|when (?:you are )?not touching (?:me|my \w+)"
@@ -395,7 +415,8 @@ THIRD_PARTY = re.compile(
     r"|asked|told|think|guess|suppose|hope)\b)")
 # a story about another time, said of no one here ("the nurse was rough with me yesterday")
 # long ago: in a story told of another time ("when I was young", "years ago")
-LONG_AGO = r"years ago|when i was (?:young|little|a \w+)|back in the day"
+LONG_AGO = (r"years ago|when i was (?:young|younger|little|small|a \w+|(?:a lot|much) younger)"
+            r"|back in the day|(?:i|we) used to")
 ELEWHEN_TIME = (r"yesterday|last (?:week|night|month|year|weekend|christmas|summer)|" + LONG_AGO
                 + r"|the other day|as a (?:child|kid|boy|girl)"
                 r"|a (?:week|month|year) ago|this morning|earlier today"
@@ -528,6 +549,18 @@ PUT_ON = re.compile(r"\bput (?:(?:some|more|a bit|a little|a bit more|a little m
                     r"(?:on|onto|in|into) (?:the|my|your|a) "
                     r"|\b(?:clear|tidy|take|put|move|stack|load)\w* (?:the |my |those |these )?\w+"
                     r"(?: away)? (?:into|in) (?:the|a) (?:dishwasher|sink|bin|cupboard|drawer)")
+# "I won't break": more force is fine, unless another change is said beside it (then it is why)
+UNBREAKABLE = re.compile(r"\bi (?:will|would) not break|\bi am not (?:made of (?:glass|china)"
+                         r"|going to break|(?:that |so )?(?:fragile|delicate))"
+                         r"|\b(?:you|it) (?:will|would) not break me")
+# what a change is for ("so you don't slop water everywhere", "or it'll go everywhere")
+PURPOSE = re.compile(r"\b(?:so (?:that )?(?:you|it|i|we|they|he|she|the \w+|there)"
+                     r" (?:do not|does not|will not|would not|can not|is not|are not|do|will)"
+                     r"|(?:or|otherwise|or else) (?:it|you|they|that)"
+                     r" (?:will|would|might|could))\b")
+# said to someone else, or about having been busy with them: not for the robot
+ASIDE = re.compile(r"\bi (?:was|am|were) (?:just |only )?(?:talking|speaking|chatting|on the"
+                   r" phone|on the line) (?:to|with)\b")
 # "mind my elbow, be softer there": a warning that says where the change after it goes
 MIND = re.compile(r"^(?:but |and |just |oh )*(?:mind|watch|careful (?:of|with|around|near)"
                   r"|be careful (?:of|with|around|near)) (?:the|my|your|those|these) ")
@@ -535,7 +568,9 @@ MIND = re.compile(r"^(?:but |and |just |oh )*(?:mind|watch|careful (?:of|with|ar
 CONTACT_REASON = re.compile(r"^(?:because |as |since |cos )?(?:you are|it is|you keep|it keeps"
                             r"|the \w+ is) (?:just |only |still |barely |hardly |only just )?"
                             r"(?:dragging|scraping|catching|snagging|skimming|(?:barely|hardly"
-                            r"|only just|not really|not even) touching)\b")
+                            r"|only just|not really|not even) touching|stopping short"
+                            r"|falling short|not (?:quite |really )?(?:reaching|going far enough"
+                            r"|getting far enough))\b")
 SUBJECT = re.compile(r"^(?:the|our|this|that) ([a-z]+)(?: \w+)? (?:is|are|was|were|keeps|goes"
                      r"|gets|is not|are not|isn't)\b")
 ALONG_BODY = re.compile(r" (?:my|the|your) (?:whole )?(?:" + body_word_pattern() + r")\b")

@@ -97,7 +97,7 @@ class SceneInfo:
         """True when "towards the wall" means the far side of the surface worked on (a worktop
         against a wall, with a frame that has forward), not a wall in the scene."""
         return "forward" in self.frame_dirs and "wall" not in self.objects \
-            and "wall" not in self.surface
+            and "wall" not in self.surface and not self.person  # (on a person: their back)
 
     def anchor_is_limb(self) -> bool:
         """True when up / down run along a limb (most of the places worked on are on one)."""
