@@ -829,6 +829,45 @@ def test_i_meant_slower_for_her_not_softer_takes_the_softer_back() -> None:
     assert got == {"force": "up", "velocity": "down"}
 
 
+BOARD = "cases/heldout31/scenes/transfer-board.yaml"
+SPRAIN = "cases/heldout31/scenes/ankle-sprain-massage.yaml"
+
+
+ROUND_TWENTY_ONE_HELDOUT31_32_PHENOMENA = [
+    # a complaint hedged several times over is still a complaint
+    ("feeding", "It's maybe a tiny bit quick for me.", {"velocity": "down"}),
+    # an engineer's settings and stages
+    ("scratching", "Force doubled, speed halved.", {"velocity": "down", "force": "up"}),
+    ("scratching", "Speed times one point five.", {"velocity": "up"}),
+    ("scratching", "Return leg slower.", {"wp.velocity": "13,14", "wp.velocity.dir": "down"}),
+    ("scratching", "A bit nippier, please.", {"velocity": "up"}),
+    ("scratching", "Would you mind slowing right down?", {"velocity": "down"}),
+    # what is heard: "ruff", "a way from", "the weight back"
+    ("bathing", "not so ruff on my risk", {"left wrist.force": "down"}),
+    ("scratching", "can you keep a way from my elbow", {"left elbow.attract": "down"}),
+    ("scratching", "speed up on the weight back",
+     {"wp.velocity": "13,14", "wp.velocity.dir": "up"}),
+    # asked about, told, said aside, and kept as it is
+    ("feeding", "Eh, it's not really working for me.", {"clarify": "yes"}),
+    ("bathing", "That's not how my husband used to do it.", {"clarify": "yes"}),
+    (BOARD, "My son used to do this for me.", {}),
+    ("bathing", "Sorry, that was just me talking to the nurse.", {}),
+    ("feeding", "Faster on the way back, keep the mouth approach as is.",
+     {"wp.velocity": BACK_TRIP, "wp.velocity.dir": "up"}),
+    (SPRAIN, "Quicker on the way over, it's the massage itself I want slow.",
+     {"wp.velocity": "1,2,8,14", "wp.velocity.dir": "up"}),
+    ("feeding", "You're getting kind of close to my mouth.", {"mouth.attract": "down"}),
+]
+
+
+def test_a_contact_force_in_newtons_is_the_factor_to_it() -> None:
+    # scratching presses at 2 N: four newtons is twice that, one newton half
+    assert ask("scratching", "Set the contact force to four newtons.").modification.force \
+        == pytest.approx(2.0)
+    assert ask("scratching", "Press with about 1 newton.").modification.force \
+        == pytest.approx(0.5)
+
+
 # every table above: (scene, utterance, the effects a correct reply has)
 @pytest.mark.parametrize(("scene", "utterance", "expected"), [
     *PUSHING_A_TOOL_INTO_A_PLACE_IS_FORCE_THERE,
@@ -851,6 +890,7 @@ def test_i_meant_slower_for_her_not_softer_takes_the_softer_back() -> None:
     *ROUND_EIGHTEEN_HELDOUT24_26_PHENOMENA,
     *ROUND_NINETEEN_HELDOUT25_28_PHENOMENA,
     *ROUND_TWENTY_HELDOUT29_30_PHENOMENA,
+    *ROUND_TWENTY_ONE_HELDOUT31_32_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

@@ -204,6 +204,27 @@ def _other_side(text: str, prior: Modification | None, info: SceneInfo) -> tuple
                     named, info)
 
 
+_NEWTONS = re.compile(r"\b(?:force|pressure|press|push)\b(?: \w+){0,3}? (?:to|at|of|with|about)"
+                      r"(?: about| around| roughly)? (\d+(?:\.\d+)?|one|two|three|four|five|six"
+                      r"|seven|eight|nine|ten|twelve|fifteen) ?(?:newtons?|n)\b")
+_SMALL = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
+          "nine": 9, "ten": 10, "twelve": 12, "fifteen": 15}
+
+
+def _newtons(text: str, info: SceneInfo) -> Intent | None:
+    """A contact force said in newtons, as a global force change from the mean contact force
+    now; None when none is said or nothing presses."""
+    m = _NEWTONS.search(text)
+    pressing = info.f[info.f > 0]
+    if m is None or not len(pressing):
+        return None
+    want = float(_SMALL.get(m.group(1), 0) or m.group(1))
+    ratio = want / float(pressing.mean())
+    if want <= 0 or abs(ratio - 1.0) < 0.02:
+        return None
+    return Intent("force", 1 if ratio > 1 else -1, _clamp(max(ratio, 1 / ratio)), True)
+
+
 def _clamp(k: float) -> float:
     return min(max(k, lx.K_MIN), lx.K_MAX)
 
@@ -422,6 +443,10 @@ class LocalInterpreter:
             p.intents = []
             p.reference = "more" if toward == (direction(prior, "attract") > 0) else "partial_undo"
             p.ref_k, p.ref_graded = grade(text)
+        target = _newtons(text, info)
+        if target is not None and p.reference is None:
+            # "set contact force to three newtons": the factor that takes the contact force there
+            p.intents = [it for it in p.intents if it.quantity != "force"] + [target]
         if p.intents:
             intents = p.intents
             whole = set(info.person) or set(info.visited)

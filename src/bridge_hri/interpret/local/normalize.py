@@ -154,13 +154,13 @@ CONFUSIONS = {
     "gent ler": "gentler", "jen tler": "gentler", "gentle or": "gentler", "shoulda": "shoulder",
     "shoal der": "shoulder", "mount": "mouth", "stap": "stop", "stob": "stop",
     "lite": "light", "lyte": "light", "liter": "lighter", "moor": "more",
-    "preshure": "pressure", "presure": "pressure", "pressures": "pressure",
+    "preshure": "pressure", "presure": "pressure", "pressures": "pressure", "ruff": "rough",
 }
 # Real words that are damage only where a quantity noun goes ("too much precious on my elbow",
 # not "the vase is precious").
 CONTEXT_CONFUSIONS = {"precious": "pressure", "fresher": "pressure", "forced": "force",
                       "forces": "force", "speeds": "speed", "paced": "pace", "farmer": "firmer",
-                      "former": "firmer", "faster's": "faster"}
+                      "former": "firmer", "faster's": "faster", "hire": "higher"}
 _QUANTITY_LEAD = frozenset({"much", "more", "less", "the", "some", "of", "little", "bit", "any",
                             "no", "your", "that", "this", "lighter", "softer", "harder", "firmer",
                             "extra", "lower", "higher", "enough"})
@@ -252,6 +252,11 @@ _YOUR_RE = re.compile(r"\byour (?!(?:thing|things|ring|morning|evening|wedding|b
 # replacement keeps the words around it, so grades and negations still apply ("less oomph").
 _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b(?:and )?on top of (?:that|this|it all)(?= *(?:$|,)| please\b)", ""),  # "as well"
+    (r"\bslow(s|ing|ed)? right down\b", r"slow\1 down a lot"),  # "slowing right down"
+    (r"\ba way from\b", "away from"), (r"\bweight back\b", "way back"),  # heard so
+    (r"\b(speed|pace|force|pressure) (?:halved|cut in half)\b", r"half the \1"),
+    (r"\b(speed|pace|force|pressure) doubled\b", r"double the \1"),
+    (r"\bone point five\b", "1.5"), (r"\btwo point five\b", "2.5"),
     # "the ends of my fingers" are the fingertips
     (r"\bthe (?:very )?(?:ends|tips|end|tip) of (my|the|your) ((?:left |right )?)fingers?\b",
      r"\1 \2fingertips"),

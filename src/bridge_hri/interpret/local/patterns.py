@@ -22,10 +22,6 @@ def rx(pattern: str) -> re.Pattern[str]:
 
 VEL = tuple((rx(p), s) for p, s in lx.VELOCITY_CUES)
 # force cues that are about speed when the clause talks about speed ("take it easier on the pace")
-# a verb of the robot's moving (not of its pressing): "move away gently", "come in gently"
-MOVE_VERB = rx(r"(?:mov(?:e|es|ing)|com(?:e|es|ing)|go(?:es|ing)?|back(?:s|ing)?|pull(?:s|ing)?"
-               r"|head(?:s|ing)?|leav(?:e|es|ing)|approach(?:es|ing)?|bring(?:s|ing)?"
-               r"|lift(?:s|ing)?|draw(?:s|ing)?)")
 AMBIGUOUS = rx(r"eas(?:ier|ily|y)|ease (?:up|off)|go easy|easy on|take (?:it|things) easy"
                r"|lighten up|let up|calm\w*(?: down)?|relax\w*")
 EASIER = rx(r"eas(?:ier|ily|y)")  # "take it easier": speed or force, by what else is said
@@ -104,7 +100,9 @@ DOWN = rx(lx.DOWN_WORDS)
 SHIFT = rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|further|farther"
            r"|over|wipe|work|stay|keep)(?: the whole (?:thing|lot|path|route|pattern|pass|run"
            r"|line)| \w+)?(?: to)? (?:the |your |my )?|to (?:the|your|my) )"
-           r"(left|right)(?! now| away| there| here)|(left|right)wards?"
+           r"(left|right)(?! now| away| there| here| (?:by|next to|beside|against|up against"
+           r"|on top of|in front of|over|at|near|round|around)\b)|(left|right)wards?"
+           # ("you're missing the bit right by the tissues": exactly by, not to the right)
            r"|(?:move|go|shift|slide|scoot|come|step|lean|more|bit|little|further|farther) "
            r"(forward|forwards|ahead)|^(?:a (?:bit|little|touch) |just |slightly )?(?:more )?"
            r"(?:to the )?(left|right|forward|forwards|ahead)"
@@ -159,7 +157,7 @@ STAGES = (
                    r"|your \w+)(?: back)? (?:away|back|out|off)"
                    r"|(?:are|get|is|have got) (?:off|clear)(?= |$))"
                    r"(?: (?:from|out of|off of|off|away from) (?:me|my \w+|the \w+))?"
-                   r"|the (?:return|homeward|way back) leg"
+                   r"|(?:the )?(?:return|homeward|way back) leg"
                    r"|on the way (?:back|out|away)|(?:on|during) (?:the |your )?(?:way back|return"
                    r"|retreat|withdrawal)|going back|moving away from me|away from me after"
                    r"|on your way (?:back|out)"
@@ -416,7 +414,7 @@ THIRD_PARTY = re.compile(
 # a story about another time, said of no one here ("the nurse was rough with me yesterday")
 # long ago: in a story told of another time ("when I was young", "years ago")
 LONG_AGO = (r"years ago|when i was (?:young|younger|little|small|a \w+|(?:a lot|much) younger)"
-            r"|back in the day|(?:i|we) used to")
+            r"|back in the day|(?<!.)(?:i|we|my \w+|our \w+) used to")  # (said first: told)
 ELEWHEN_TIME = (r"yesterday|last (?:week|night|month|year|weekend|christmas|summer)|" + LONG_AGO
                 + r"|the other day|as a (?:child|kid|boy|girl)"
                 r"|a (?:week|month|year) ago|this morning|earlier today"
@@ -534,8 +532,10 @@ SELF_FIX_ONLY = re.compile(r"(?:(?:no|nope|sorry|hang on|wait|actually|oops|i me
 SELF_FIX = re.compile(r"^(?:(?:no|nope)(?: no)*(?:$| sorry| wait| i mean| i meant| hang on"
                       r"| actually)|sorry|i mean|i meant|hang on|wait|actually|or rather"
                       r"|make that|oops|scratch that)\b")
-KEEP = re.compile(r"^(?:but |and )?(?:it is |that is )?(?:just |only )?the \w+(?: (?:bit|part)"
-                  r"|(?<=ing))"
+KEEP = re.compile(r"^(?:but |and )?(?:keep|leave) (?:the |your )?[a-z]+(?: [a-z]+){0,3}"
+                  r" (?:as it is|as is|as they are|the same|unchanged)$"  # "keep the X as is"
+                  r"|^(?:but |and )?(?:it is |that is )?(?:just |only )?the \w+(?: (?:bit|part"
+                  r"|itself)|(?<=ing)(?: itself)?)"
                   r" (?:that )?(?:i|you) (?:want|like|need|prefer)(?: it| them| kept)?"
                   r" (?:slow|gentle|soft|firm|hard|fast|quick|light|steady)$"
                   r"|^(?:the )?[a-z]+(?: [a-z]+){0,4} (?:is|are) (?:fine|okay|all right|alright"
@@ -559,8 +559,9 @@ PURPOSE = re.compile(r"\b(?:so (?:that )?(?:you|it|i|we|they|he|she|the \w+|ther
                      r"|(?:or|otherwise|or else) (?:it|you|they|that)"
                      r" (?:will|would|might|could))\b")
 # said to someone else, or about having been busy with them: not for the robot
-ASIDE = re.compile(r"\bi (?:was|am|were) (?:just |only )?(?:talking|speaking|chatting|on the"
-                   r" phone|on the line) (?:to|with)\b")
+ASIDE = re.compile(r"\b(?:i (?:was|am|were)|(?:that|it) was (?:just |only )?me)"
+                   r" (?:just |only )?(?:talking|speaking|chatting|on the phone|on the line)"
+                   r" (?:to|with)\b")
 # "mind my elbow, be softer there": a warning that says where the change after it goes
 MIND = re.compile(r"^(?:but |and |just |oh )*(?:mind|watch|careful (?:of|with|around|near)"
                   r"|be careful (?:of|with|around|near)) (?:the|my|your|those|these) ")
