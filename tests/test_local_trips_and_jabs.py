@@ -857,6 +857,9 @@ ROUND_TWENTY_ONE_HELDOUT31_32_PHENOMENA = [
     (SPRAIN, "Quicker on the way over, it's the massage itself I want slow.",
      {"wp.velocity": "1,2,8,14", "wp.velocity.dir": "up"}),
     ("feeding", "You're getting kind of close to my mouth.", {"mouth.attract": "down"}),
+    # a complaint about a place, with no move asked for, is asked about
+    ("bathing", "Something's not quite right up near the elbow.", {"clarify": "yes"}),
+    ("feeding", "He's not happy with how it's going at his mouth.", {"clarify": "yes"}),
 ]
 
 

@@ -15,7 +15,8 @@ STOPS = ["Stop.", "STOP STOP", "please stop", "Stop the robot arm.", "Wait, wait
          "Okay stop here please, I need a moment.",  # a bare "stop here" stays a place
          "Somebody stop it!", "Can someone stop the robot?", "Stop, hang on.",
          "stop stop, wait a second", "stop stop stop i need to sneeze",
-         "Stop, I have to blow my nose."]
+         "Stop, I have to blow my nose.",
+         "Stop movement now.", "Stop all motion, please."]  # an engineer's terse stop
 NOT_STOPS = ["stop here", "Stop right here.", "stop going near my wrist", "stop pressing so hard",
              "stop the cloth here", "stop the pressure near my wrist", "don't stop",
              "Stop going up so far toward my elbow.", "You can stop rushing.",

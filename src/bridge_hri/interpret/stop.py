@@ -30,6 +30,7 @@ _TASK = (r"(?:(?:scratching|wiping|washing|bathing|cleaning|scrubbing|rubbing|fe
          r"|shoulders?))"  # the task done to the person: "please stop scratching me"
          r"|moving|wiping|scratching|feeding|washing|bathing|cleaning|dusting|scrubbing|rubbing"
          r"|everything|all motion|the motion|the task|what you are doing|what you're doing"
+         r"|motion|movement|all movement|the movement|motors?|the motors?|all"  # "stop motion"
          r"|working|going|it|that|this|now|the robot|right now|immediately|pressing|pushing"
          r"|touching me|doing that|doing this|doing it"
          r"|the arm|your arm|moving (?:the|your) arm"

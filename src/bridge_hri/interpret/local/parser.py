@@ -821,9 +821,11 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     if intents and pt.NOT_RIGHT.search(text) and not has_cue(text) \
             and not pt.ATTRACT_STRONG.search(text) and not pt.FAR.search(text) \
             and not pt.REPEL.search(text) and all(
-                it.quantity == "position" and it.mode == "attract" for it in intents):
+                it.quantity == "position" and (it.mode == "attract" or (
+                    it.mode in ("shift", "step") and not pt.MOVE_ASKED.search(text)))
+                for it in intents):
         intents = []  # "something's not right with how it's coming to my mouth": ask
-        p.unclear = True
+        p.unclear = True  # (and "not quite right up at the top": where, not a move up)
     story = bool(pt.PAST_STORY.match(text) or pt.OWNED.match(text))
     if story:
         intents = []  # a story from long ago, or of what the person has had: not a request

@@ -94,7 +94,13 @@ CONTACT_VERB = rx(r"touch(?:es|ing)?|hit(?:s|ting)?|knock(?:s|ing)?(?: over| int
 REPEL = rx(lx.REPEL)
 NOT_RIGHT = rx(r"(?:something|it|that|this)(?: is| feels| seems| looks)? (?:not (?:quite )?right"
                r"|off|wrong|weird|odd|funny)|(?:does|do) not (?:feel|seem|look) right"
-               r"|not (?:quite )?right with|not how i")
+               r"|not (?:quite )?right with|not how i"
+               r"|(?:feels?|seems?|looks?) (?:all )?(?:wrong|off|odd|weird|funny|strange)"
+               r"|not (?:happy|comfortable|comfy|keen|sure) (?:with|about) (?:how|the way|that"
+               r"|this|it|what)")
+# a request to move ("it's not right, go a bit higher"): not only a complaint about a place
+MOVE_ASKED = rx(r"move|go|shift|slide|nudge|lift|lower|raise|higher|further|farther|closer"
+                r"|nearer|away|bring|come|back off|keep off|stay off|inch|edge")
 UP = rx(lx.UP_WORDS)
 DOWN = rx(lx.DOWN_WORDS)
 SHIFT = rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|further|farther"
