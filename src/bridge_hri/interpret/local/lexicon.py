@@ -102,10 +102,12 @@ JAB = r"(?:" + JAB_VERBS + r")\w* (?:the \w+ |it |that \w+ )?(?:into|against|at|
 MASH = (r"(?:mash|squash|squish|crush|yank|wrench|tug)(?:es|ed|ing|s|g|ged|ging)?"
         r"(?: (?:it|that|the \w+))?"
         r"(?: (?:over|onto|on|into|against|at))?")
+# "I won't break", "I'm not made of glass": said to have it firmer
+UNBREAKABLE = (r"(?:i (?:will|would) not break|i am not (?:made of (?:glass|china)|going to break"
+               r"|(?:that |so )?(?:fragile|delicate))|(?:you|it) (?:will|would) not break me)")
 FORCE_CUES: tuple[tuple[str, int], ...] = (
     # "I won't break", "I'm not made of glass": more force is fine
-    (r"i (?:will|would) not break|i am not (?:made of (?:glass|china)|going to break|(?:that |so )?"
-     r"(?:fragile|delicate))|(?:you|it) (?:will|would) not break me", +1),
+    (UNBREAKABLE, +1),
     # "rub it in properly": rubbing in, said with "properly" or "really", is firmer
     (r"(?<=rub it in )(?:properly|really well|good and proper|more firmly)", +1),
     # dragging on a place is pulling on the skin there: less force (said as a complaint, also
@@ -172,9 +174,7 @@ FINAL_CUES = (r"(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|r
               r" (?:too much|so much"
               r"|too hard|so hard|way too much)"
               r"|like a (?:snail|turtle|tortoise)|snail pace|sluggish|" + JAB + "|" + MASH +
-              r"|heavy handed|i (?:will|would) not break|i am not (?:made of (?:glass|china)"
-              r"|going to break|(?:that |so )?(?:fragile|delicate))|(?:you|it) (?:will|would) not"
-              r" break me"
+              r"|heavy handed|" + UNBREAKABLE +
               r"|(?:a bit of a|such a|a real|all a|in a|in such a|too much of a) (?:rush|hurry)"
               r"|(?:can ?not|barely|hardly|scarcely|do not|can only just) feel"
               r" (?:(?:the|your|this|that) )?\w+")

@@ -556,9 +556,7 @@ PUT_ON = re.compile(r"\bput (?:(?:some|more|a bit|a little|a bit more|a little m
                     r"|\b(?:clear|tidy|take|put|move|stack|load)\w* (?:the |my |those |these )?\w+"
                     r"(?: away)? (?:into|in) (?:the|a) (?:dishwasher|sink|bin|cupboard|drawer)")
 # "I won't break": more force is fine, unless another change is said beside it (then it is why)
-UNBREAKABLE = re.compile(r"\bi (?:will|would) not break|\bi am not (?:made of (?:glass|china)"
-                         r"|going to break|(?:that |so )?(?:fragile|delicate))"
-                         r"|\b(?:you|it) (?:will|would) not break me")
+UNBREAKABLE = re.compile(r"\b" + lx.UNBREAKABLE)
 # what a change is for ("so you don't slop water everywhere", "or it'll go everywhere")
 PURPOSE = re.compile(r"\b(?:so (?:that )?(?:you|it|i|we|they|he|she|the \w+|there)"
                      r" (?:do not|does not|will not|would not|can not|is not|are not|do|will)"
