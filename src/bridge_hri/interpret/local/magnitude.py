@@ -107,7 +107,7 @@ def magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
     return sign, k, graded
 
 
-GRADE_ONLY = re.compile(r"^(?:yes |yeah |okay |just |maybe |only |please |(?P<both>both|each"
+GRADE_ONLY = re.compile(r"^(?:yes |yeah |okay |just |maybe |only |please |(?:both|each"
                         r"|the two of them|both of them|the pair of them|all of it)(?: of them)?"
                         r" )*(?:" + "|".join(p for p, _ in lx.GRADES)
                         + r")(?: please| more| less| each| of each| for both| on both| apiece"
