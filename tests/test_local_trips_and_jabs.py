@@ -863,6 +863,23 @@ ROUND_TWENTY_ONE_HELDOUT31_32_PHENOMENA = [
 ]
 
 
+ROUND_TWENTY_TWO_HELDOUT35_36_PHENOMENA = [
+    ("bathing", "You're going at it a bit sharpish.", {"velocity": "down"}),
+    ("scratching", "Scratch at double the rate.", {"velocity": "up"}),
+    ("scratching", "Speed plus twenty percent.", {"velocity": "up"}),
+    ("scratching", "Force times two on the contact.", {"force": "up"}),
+    ("feeding", "Come on, shift yourself.", {"velocity": "up"}),
+]
+
+
+def test_roll_that_back_undoes_and_overshot_steps_back() -> None:
+    harder = ("Double the force.", "global:\n    force: 2.0\nI'll press twice as hard.")
+    assert ask("scratching", "Roll that one back.", (harder,)).modification.force \
+        == pytest.approx(0.5)
+    m = ask("scratching", "Overshot. Bring it down a bit.", (FASTER,)).modification
+    assert 0.5 < m.velocity < 1.0 and not m.shift and not m.landmarks
+
+
 def test_a_contact_force_in_newtons_is_the_factor_to_it() -> None:
     # scratching presses at 2 N: four newtons is twice that, one newton half
     assert ask("scratching", "Set the contact force to four newtons.").modification.force \
@@ -894,6 +911,7 @@ def test_a_contact_force_in_newtons_is_the_factor_to_it() -> None:
     *ROUND_NINETEEN_HELDOUT25_28_PHENOMENA,
     *ROUND_TWENTY_HELDOUT29_30_PHENOMENA,
     *ROUND_TWENTY_ONE_HELDOUT31_32_PHENOMENA,
+    *ROUND_TWENTY_TWO_HELDOUT35_36_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

@@ -91,6 +91,7 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
     (r"fast(?:er)?|quick(?:er|ly)?|rapid(?:ly)?|speedi(?:er|ly)|speedy|brisk(?:er|ly)?"
      r"|swift(?:er|ly)?|hast(?:y|ier)|zippier|nippier|nippy|sluggish|snappier|fastest|quickest"
      r"|abrupt(?:ly)?|sudden(?:ly)?|sharpish|pronto", +1),
+    (r"shift yourself|get a shift on|look lively|chop chop|step on it", +1),  # hurry up
     (r"slow(?:er|ly|est)?|leisurely|unhurried|steadier|dawdl(?:e|ing)|dither(?:ing)?"
      r"|creep(?:ing|s)?(?= (?:about|along|around|round|past|by|over|up|in)\b)"
      r"|crawl(?:ing|s)?(?= (?:about|along|around|round|past|by|over|like)\b|$)|at a crawl", -1),
@@ -185,6 +186,7 @@ QUANTITY_NOUNS: Mapping[str, str] = {
     "weight": "force", "pressing": "force", "pushing": "force", "vigour": "force",
     "vigor": "force", "effort": "force", "nail": "force", "nails": "force",
     "tension": "force",  # a bandage, a stocking, a strap
+    "rate": "velocity",  # "scratch at double the rate"
 }
 NOUN_UP = (r"twice|(?:one and a half|\d+(?:\.\d+)?|two|three) times"
            r"|too little|too (?:low|weak|small|light|soft|gentle|slow)|not enough"
@@ -355,6 +357,7 @@ UNDO = (r"undo|un do|(?:maybe|perhaps|actually|on second thoughts?),? not(?: (?:
         r"|what i (?:just )?said)(?= |$|,)(?! again| down| lower| more| further| a bit| a little"
         r"| a notch| a touch| slightly| some)"
         r"|reverse (?:that|it|the last)|put it back"
+        r"|roll (?:that|it|this)(?: one| last one| change)? back|roll back(?: (?:that|the last))?"
         r"|(?:go|change it|set it) back to (?:how|the way|what) it was"
         r"|(?:back to|like) (?:before|how it was|the way it was|normal)|the way it was|as it was"
         r"|go back to before|i changed my mind|ignore (?:that|what i said)|disregard (?:that|it)"
@@ -386,6 +389,7 @@ OTHER_WAY = (r"(?:the )?other way(?: around| round)?|(?:the )?opposite(?: way| d
              r"|wrong (?:way|direction)|other direction|reverse direction"
              r"|i (?:meant|said) the opposite")
 PARTIAL_UNDO = (r"too much|(?:a bit|a little|slightly|just a bit) too (?:much|far)|overdid it"
+                r"|overshot|overshoot|you have overshot"
                 r"|overdoing it|overdone it|overdo it"
                 r"|(?:a|a little|just a) bit much|a little much"
                 r"|not (?:quite )?(?:that|so|as|this) (?:much|far)|went too far|that is too far"
@@ -486,7 +490,8 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quit
 
 _COMPLAINT = re.compile(
     r"\b(?:too|overly|way too|far too|(?<!ever )so|excessively"
-    r"|(?:is|are|am|feels|feel|seems|seem|was|were|going|moving|pressing|being|getting|looks)"
+    r"|(?:is|are|am|feels|feel|seems|seem|was|were|going|moving|pressing|being|getting|looks"
+    r"|going at it|going at me|coming at me|pressing on)"
     r"(?: (?:quite|very|really|pretty|kind of|kinda|a bit|a little|a touch|a tad|rather|way"
     r"|sort of|super|that|still|just|maybe|perhaps|a tiny bit|a wee bit|a teeny bit"
     r"|a little bit|a small bit"

@@ -35,6 +35,7 @@ dentist doctors surgery shops shop clinic chemist pharmacy church pub market ban
 old poor bad good dodgy gammy weak tired aching achy painful injured swollen bruised stiff tender
 rate minute second moment
 bony fleshy bones bone pressing pushing scrubbing rubbing wiping scratching brushing dusting
+contact
 """.split())  # noqa: SIM905
 
 

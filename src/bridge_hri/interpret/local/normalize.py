@@ -253,6 +253,7 @@ _YOUR_RE = re.compile(r"\byour (?!(?:thing|things|ring|morning|evening|wedding|b
 _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b(?:and )?on top of (?:that|this|it all)(?= *(?:$|,)| please\b)", ""),  # "as well"
     (r"\bslow(s|ing|ed)? right down\b", r"slow\1 down a lot"),  # "slowing right down"
+    (r"\bat (?:this|that|any|the) rate\b(?! of)", " "),  # an idiom, not the speed ("the rate")
     (r"\ba way from\b", "away from"), (r"\bweight back\b", "way back"),  # heard so
     (r"\b(speed|pace|force|pressure) (?:halved|cut in half)\b", r"half the \1"),
     (r"\b(speed|pace|force|pressure) doubled\b", r"double the \1"),
@@ -380,6 +381,8 @@ def basic(text: str) -> str:
     t = t.replace(" ,", ",")
     t = _PERCENT_RE.sub(lambda m: f"{_number_value(m.group(1))} percent", t)
     t = _SET_TO_RE.sub(_set_to, t)
+    t = _PLUS_RE.sub(lambda m: f"{m.group(3)} percent "
+                     f"{'more' if m.group(2) in ('plus', 'up') else 'less'} {m.group(1)}", t)
     t = _TIMES_RE.sub(r"\2 times the \1", t)
     return _TAKE_OFF_RE.sub(r"\1 less \2", t)
 
@@ -387,6 +390,7 @@ def basic(text: str) -> str:
 # a terse setting: "force to fifty percent", "speed at 150 percent", "force times two"
 _QUANTITY = r"(speed|pace|velocity|force|pressure)"
 _SET_TO_RE = re.compile(r"\b" + _QUANTITY + r" (?:to|at|down to|up to) (\d+) percent\b")
+_PLUS_RE = re.compile(r"\b" + _QUANTITY + r" (plus|minus|up|down) (\d+) percent\b")
 _TIMES_RE = re.compile(r"\b" + _QUANTITY + r" (?:times|x|multiplied by) (two|three|2|3|1\.5"
                        r"|one and a half)\b")
 
