@@ -36,6 +36,7 @@ from bridge_hri.interpret.local.normalize import (
     DOMAIN_WORDS,
     FUNCTION_WORDS,
     normalize,
+    number_value,
 )
 from bridge_hri.interpret.local.parser import GRADE_ONLY, Intent, Parse, grade, parse
 from bridge_hri.interpret.local.scope import SceneInfo, cached_info, is_body
@@ -207,8 +208,6 @@ def _other_side(text: str, prior: Modification | None, info: SceneInfo) -> tuple
 _NEWTONS = re.compile(r"\b(?:force|pressure|press|push)\b(?: \w+){0,3}? (?:to|at|of|with|about)"
                       r"(?: about| around| roughly)? (\d+(?:\.\d+)?|one|two|three|four|five|six"
                       r"|seven|eight|nine|ten|twelve|fifteen) ?(?:newtons?|n)\b")
-_SMALL = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
-          "nine": 9, "ten": 10, "twelve": 12, "fifteen": 15}
 
 
 def _newtons(text: str, info: SceneInfo) -> Intent | None:
@@ -218,7 +217,8 @@ def _newtons(text: str, info: SceneInfo) -> Intent | None:
     pressing = info.f[info.f > 0]
     if m is None or not len(pressing):
         return None
-    want = float(_SMALL.get(m.group(1), 0) or m.group(1))
+    said = m.group(1)
+    want = float(said) if said[0].isdigit() else float(number_value(said))
     ratio = want / float(pressing.mean())
     if want <= 0 or abs(ratio - 1.0) < 0.02:
         return None

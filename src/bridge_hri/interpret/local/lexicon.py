@@ -550,3 +550,8 @@ def number_factor(text: str) -> float | None:
     if re.search(r"\b(?:a|one) fifth\b", text):
         return 1.2
     return None
+
+
+def body_word_pattern() -> str:
+    """Regex alternation of body words, longest first."""
+    return "|".join(sorted((re.escape(w) for w in BODY_WORDS), key=len, reverse=True))

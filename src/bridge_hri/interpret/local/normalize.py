@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
 
-from bridge_hri.interpret.local.lexicon import BODY_WORDS
+from bridge_hri.interpret.local.lexicon import BODY_WORDS, body_word_pattern
 
 _Lev: Any  # rapidfuzz's C++ edit distance; a pure-Python fallback keeps the core dependency-free
 try:
@@ -80,7 +80,8 @@ _NUMBER_WORDS = (r"(?:a |one )?hundred|(?:" + "|".join(_TENS) + r")(?: (?:" + "|
 _PERCENT_RE = re.compile(r"\b(" + _NUMBER_WORDS + r")\s+(?:percent|per cent)\b")
 
 
-def _number_value(words: str) -> int:
+def number_value(words: str) -> int:
+    """The number a phrase of number words says ("twenty five" -> 25, "a hundred" -> 100)."""
     if words.endswith("hundred"):
         return 100
     parts = words.split()
@@ -185,14 +186,13 @@ def _common_english() -> frozenset[str]:
 # expected), or to one of the scene's names where a name is expected ("the mog" -> "mug").
 COMMON_ENGLISH = _common_english()
 _BODY = frozenset(BODY_WORDS)
-# a carer speaking of the person: "her wrist", "his left elbow" are the person's, as "my" is
+_BODY_ALT = body_word_pattern()  # every body word, longest first, as one alternation
 # "on me elbow", "had me mouthful": said for "my"
 _ME_MY = re.compile(r"\bme(?= (?:left |right |poor |sore |bad )?(?:mouthful|spoonful|dinner|tea|"
-                    + "|".join(sorted(map(re.escape, BODY_WORDS), key=len, reverse=True))
-                    + r")\b)")
+                    + _BODY_ALT + r")\b)")
+# a carer speaking of the person: "her wrist", "his left elbow" are the person's, as "my" is
 _THIRD_BODY = re.compile(r"\b(?:his|her|their)(?= (?:left |right |poor |sore |bad )?(?:"
-                         + "|".join(sorted(map(re.escape, BODY_WORDS), key=len, reverse=True))
-                         + r")\b)")
+                         + _BODY_ALT + r")\b)")
 _BODY_KEYS: dict[str, str] = {}  # phonetic key -> body word (filled once phonetic() exists)
 _SHORT_GRADES = ("bit", "tad", "lot")
 # body words to try, the ones this domain talks about most first (ties go to them)
@@ -226,6 +226,7 @@ def phonetic(word: str) -> str:
     return re.sub(r"(.)\1+", r"\1", key)
 
 
+_FORCE_KEY = phonetic("force")  # "less fours": said like force, where a quantity goes
 _BODY_KEYS_S: dict[str, str] = {}  # the same, with "sh" heard as "s"
 _BODY_ORDER = tuple(sorted((w for w in _BODY if " " not in w),
                            key=lambda w: (w not in DOMAIN_WORDS, w)))
@@ -339,15 +340,12 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b((?:a )?(?:bit|little|tad|touch|lot)|much|even|slightly) like her(?=$| on | at | near"
      r"| there| please| round| around| by | with | when | while | over |,)", r"\1 lighter"),
     (r"\b(to|on) (the|your|my) (?:write|rite|wright)\b", r"\1 \2 right"),
-    (r"\b(?:write|rite|wright)(?= (?:" + "|".join(sorted(BODY_WORDS, key=len, reverse=True))
-     + r")\b)", "right"),
+    (r"\b(?:write|rite|wright)(?= (?:" + _BODY_ALT + r")\b)", "right"),
     (r"\b(my|left|right|your|other) years?\b", r"\1 ear"),  # "my left year"
     # "press a bit sofa": "softer" (not the sofa itself: "the sofa", "a sofa")
     (r"(?<!\bthe )(?<!\ba )(?<!\bmy )(?<!\byour )(?<!\bthat )(?<!\bthis )\bsofa(?= *$| please"
      r"| there| on | near | round | around | by |,)", "softer"),
-    (r"\b(my|the|your) (?:lift|lest|loft)(?= (?:" + "|".join(sorted(BODY_WORDS, key=len,
-                                                                  reverse=True)) + r")\b)",
-     r"\1 left"),
+    (r"\b(my|the|your) (?:lift|lest|loft)(?= (?:" + _BODY_ALT + r")\b)", r"\1 left"),
     (r"(?<!\bthe )(?<!\blong )(?<!\bsome )(?<!\bbit )(?<!\bfar )(?<!\ball )(?<!\bother )"
      r"(?<!\bany )(?<!\bno )(?<!\bone )(?<!\bthis )(?<!\bthat )(?<!\bwhich )\bway from\b",
      "away from"),  # heard "mover way from", "move way from"
@@ -379,7 +377,7 @@ def basic(text: str) -> str:
     t = " ".join(t.split())
     t = re.sub(r"^(?:, )+|(?: ,)+$", "", re.sub(r"(?:, )+,", ",", t)).strip(" ,")
     t = t.replace(" ,", ",")
-    t = _PERCENT_RE.sub(lambda m: f"{_number_value(m.group(1))} percent", t)
+    t = _PERCENT_RE.sub(lambda m: f"{number_value(m.group(1))} percent", t)
     t = _SET_TO_RE.sub(_set_to, t)
     t = _PLUS_RE.sub(lambda m: f"{m.group(3)} percent "
                      f"{'more' if m.group(2) in ('plus', 'up') else 'less'} {m.group(1)}", t)
@@ -586,8 +584,7 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
                 i += 1
                 continue
         heard = CONTEXT_CONFUSIONS.get(tok) or (
-            "force" if tok[0] == "f" and tok != "force" and phonetic(tok) == phonetic("force")
-            else None)
+            "force" if tok[0] == "f" and tok != "force" and phonetic(tok) == _FORCE_KEY else None)
         if heard is not None and i > 0 and toks[i - 1] in _QUANTITY_LEAD:
             out.append(heard)  # ("less fours on the spoon": said like "force", where it goes)
             repairs.append((tok, heard))

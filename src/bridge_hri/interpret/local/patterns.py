@@ -9,7 +9,6 @@ from __future__ import annotations
 import re
 
 from bridge_hri.interpret.local import lexicon as lx
-from bridge_hri.interpret.local.scope import body_word_pattern
 
 _START = r"(?<![a-z0-9])"  # a word starts here
 _END = r"(?![a-z0-9])"  # and ends here
@@ -124,7 +123,7 @@ SHIFT = rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|furt
            r" (back|backward|backwards)(?! to)"
            r"|(?:move|shift|slide|scoot|push) (?:it|things|everything|the \w+) "
            r"(forward|forwards|ahead)")
-BODY = re.compile(_START + r"(?:(left|right|other)\s+)?(" + body_word_pattern() + ")" + _END)
+BODY = re.compile(_START + r"(?:(left|right|other)\s+)?(" + lx.body_word_pattern() + ")" + _END)
 # verbs that say how fast the robot goes, with a particle that says where ("zip off")
 _SPEED_VERBS = ("zip", "whizz", "nip", "scoot", "zoom", "buzz", "shoot", "dash", "rush", "hurry",
                 "race", "whip", "pop", "zipping", "whizzing", "rushing", "hurrying", "racing",
@@ -578,4 +577,4 @@ CONTACT_REASON = re.compile(r"^(?:because |as |since |cos )?(?:you are|it is|you
                             r"|getting far enough))\b")
 SUBJECT = re.compile(r"^(?:the|our|this|that) ([a-z]+)(?: \w+)? (?:is|are|was|were|keeps|goes"
                      r"|gets|is not|are not|isn't)\b")
-ALONG_BODY = re.compile(r" (?:my|the|your) (?:whole )?(?:" + body_word_pattern() + r")\b")
+ALONG_BODY = re.compile(r" (?:my|the|your) (?:whole )?(?:" + lx.body_word_pattern() + r")\b")

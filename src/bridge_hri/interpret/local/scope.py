@@ -301,8 +301,3 @@ def cached_info(scene: Scene, labels: Sequence[str | None]) -> SceneInfo:
         _CACHE.clear()
     _CACHE[key] = (scene, lab, info)
     return info
-
-
-def body_word_pattern() -> str:
-    """Regex alternation of body words, longest first."""
-    return "|".join(sorted((re.escape(w) for w in BODY_WORDS), key=len, reverse=True))
