@@ -100,6 +100,8 @@ SETS = {
     "heldout38": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
     "heldout39": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
     "heldout40": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
+    "heldout41": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
+    "heldout42": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
 }
 # exactly one gold reply per utterance (heldout6 has one utterance twice, with the same reply;
 # heldout17 one utterance in two writers' files, and one merged reply passes both cases; heldout20
@@ -110,7 +112,8 @@ ONE_REPLY = ("heldout2", "heldout3", "heldout4", "heldout5", "heldout7", "heldou
              "heldout19", "heldout21", "heldout22", "heldout23",
              "heldout24", "heldout25", "heldout26", "heldout27", "heldout28",
              "heldout29", "heldout30", "heldout31", "heldout32", "heldout33", "heldout34",
-             "heldout35", "heldout36", "heldout37", "heldout38", "heldout39", "heldout40")
+             "heldout35", "heldout36", "heldout37", "heldout38", "heldout39", "heldout40",
+             "heldout41", "heldout42")
 # gold written to the strict parser; heldout4's ignore replies carry a sentence (its writers' brief
 # allowed one), which the lenient parser reads as no change
 STRICT = ("heldout2", "heldout3", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9",
@@ -119,7 +122,8 @@ STRICT = ("heldout2", "heldout3", "heldout5", "heldout6", "heldout7", "heldout8"
           "heldout19", "heldout20", "heldout21", "heldout22", "heldout23",
           "heldout24", "heldout25", "heldout26", "heldout27", "heldout28",
           "heldout29", "heldout30", "heldout31", "heldout32", "heldout33", "heldout34",
-          "heldout35", "heldout36", "heldout37", "heldout38", "heldout39", "heldout40")
+          "heldout35", "heldout36", "heldout37", "heldout38", "heldout39", "heldout40",
+          "heldout41", "heldout42")
 
 
 def earlier(split: str) -> tuple[str, ...]:
