@@ -21,6 +21,7 @@ VERB_MODULES = (
     "bridge_hri.cli.eval_cmd",  # eval
     "bridge_hri.cli.demo",  # demo, run
     "bridge_hri.cli.bench",  # bench
+    "bridge_hri.cli.train_cmd",  # train-frame
 )
 
 

@@ -1,6 +1,7 @@
 """``make_interpreter(name)``: one place that maps an interpreter name to an object.
 
-Names: ``local`` (offline, no model), ``fake:FILE`` (replies from a YAML file),
+Names: ``local`` (offline: rules with a small learned frame model; ``local:rules`` the rules
+alone), ``fake:FILE`` (replies from a YAML file),
 ``openai:MODEL`` (any OpenAI-compatible server; ``base_url`` for local ones), ``llama:PATH.gguf``
 (embedded llama.cpp), ``hybrid:NAME`` (local first, then the interpreter NAME). Heavy SDKs are
 imported only inside their branch. :func:`add_interpreter_args` / :func:`interpreter_from_args`
@@ -17,7 +18,7 @@ from typing import Any
 from bridge_hri.errors import ConfigError
 from bridge_hri.interpret.base import Interpreter
 
-VALID = ("local", "fake:FILE", "openai:MODEL", "llama:PATH.gguf", "hybrid:NAME")
+VALID = ("local", "local:rules", "fake:FILE", "openai:MODEL", "llama:PATH.gguf", "hybrid:NAME")
 DEFAULT_INTERPRETER = "local"
 DEFAULT_TIMEOUT_S = 30.0
 DEFAULT_RETRIES = 2
@@ -54,9 +55,9 @@ def make_interpreter(name: str, **opts: Any) -> Interpreter:
     name = name.strip()
     kind, _, arg = name.partition(":")
     kind = kind.lower()
-    if kind == "local" and not arg:
+    if kind == "local" and arg in ("", "rules"):
         local_cls = _optional("bridge_hri.interpret.local", "LocalInterpreter", "local")
-        return local_cls()  # type: ignore[no-any-return]
+        return local_cls(learned=False) if arg else local_cls()  # type: ignore[no-any-return]
     if kind == "hybrid":
         if not arg:
             raise ConfigError("hybrid needs the LLM interpreter to fall back on: hybrid:NAME, "

@@ -17,6 +17,7 @@ from functools import lru_cache
 from bridge_hri.editing import DEFAULT, EditParams
 from bridge_hri.errors import ConfigError
 from bridge_hri.interpret.base import Context, Reply
+from bridge_hri.interpret.local import learned as ml
 from bridge_hri.interpret.local import lexicon as lx
 from bridge_hri.interpret.local import patterns as pt
 from bridge_hri.interpret.local.cues import has_cue
@@ -35,6 +36,7 @@ from bridge_hri.interpret.local.normalize import (
     COMMON_WORDS,
     DOMAIN_WORDS,
     FUNCTION_WORDS,
+    Normalized,
     normalize,
     number_value,
 )
@@ -353,16 +355,40 @@ def _said_mod(mod: Modification, info: SceneInfo) -> list[Said]:
     return out
 
 
+def _normalized(utterance: str, info: SceneInfo) -> Normalized:
+    """The utterance with speech-recognition damage repaired against this scene's words."""
+    extra = tuple(dict.fromkeys((*info.object_words, *sorted(info.surface))))
+    # (every name the scene's things go by is never repaired: "phone" is the telephone's,
+    # not a damaged "photo")
+    return normalize(utterance, _known_with(tuple(sorted(info.objects))), extra, _KNOWN_RX,
+                     info.place_words)
+
+
+def frame_features(utterance: str, context: Context) -> list[str]:
+    """What the frame model reads for ``utterance`` (the same features the interpreter uses)."""
+    info = cached_info(context.scene, context.labels)
+    text = _normalized(utterance, info).text
+    return ml.features(text, parse(text, info), pending=bool(context.pending_question),
+                       prior=last_change(context) is not None)
+
+
 class LocalInterpreter:
     """Rule-based interpreter (no model): follows the appendix prompt's rules."""
 
     name = "local"
 
-    def __init__(self, *, verbosity: str = "full", params: EditParams | None = None) -> None:
+    def __init__(self, *, verbosity: str = "full", params: EditParams | None = None,
+                 learned: bool = True, model: ml.FrameModel | None = None) -> None:
+        """``learned=False`` uses the rules alone; ``model`` replaces the shipped frame model."""
         if verbosity not in VERBOSITIES:
             raise ConfigError(f"unknown verbosity '{verbosity}'; valid: {', '.join(VERBOSITIES)}")
         self.verbosity = verbosity
         self.params = params or DEFAULT
+        self.model = (model or ml.load_model()) if learned else None
+        if learned and model is None and self.model is None:
+            self.name = "local:rules"  # no model shipped: say so in reports
+        elif not learned:
+            self.name = "local:rules"
 
     # ------------------------------------------------------------------------------------------
     def interpret(self, utterance: str, context: Context) -> Reply:
@@ -392,11 +418,7 @@ class LocalInterpreter:
         info = cached_info(context.scene, context.labels)
         if _vocative(utterance, info):
             return Modification(), "", 0.7  # said to someone else: not for the robot
-        extra = tuple(dict.fromkeys((*info.object_words, *sorted(info.surface))))
-        # (every name the scene's things go by is never repaired: "phone" is the telephone's,
-        # not a damaged "photo")
-        norm = normalize(utterance, _known_with(tuple(sorted(info.objects))), extra, _KNOWN_RX,
-                         info.place_words)
+        norm = _normalized(utterance, info)
         text = norm.text
         if _RELAYED.match(text):
             return Modification(), "", 0.7  # for someone else to do
@@ -404,6 +426,9 @@ class LocalInterpreter:
             return self._stop()
         seed = text or utterance
         p = parse(text, info)
+        frame = self.model.read(ml.features(
+            text, p, pending=bool(context.pending_question),
+            prior=last_change(context) is not None)) if self.model is not None else None
         question_names: tuple[str, ...] = ()
         if context.pending_question and not p.intents and p.reference is None:
             p, question_names = self._answer(text, p, context, info)
@@ -460,6 +485,8 @@ class LocalInterpreter:
                 if moved:  # "further away" after "closer to my elbow": from the elbow
                     intents = [replace(it, names=moved) if it.implicit else it
                                for it in intents]
+            if frame is not None and p.reference is None:  # the model, when it is sure
+                intents = ml.overrule(intents, frame, text, p, info)
             intents = [it for it in intents if it.names or it.quantity != "position"
                        or it.mode == "shift"]  # a move away from nothing named
             if not intents:
@@ -568,12 +595,18 @@ class LocalInterpreter:
             return self._ask(seed, lm, kind="cannot", conf=0.55)
         if _GENERAL.match(text) and not p.mentioned:
             return Modification(), "", 0.7
-        if p.unclear:
-            lm = _display(tuple(p.mentioned_names), p, info) if p.mentioned_names else None
+        if frame is not None and (rescued := ml.rescue(frame, text, p, info)):
+            mod = build(rescued)  # a request in words the rules don't know, read by the model
+            if not mod.is_identity():
+                return mod, assurance(_said_intents(rescued, p, info), seed, self.verbosity), 0.6
+        lm = _display(tuple(p.mentioned_names), p, info) if p.mentioned_names else None
+        switch = frame.outcome if frame is not None else {}
+        if (p.unclear and switch.get("ignore", 0.0) < ml.SWITCH_LEVEL) \
+                or switch.get("clarify", 0.0) >= ml.SWITCH_LEVEL:
             return self._ask(seed, lm, conf=0.5)
         if context.pending_question and _NO.match(text):
             return Modification(), "", 0.7
-        return Modification(), "", 0.75 if norm.unknown < 2 else 0.6
+        return Modification(), "", 0.75 if norm.unknown < 2 and not p.unclear else 0.6
 
     # clarification answers --------------------------------------------------------------------
     def _question_names(self, context: Context, info: SceneInfo) -> tuple[str, ...]:
