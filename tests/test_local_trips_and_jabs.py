@@ -871,6 +871,70 @@ ROUND_TWENTY_TWO_HELDOUT35_36_PHENOMENA = [
     ("feeding", "Come on, shift yourself.", {"velocity": "up"}),
 ]
 
+# round twenty-three (heldout37 to 40, demoted): phenomena in our own words
+PRINT_ROOM = "cases/heldout40/scenes/print-room-worktop.yaml"  # a worktop, frame with forward
+ROUND_TWENTY_THREE_HELDOUT37_40_PHENOMENA = [
+    # a drawn-out cry opening the sentence is not someone's name
+    ("scratching", "Aah, bit slower for me.", {"velocity": "down"}),
+    # "to" heard for "too" after a place
+    ("scratching", "your rubbing my elbow to hard", {"left elbow.force": "down"}),
+    # what the robot is doing to me, told with a grade: a complaint
+    ("bathing", "You're shoving this cloth into me really hard.", {"force": "down"}),
+    # "don't squeeze it so much": less of it, not more
+    ("bathing", "Don't pinch my wrist so much.", {"left wrist.force": "down"}),
+    # a mishap told is news, not a request about the thing named in it
+    ("bathing", "I knocked it on the door frame this morning, silly me.", {}),
+    # "the sore patch": a place said by how it is, not a place missing from the scene
+    ("scratching", "You're rubbing the sore patch too hard.", {"force": "down"}),
+    # holding back from a place is keeping off it
+    ("feeding", "Hold back a little from my mouth, please.", {"mouth.attract": "down"}),
+    ("feeding", "You keep coming right up into my face.", {"mouth.attract": "down"}),
+    # compared with something slow: a description, so the other way
+    ("scratching", "You're slower than a snail on a cold day.", {"velocity": "up"}),
+    # the "too" cue says which way when another cue disagrees
+    ("scratching", "It's dragging along too quickly.", {"velocity": "down"}),
+    # what the spoon does, described with a grade: a complaint
+    ("feeding", "The spoon comes in rather fast.", {"velocity": "down"}),
+    ("bathing", "It's scary how fast you move.", {"velocity": "down"}),
+    # a dislike said round the houses: ask
+    ("bathing", "I can't pretend I like that.", {"clarify": "yes"}),
+    # small nudges in the frame; pulling back with nothing to take back is the frame's back
+    (PRINT_ROOM, "Nudge it to the left slightly.", {"shift": "left"}),
+    (PRINT_ROOM, "Draw it back a touch, you're overreaching.", {"shift": "back"}),
+    # an aside after the named thing does not add things that share one of its words
+    (PRINT_ROOM, "Closer to the stapler, the paper bits always pile up near it.",
+     {"stapler.attract": "up"}),
+]
+
+
+def test_a_percent_setting_may_be_hedged() -> None:
+    r = ask("scratching", "Could you drop the pace down to roughly sixty percent?")
+    assert r.modification.velocity == pytest.approx(0.6)
+
+
+def test_a_side_is_not_a_hand() -> None:
+    from bridge_hri.interpret.local.normalize import normalize
+    assert normalize("the right-hand side, then the left hand one").text \
+        == "the right side, then the left one"
+
+
+def test_the_tool_in_hand_is_not_misheard() -> None:
+    r = ask("scratching", "Keep the scratcher away from my wrist.")
+    assert r.modification.landmarks["left wrist"].attract < 1.0
+
+
+def test_how_it_should_leave_is_not_a_move() -> None:
+    m = ask("feeding", "Ease off slower at the end, don't snatch it away.").modification
+    assert all(c.attract == 1.0 for c in m.landmarks.values())
+    m = ask("scratching", "When you've finished, swing the arm away a bit faster.").modification
+    assert not m.landmarks and m.waypoints  # the robot's arm, on its way out
+
+
+def test_scrap_that_i_meant_moves_the_last_change() -> None:
+    lighter = ("Lighter near my wrist.", "left wrist:\n    force: 1/2.0\nI'll be lighter there.")
+    m = ask("scratching", "Scrap that, I meant my elbow.", (lighter,)).modification
+    assert m.landmarks["left elbow"].force < 1.0 and m.landmarks["left wrist"].force > 1.0
+
 
 def test_roll_that_back_undoes_and_overshot_steps_back() -> None:
     harder = ("Double the force.", "global:\n    force: 2.0\nI'll press twice as hard.")
@@ -912,6 +976,7 @@ def test_a_contact_force_in_newtons_is_the_factor_to_it() -> None:
     *ROUND_TWENTY_HELDOUT29_30_PHENOMENA,
     *ROUND_TWENTY_ONE_HELDOUT31_32_PHENOMENA,
     *ROUND_TWENTY_TWO_HELDOUT35_36_PHENOMENA,
+    *ROUND_TWENTY_THREE_HELDOUT37_40_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

@@ -33,6 +33,12 @@ def polarity(prefix: str, suffix: str, sign: int, cue: str = "") -> int | None:
             r"(?:that|so|as|too|quite so) $", prefix):
         # ("you don't need to scrape the bowl that hard": past the five-word window)
         flip = not flip  # (not "so lean on it a bit more": "so" before a verb is "therefore")
+    if comparative and re.search(r"\b(?:you are|you have been|it is|this is|that is|you are going"
+                                 r"|you are moving|you are being)(?: (?:even|much|way|a lot|far"
+                                 r"|still))? $", prefix) and re.match(
+            r"\s*than (?:a|an|my|the|your|some|any|old|molasses|treacle|mud)\b",
+            suffix):
+        return -sign  # "you're slower than a week of Sundays": a description, not a request
     if re.match(r"\s*than (?:i would like|i like|i want|i need|i can (?:take|stand|bear|manage)"
                 r"|is necessary|necessary|is needed|needed|i am used to|i would want|it should be"
                 r"|it needs to be)\b", suffix):

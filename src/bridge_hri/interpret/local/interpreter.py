@@ -67,7 +67,10 @@ _KNOWN = frozenset(
                   lx.NOUN_DOWN, lx.REPEL, lx.ATTRACT, lx.UP_WORDS, lx.DOWN_WORDS,
                   *(p for p, _ in lx.GRADES))
     for w in re.findall(r"[a-z]+", pat)
-) | frozenset(lx.BODY_WORDS) | frozenset(lx.SHIFT_DIRS) | frozenset(lx.QUANTITY_NOUNS)
+) | frozenset(lx.BODY_WORDS) | frozenset(lx.SHIFT_DIRS) | frozenset(lx.QUANTITY_NOUNS) \
+    | pt.MOTION_SUBJECTS | frozenset(  # the tool in the robot's hand is never misheard speech
+        ["scrubber", "applicator", "roller", "flannel", "loofah", "pad", "comb", "razor",
+         "dabber", "puff", "mitt"])
 _KNOWN_RX = re.compile("|".join(
     f"(?:{pat})" for pat in (*(p for p, _ in lx.VELOCITY_CUES), *(p for p, _ in lx.FORCE_CUES),
                              lx.UP_WORDS.replace("(?<=too )", "").replace("(?<=so )", ""),
@@ -104,7 +107,12 @@ _NEWS = re.compile(r"^(?:oh,? |look,? |hey,? )?(?:there is|there are|there was|t
                    r"|outside|asleep|awake|up|home|about|around)\b"
                    r"|" + pt.SAID_BY + r")\b")
 _PAST = re.compile(r"\b(?:last (?:night|week|weekend|year|month)|yesterday|the other day|^i used to"
-                   r"|years ago|on the (?:telly|tv|radio|news))\b")
+                   r"|years ago|on the (?:telly|tv|radio|news)"
+                   # a mishap told ("I caught it on the car door getting out")
+                   r"|^(?:oh,? |well,? |so,? )?i (?:caught|banged|bumped|knocked|scraped|grazed"
+                   r"|burnt|burned|tripped|fell|twisted|sprained|broke|cut|trapped|stubbed|jammed)"
+                   r" (?:it|myself|my \w+|over|on|down)"
+                   r"|\bsilly me\b)\b")
 # a remark about things in general ("these hospital beds are so uncomfortable")
 _GENERAL = re.compile(r"^(?:oh,? |honestly,? |well,? )?(?:these|those|all these|all those)"
                       r" (?:\w+ ){0,2}\w+s (?:are|were|always|never|get|make)\b")
@@ -134,9 +142,12 @@ mate buddy pal love darling sweetheart friend machine sir madam honey
 honestly seriously frankly really truly basically personally obviously clearly anyway oof ugh meh
 bless cripes golly goodness gracious heck drat
 man dude lad lass pet duck chuck hun hen boss chief petal flower nay naw ta righto
+och ach eh ay ey aw gah bah pah tsk pfft phew whew sheesh yeesh hmph
 """.split())  # noqa: SIM905
 
 
+_PULL_BACK = re.compile(r"\b(?:pull|draw|bring|ease|come|move|inch|edge)(?: it| that| yourself"
+                        r"| the \w+)? back\b(?! (?:to|toward|towards|down|up)\b)")
 # "tell my daughter to slow down": a request passed on to someone else
 _RELAYED = re.compile(r"^(?:please |could you |can you |would you )?(?:tell|ask|remind)"
                       r" (?!(?:the robot|yourself|it|the arm|the machine)\b)"
@@ -149,12 +160,19 @@ def _vocative(utterance: str, info: SceneInfo) -> bool:
     if m is None:
         return False
     w = m.group(1).lower()
-    if re.sub(r"(.)\1+", r"\1", w) in _NOT_NAMES:
-        return False  # "Owww, my bunion!": a drawn-out cry, not a name
+    if re.sub(r"(.)\1+", r"\1", w) in _NOT_NAMES or not re.search(r"[^aeiouhwy]", w):
+        return False  # "Owww, my bunion!", "Eeh, ...": a drawn-out cry, not a name
     return not (w in _NOT_NAMES or w in _KNOWN or w in lx.BODY_WORDS or w in FUNCTION_WORDS
                 or w in COMMON_WORDS or w in DOMAIN_WORDS or w in info.objects
                 or w in info.surface or _KNOWN_RX.fullmatch(w) is not None
                 or bool(normalize(w, _KNOWN, tuple(info.object_words)).repairs))  # "Fasta,"
+
+
+def _pulled_back(text: str, p: Parse, info: SceneInfo) -> list[Intent]:
+    """"Pull it back a bit, you're reaching too far" with nothing to take back: the frame's back."""
+    if "forward" not in info.frame_dirs or not _PULL_BACK.search(text) or p.mentioned_names:
+        return []
+    return [Intent("position", 1, p.ref_k, p.ref_graded, mode="shift", direction="back")]
 
 
 def shift_distance(k: float) -> float:
@@ -489,6 +507,8 @@ class LocalInterpreter:
                 intents = ml.overrule(intents, frame, text, p, info)
             intents = [it for it in intents if it.names or it.quantity != "position"
                        or it.mode == "shift"]  # a move away from nothing named
+            if not intents and prior is None:
+                intents = _pulled_back(text, p, info)
             if not intents:
                 return self._ask(seed, conf=0.5)
             mod = build(intents)
@@ -528,12 +548,20 @@ class LocalInterpreter:
                 and (ext := extend(prior, _other_side(text, prior, info))) is not None:
             # "same again on the other side" after "keep clear of my left ear"
             return ext, assurance(_said_mod(ext, info), seed, self.verbosity), min(conf, 0.85)
+        meant = p.reference == "undo" and prior is not None and bool(p.mentioned_names) \
+            and not p.missing and bool(re.search(r"\bi (?:meant|mean)\b", text)) \
+            and not set(p.mentioned_names) <= set(prior.landmarks)
+        if meant:
+            p.reference = None  # "scratch that, I meant my wrist": the last change, there instead
         if p.reference is not None:
             last = all_changes(context) if p.reference == "reset" else prior
             if last is None and _NEWS.search(text):
                 return Modification(), "", 0.7  # "my physio says I should stretch more"
             if last is None and p.reference == "more" and _CARRY_ON.search(text):
                 return Modification(), "", 0.8  # "keep going" with nothing to repeat: go on
+            if last is None and (back := _pulled_back(text, p, info)):
+                return build(back), assurance(_said_intents(back, p, info), seed,
+                                              self.verbosity), conf
             if last is None:
                 return self._ask(seed, conf=0.4)
             if p.reference == "extend":
@@ -563,7 +591,7 @@ class LocalInterpreter:
                 return ext, assurance(_said_mod(ext, info), seed, self.verbosity), min(conf, 0.85)
         if other_side and _CORRECTION.search(text) and not p.mentioned_names:
             p.mentioned_names = list(other_side)  # "I meant my right one" after "... my left"
-        last = prior if _CORRECTION.search(text) and p.mentioned_names \
+        last = prior if (_CORRECTION.search(text) or meant) and p.mentioned_names \
             and not p.missing else None
         if last is not None:
             named = tuple(n for n in p.mentioned_names if n not in last.landmarks) \

@@ -120,8 +120,8 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"(?! \w+ly| gentl| soft| light)", +1),
     (r"(?:press|push)(?:ing)?(?: (?:a|a bit|a little|a tad|a touch|slightly|just|somewhat|much"
      r"|a lot|way|bit|little|tad|touch|notch))* (?:less|lighter|softer)", -1),
-    (r"(?:press|push|scrap|scrub|rubb|grind|dig|squeez)(?:ing|es|e|s)?(?: (?:it|that|the \w+))?"
-     r" (?:too much|so much|too hard|so hard|way too much)", -1),
+    (r"(?:press|push|scrap|scrub|rubb|grind|dig|squeez|pinch|grip)(?:ing|es|e|s)?"
+     r"(?: (?:it|that|the \w+|me|my \w+))? (?:too much|so much|too hard|so hard|way too much)", -1),
     (r"(?:press|push)(?:ing|es)? (?:a lot|that much|really hard|very hard)", +1),
     (r"press(?:ing)? (?:down )?(?:harder|more(?! \w+ly| gentl| soft| light| careful)|firmer|in)"
      r"|push(?:ing)? (?:harder|more(?! \w+ly| gentl| soft| light)"
@@ -171,8 +171,8 @@ FINAL_CUES = (r"(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|r
               r"|(?:dragg?|tugg?)(?:ing|s|ed)? (?:on|at)|pull(?:ing|s|ed)? at"
               r"|taking (?:forever|too long|ages|so long)|too long"
               r"|takes? (?:an age|ages|forever|an eternity|a lifetime)"
-              r"|(?:press|push|scrap|scrub|rubb|grind|dig)(?:ing|es|e|s)?(?: (?:it|that|the \w+))?"
-              r" (?:too much|so much"
+              r"|(?:press|push|scrap|scrub|rubb|grind|dig|squeez|pinch|grip)(?:ing|es|e|s)?"
+              r"(?: (?:it|that|the \w+|me|my \w+))? (?:too much|so much"
               r"|too hard|so hard|way too much)"
               r"|like a (?:snail|turtle|tortoise)|snail pace|sluggish|" + JAB + "|" + MASH +
               r"|heavy handed|" + UNBREAKABLE +
@@ -219,7 +219,8 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sw
          r"|(?:keep|stay) (?:well |nicely |right )clear"
          r"|keep (?:the|my|your|that|this) (?:\w+ ){1,2}(?:well |nicely |right )?clear\b"
          r"|(?:keep|stay|get) (?:it )?out of(?= (?:the|my|your) )"
-         r"|(?:keep|stay|hold)(?: it)? back from|mind(?= (?:the|my|your) )"
+         r"|(?:keep|stay|hold)(?: it| the \w+)? back(?: a bit| a little| a touch| slightly)? from"
+         r"|mind(?= (?:the|my|your) )"
          r"|(?:stay|keep|get|move|come)(?: (?:it|that|the \w+))?"
          r"(?: (?:a bit|a little|a touch|well|right|further|farther|even|more)){0,2}"
          r" off(?= (?:the|my|your|of) )"
@@ -230,7 +231,8 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sw
          r"|(?:hitting|bumping|knocking|banging|bashing|catching"
          r"|clipping|scraping|brushing against)(?= (?:my|the|your|into|against) )"
          r"|(?:poking|jabbing|prodding)(?= (?:my|your) )"
-         r"|crowding|crowd(?:s|ed)? (?:me|my)|in my face|on top of me|breathing down"
+         r"|crowding|crowd(?:s|ed)? (?:me|my)|(?:right )?up (?:in|into) my face|in(?:to)? my face"
+         r"|on top of me|breathing down"
          r"|(?:a bit|a little|bit|quite|rather|very|really|awfully|pretty|a touch|kinda|kind of"
          r"|sort of|a tad) (?:close|near)"
          r"(?= (?:to|by)\b)|(?:further|farther|more) (?:back|away) from"
@@ -431,6 +433,8 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quit
            r"|\bawkward\b|not (?:really |quite )?hitting the spot"
            r"|(?:is|that is|it is) not (?:really |quite )?doing it(?: for me)?\b"
            r"|i do not (?:really )?care for (?:that|this|it)"
+           r"|i (?:can not|could not|would not) (?:say|pretend) (?:that )?i (?:care for|like|love"
+           r"|enjoy|am (?:keen on|fond of|happy with|a fan of)) (?:that|this|it)"
            r"|i do not (?:think i )?(?:like|enjoy) (?:that|this|it)(?: very much| much| at all)?$"
            r"|^(?:is|was) (?:it|that|this|the \w+) (?:meant|supposed) to (?:be )?"
            r"(?:do|doing|go|going"
@@ -490,8 +494,9 @@ UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quit
 
 _COMPLAINT = re.compile(
     r"\b(?:too|overly|way too|far too|(?<!ever )so|excessively"
+    r"|(?:startling|scary|frightening|alarming|shocking|worrying|unnerving|crazy|mad) how"
     r"|(?:is|are|am|feels|feel|seems|seem|was|were|going|moving|pressing|being|getting|looks"
-    r"|going at it|going at me|coming at me|pressing on)"
+    r"|going at it|going at me|coming at me|pressing on|comes|comes in|coming in|goes|moves)"
     r"(?: (?:quite|very|really|pretty|kind of|kinda|a bit|a little|a touch|a tad|rather|way"
     r"|sort of|super|that|still|just|maybe|perhaps|a tiny bit|a wee bit|a teeny bit"
     r"|a little bit|a small bit"
@@ -503,7 +508,8 @@ _COMPLAINT = re.compile(
     r"(?: me| it| things| (?:my|the|your) \w+)?"
     r"(?: (?:quite|very|really|pretty|kind of|a bit|a little|rather|awfully))?"
     # ("you're dragging the material against my skin quite hard": with a grade after the place)
-    r"|(?:you are|you were|you have been|it is|it was) \w+ing(?: it| (?:my|the|your) \w+)?"
+    r"|(?:you are|you were|you have been|it is|it was) \w+ing(?: it| (?:my|the|your|that|this)"
+    r" \w+)?"
     r" (?:against|on|into|across|over|along|round|around|at|in) (?:me|(?:my|the|your) \w+)"
     r" (?:quite|very|really|pretty|kind of|a bit|a little|rather|awfully|ever so|so|far too"
     r"|way too))\s+$")

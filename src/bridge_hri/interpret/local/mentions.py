@@ -20,6 +20,12 @@ _END_OF = re.compile(r"\b(?:the )?(bottom|base|small|top|lower part|upper part)"
                      r" of (?:my|the|your) $")
 _END_NAMES = {"bottom": "lower", "base": "lower", "small": "lower", "lower part": "lower",
               "top": "upper", "upper part": "upper"}
+# how a place is ("the raw bit", "the tender spot"): not the name of a place
+_CONDITIONS = frozenset("""
+raw sore tender bony sensitive painful itchy red swollen bruised grazed broken healing dry wet
+hairy ticklish numb stiff tight achy scabby weepy inflamed delicate fragile thin bad injured
+hurting sticky rough scarred damp
+""".split())  # noqa: SIM905
 _NOT_PLACES = frozenset("""
 end start beginning way top bottom middle moment time same rest edge side corner area spot place
 front left right back first last whole other start finish next part table counter shelf motion
@@ -134,6 +140,9 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
             _add(out, parse, (m.start(1), m.end(1)), called, split_side(called[0])[1])
             taken.append((m.start(1), m.end(1)))  # "slower over the top": the top of the head
             continue
+        if w in _CONDITIONS and re.match(r" (?:bit|bits|part|parts|spot|spots|patch|area|place)\b",
+                                         clause[m.end(1):]):
+            continue  # "on the raw bit": the sore place itself, said by how it is, not a name
         if w in _NOT_PLACES and not (heard and clause[m.start(1) - 3:m.start(1)] == "my "):
             continue  # (but "on my next" is heard for "on my neck" where a neck is worked on)
         after = clause[m.end(1):].split(maxsplit=1)
@@ -164,6 +173,11 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
             continue  # "round towards my back" drying a side: the frame's back, not a place
         if not side and word in info.objects and not info.person:
             continue  # "the arm of the bench" in an object scene: the armrest, not a body
+        if word == "arm" and not side and re.search(
+                r"\b(?:whip|whisk|swing|pull|take|move|bring|draw|lift|snatch|yank|zip|get)\w*"
+                r" (?:the|your) $", clause[:m.start()]) and re.match(
+                    r" (?:away|back|off|out|clear|up|in)\b", clause[m.end():]):
+            continue  # "whip the arm away": the robot's own arm, how it leaves
         if not info.person and info.objects and re.match(r" of (?:the|that|this|your|my) ",
                                                          clause[m.end():]):
             continue  # "round the foot of the microscope": a part of the thing named next

@@ -240,7 +240,9 @@ for _w in sorted(BODY_WORDS, key=len):  # the shortest body word for each sound
 _TOO_RE = re.compile(r"(?:^|(?<=\bis )|(?<=\bare )|(?<=\bam )|(?<=\bwas )|(?<=\bwere )|(?<=ing )"
                      r"|(?<=\bway )|(?<=\bfar )|(?<=\bfeels )|(?<=\bseems )|(?<=\bbit )|(?<=\bit )"
                      r"|(?<=ing (?:it|me) )|(?<=ing the \w{3} )|(?<=ing the \w{4} )"
-                     r"|(?<=ing the \w{5} )|(?<=ing the \w{6} ))"
+                     r"|(?<=ing the \w{5} )|(?<=ing the \w{6} )"
+                     r"|(?<=ing my \w{3} )|(?<=ing my \w{4} )|(?<=ing my \w{5} )"
+                     r"|(?<=ing my \w{6} )|(?<=ing my \w{7} ))"
                      r"(?:to|two)(?= (?:much|fast|slow|hard|rough|close|near|gentle|soft|high"
                      r"|low|strong|quick|far|light|heavy|firm|weak|little|tight|deep|intense"
                      r"|slowly|quickly|roughly|firmly|heavily)\b(?! down| up| it| things| off))")
@@ -370,6 +372,7 @@ def basic(text: str) -> str:
     t = t.replace("'", " ").replace("-", " ")
     t = re.sub(r"\b(?:back and forth|to and fro|forth and back)\b", " ", t)  # the motion itself
     t = _TOO_RE.sub("too", t)  # heard "to fast" / "two hard"
+    t = re.sub(r"\b(left|right) hand (side|one|ones)\b", r"\1 \2", t)  # a side, not a hand
     for rx, rep in _IDIOMS:
         t = rx.sub(rep, t)
     t = _ROUGHLY_RE.sub("about ", t)  # "roughly a third faster": a hedge, not rough handling
@@ -387,7 +390,9 @@ def basic(text: str) -> str:
 
 # a terse setting: "force to fifty percent", "speed at 150 percent", "force times two"
 _QUANTITY = r"(speed|pace|velocity|force|pressure)"
-_SET_TO_RE = re.compile(r"\b" + _QUANTITY + r" (?:to|at|down to|up to) (\d+) percent\b")
+_SET_TO_RE = re.compile(r"\b" + _QUANTITY + r" (?:to|at|down to|up to|back to)"
+                        r"(?: about| around| roughly| approximately| maybe| say| something like)?"
+                        r" (\d+) percent\b")  # ("the pace down to about sixty percent")
 _PLUS_RE = re.compile(r"\b" + _QUANTITY + r" (plus|minus|up|down) (\d+) percent\b")
 _TIMES_RE = re.compile(r"\b" + _QUANTITY + r" (?:times|x|multiplied by) (two|three|2|3|1\.5"
                        r"|one and a half)\b")

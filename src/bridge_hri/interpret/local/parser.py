@@ -157,6 +157,11 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                     r" (?:it|that|the \w+) $",
                     clause[:m.start()]):
                 continue  # "take the spoon away nice and slowly": how it leaves, not a move
+            if sign == -1 and m.group(0) == "away" and re.search(
+                    r"\b(?:do not|never|no need to|without) (?:\w+ )?(?:whip|whisk|snatch|yank|rip"
+                    r"|jerk|pull|take|zip|tear|fling)\w* (?:it|that|the \w+) $",
+                    clause[:m.start()]):
+                continue  # "don't whip it away": how it should leave, not a move from a place
             if sign == 1 and cues and m.group(0) == "over to" and _me_next(clause[m.end():]) \
                     and re.search(r"\b(?:when|while|as) (?:you are |you )\w+ $",
                                   clause[:m.start()]):
@@ -184,6 +189,11 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             targets = [i for i, mm in enumerate(mentions) if mm.start >= m.start()
                        and i not in position_targets] or [
                 i for i, mm in enumerate(mentions) if i not in position_targets]
+            if any(len(mentions[i].names) == 1 for i in targets):
+                # "closer to the hole punch, the paper bits end up round it": a word shared by
+                # several things, said in an aside after the one named, is not a target too
+                targets = [i for i in targets if len(mentions[i].names) == 1
+                           or "," not in clause[m.end():mentions[i].start]]
             thing = re.match(r" (?:the|that|this) ([a-z]+)", clause[m.end():])
             if sign == -1 and not targets and thing and thing.group(1) not in info.objects \
                     and thing.group(1) not in lx.BODY_WORDS \
@@ -438,6 +448,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     jabbed_in = len(info.person) == 1 and not scope_names and re.search(
         r"\b(?:shov|jab|pok|ram|jam|stab|push|prod)\w* (?:the \w+|it) in\b", clause) is not None
     seen: set[str] = set()
+    # ("it's dragging through my hair too quickly": the "too" cue says which way)
+    cues = sorted(cues, key=lambda c: not lx.complaint_before(clause[:c[2]], strict=True))
     for quantity, sign, a, b, noun in cues:
         if quantity in seen:
             continue

@@ -103,13 +103,15 @@ MOVE_ASKED = rx(r"move|go|shift|slide|nudge|lift|lower|raise|higher|further|fart
 UP = rx(lx.UP_WORDS)
 DOWN = rx(lx.DOWN_WORDS)
 SHIFT = rx(r"(?:(?:move|go|shift|slide|scoot|step|come|lean|more|bit|little|further|farther"
-           r"|over|wipe|work|stay|keep)(?: the whole (?:thing|lot|path|route|pattern|pass|run"
+           r"|over|wipe|work|stay|keep|nudge|edge|inch|budge|drift)"
+           r"(?: the whole (?:thing|lot|path|route|pattern|pass|run"
            r"|line)| \w+)?(?: to)? (?:the |your |my )?|to (?:the|your|my) )"
            r"(left|right)(?! now| away| there| here| (?:by|next to|beside|against|up against"
            r"|on top of|in front of|over|at|near|round|around)\b)|(left|right)wards?"
            # ("you're missing the bit right by the tissues": exactly by, not to the right)
-           r"|(?:move|go|shift|slide|scoot|come|step|lean|more|bit|little|further|farther) "
-           r"(forward|forwards|ahead)|^(?:a (?:bit|little|touch) |just |slightly )?(?:more )?"
+           r"|(?:move|go|shift|slide|scoot|come|step|lean|more|bit|little|further|farther|nudge"
+           r"|edge|inch|budge) (?:it )?(forward|forwards|ahead)"
+           r"|^(?:a (?:bit|little|touch) |just |slightly )?(?:more )?"
            r"(?:to the )?(left|right|forward|forwards|ahead)"
            r"(?! (?:at|now|away|there|here|before|after|when|as|by|in|on|under|behind|where"
            r"|then|so|from|up to|until|round|around)\b)"
@@ -575,6 +577,7 @@ CONTACT_REASON = re.compile(r"^(?:because |as |since |cos )?(?:you are|it is|you
                             r"|only just|not really|not even) touching|stopping short"
                             r"|falling short|not (?:quite |really )?(?:reaching|going far enough"
                             r"|getting far enough))\b")
-SUBJECT = re.compile(r"^(?:the|our|this|that) ([a-z]+)(?: \w+)? (?:is|are|was|were|keeps|goes"
-                     r"|gets|is not|are not|isn't)\b")
+SUBJECT = re.compile(r"^(?:the|our|this|that) ([a-z]+)(?: \w+){0,2} (?:is|are|was|were|keeps|goes"
+                     r"|gets|is not|are not|isn't|end up|ends up|pile up|piles up|collect|collects"
+                     r"|land|lands|fall|falls|drop|drops|spill|spills|stick|sticks)\b")
 ALONG_BODY = re.compile(r" (?:my|the|your) (?:whole )?(?:" + lx.body_word_pattern() + r")\b")
