@@ -935,6 +935,55 @@ def test_scrap_that_i_meant_moves_the_last_change() -> None:
     m = ask("scratching", "Scrap that, I meant my elbow.", (lighter,)).modification
     assert m.landmarks["left elbow"].force < 1.0 and m.landmarks["left wrist"].force > 1.0
 
+# round twenty-four (heldout41 and 42, demoted): phenomena in our own words
+AMBULANCE = "cases/heldout41/scenes/ambulance-side-bench.yaml"  # a long object name
+ROUND_TWENTY_FOUR_HELDOUT41_42_PHENOMENA = [
+    ("bathing", "It's all a bit quick, this.", {"velocity": "down"}),
+    ("feeding", "She's finding it rather rough.", {"force": "down"}),
+    ("bathing", "Poppet, a touch slower please.", {"velocity": "down"}),  # a pet name
+    ("scratching", "Pressure: plus twenty percent.", {"force": "up"}),
+    ("bathing", "your pressing weight to hard", {"force": "down"}),  # heard for "way too"
+    ("bathing", "Less tugging, please.", {"force": "down"}),
+    # a misgiving about the approach, or the way round a place: ask, move nothing
+    ("feeding", "The approach looks a bit off to me.", {"clarify": "yes"}),
+    ("scratching", "Something about how you go round my wrist worries me.", {"clarify": "yes"}),
+    ("scratching", "Ooh yes, right on the spot, lovely.", {}),  # delight, not a move
+    ("bathing", "Are you coming to the shops later, Margaret?", {}),  # said to someone else
+    ("feeding", "She says the spoon is going too fast.", {"velocity": "down"}),  # relayed
+    (AMBULANCE, "Slower near the defib please.", {"defibrillator.velocity": "down"}),
+    ("scratching", "Slower on the retraction.",
+     {"wp.velocity": "13,14", "wp.velocity.dir": "down"}),
+    ("feeding", "On the return journey to the bowl, speed up.",
+     {"wp.velocity": BACK_TRIP, "wp.velocity.dir": "up"}),
+    ("bathing", "Lighter on my elbow when you get to the top.", {"left elbow.force": "down"}),
+    ("scratching", "Hurry up a bit, we've got visitors coming in.", {"velocity": "up"}),
+    # "but" keeps the place to the change said after it
+    ("bathing", "Faster a little but be gentler at my elbow.",
+     {"velocity": "up", "left elbow.force": "down"}),
+]
+
+
+def test_split_the_difference_steps_partly_back() -> None:
+    slower = ("Slow down.", "global:\n    velocity: 1/2.0\nSlowing down.")
+    v = ask("scratching", "Too slow now, let's split the difference.", (slower,)).modification
+    assert 1.05 < v.velocity < 1.9
+
+
+def test_a_correction_may_say_so() -> None:
+    slower = ("Slower at the wrist.", "left wrist:\n    velocity: 1/2.0\nSlower there.")
+    m = ask("bathing", "Correction: my elbow.", (slower,)).modification
+    assert m.landmarks["left elbow"].velocity < 1.0 and m.landmarks["left wrist"].velocity > 1.0
+
+
+def test_how_it_should_leave_without_an_object() -> None:
+    m = ask("feeding", "Don't whip away from my mouth like that, slower at the end.").modification
+    assert all(c.attract == 1.0 for c in m.landmarks.values())
+
+
+def test_pull_it_back_towards_you() -> None:
+    shift = ask(PRINT_ROOM, "Pull it back towards you a touch.").modification.shift
+    assert shift.get("back", 0.0) > 0 or shift.get("forward", 0.0) < 0
+
 
 def test_roll_that_back_undoes_and_overshot_steps_back() -> None:
     harder = ("Double the force.", "global:\n    force: 2.0\nI'll press twice as hard.")
@@ -977,6 +1026,7 @@ def test_a_contact_force_in_newtons_is_the_factor_to_it() -> None:
     *ROUND_TWENTY_ONE_HELDOUT31_32_PHENOMENA,
     *ROUND_TWENTY_TWO_HELDOUT35_36_PHENOMENA,
     *ROUND_TWENTY_THREE_HELDOUT37_40_PHENOMENA,
+    *ROUND_TWENTY_FOUR_HELDOUT41_42_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

@@ -117,7 +117,8 @@ _PAST = re.compile(r"\b(?:last (?:night|week|weekend|year|month)|yesterday|the o
 _GENERAL = re.compile(r"^(?:oh,? |honestly,? |well,? )?(?:these|those|all these|all those)"
                       r" (?:\w+ ){0,2}\w+s (?:are|were|always|never|get|make)\b")
 # a correction of the last turn: "no, I meant slower", "no, my elbow", "not there, my elbow"
-_CORRECTION = re.compile(r"^(?:oh )?(?:(?:no|nope|nah|wrong|oops|sorry|not that|not there)\b"
+_CORRECTION = re.compile(r"^(?:oh )?(?:(?:no|nope|nah|wrong|oops|sorry|not that|not there"
+                         r"|correction|scratch that|scrap that)\b"
                          r"|not (?:my|the|your) \w+(?: \w+)?,)"
                          r"|\bi (?:meant|said|wanted|asked for|was talking about)\b"
                          r"|\b(?:wrong|other) (?:place|spot|one|side)\b")
@@ -132,6 +133,10 @@ _MOSTLY = re.compile(r"^(?:well,? |oh,? |yes,? |yeah,? |erm,? |um,? )*(?:mostly|
 # "Jenny, could you ...": a name said first, then a comma, speaks to someone else in the room
 _VOCATIVE = re.compile(r"^\s*(?:(?i:hey|oh|um|er|so|and|okay|ok|right|well|now|alright)[,!.]? )?"
                        r"([A-Z][a-z]{2,})\s*,")
+_SAYING = re.compile(r"^(?:(?:he|she|they) (?:is|are|keeps|keep) (?:saying|telling me)"
+                     r"|(?:he|she) says|(?:he|she) said|they say)(?: that)?,? "
+                     r"(?=(?:you|it|the \w+|this|that)\b)")
+_VOCATIVE_END = re.compile(r",\s*([A-Z][a-z]{2,})\s*[?.!]*\s*$")
 _NOT_NAMES = frozenset("""
 hmm hmmm mm mmm ow oww ouch oops ooh oh ah ahh aah eek whoa woah hey um uh er erm yikes argh ugh
 wow gosh jeez blimey crikey oi yo sorry excuse wait listen look well actually okay alright right
@@ -143,11 +148,13 @@ honestly seriously frankly really truly basically personally obviously clearly a
 bless cripes golly goodness gracious heck drat
 man dude lad lass pet duck chuck hun hen boss chief petal flower nay naw ta righto
 och ach eh ay ey aw gah bah pah tsk pfft phew whew sheesh yeesh hmph
+sweetie dearie lovey hon babe poppet ducky treasure angel darlin doll sugar cariad mo bab
 """.split())  # noqa: SIM905
 
 
 _PULL_BACK = re.compile(r"\b(?:pull|draw|bring|ease|come|move|inch|edge)(?: it| that| yourself"
-                        r"| the \w+)? back\b(?! (?:to|toward|towards|down|up)\b)")
+                        r"| the \w+)? back\b(?! (?:down|up)\b|"
+                        r" (?:to|toward|towards) (?!you\b|me\b|yourself\b))")
 # "tell my daughter to slow down": a request passed on to someone else
 _RELAYED = re.compile(r"^(?:please |could you |can you |would you )?(?:tell|ask|remind)"
                       r" (?!(?:the robot|yourself|it|the arm|the machine)\b)"
@@ -155,8 +162,9 @@ _RELAYED = re.compile(r"^(?:please |could you |can you |would you )?(?:tell|ask|
 
 
 def _vocative(utterance: str, info: SceneInfo) -> bool:
-    """True when the utterance opens by calling a person by name ("Jenny, could you ...")."""
-    m = _VOCATIVE.match(utterance)
+    """True when the utterance opens (or ends) by calling a person by name ("Jenny, could you
+    ...", "fancy a brew later, Dave?")."""
+    m = _VOCATIVE.match(utterance) or _VOCATIVE_END.search(utterance)
     if m is None:
         return False
     w = m.group(1).lower()
@@ -378,8 +386,10 @@ def _normalized(utterance: str, info: SceneInfo) -> Normalized:
     extra = tuple(dict.fromkeys((*info.object_words, *sorted(info.surface))))
     # (every name the scene's things go by is never repaired: "phone" is the telephone's,
     # not a damaged "photo")
-    return normalize(utterance, _known_with(tuple(sorted(info.objects))), extra, _KNOWN_RX,
+    norm = normalize(utterance, _known_with(tuple(sorted(info.objects))), extra, _KNOWN_RX,
                      info.place_words)
+    said = _SAYING.match(norm.text)  # a carer passing on what the person says about the motion
+    return replace(norm, text=norm.text[said.end():]) if said else norm
 
 
 def frame_features(utterance: str, context: Context) -> list[str]:

@@ -120,6 +120,9 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"(?! \w+ly| gentl| soft| light)", +1),
     (r"(?:press|push)(?:ing)?(?: (?:a|a bit|a little|a tad|a touch|slightly|just|somewhat|much"
      r"|a lot|way|bit|little|tad|touch|notch))* (?:less|lighter|softer)", -1),
+    (r"(?:not so much|not as much|less|no more|too much|so much|less of the|enough) (?:tugging"
+     r"|pulling|yanking|dragging|pressing|pushing|squeezing|scrubbing|digging|grinding|pinching)",
+     -1),
     (r"(?:press|push|scrap|scrub|rubb|grind|dig|squeez|pinch|grip)(?:ing|es|e|s)?"
      r"(?: (?:it|that|the \w+|me|my \w+))? (?:too much|so much|too hard|so hard|way too much)", -1),
     (r"(?:press|push)(?:ing|es)? (?:a lot|that much|really hard|very hard)", +1),
@@ -171,6 +174,9 @@ FINAL_CUES = (r"(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|r
               r"|(?:dragg?|tugg?)(?:ing|s|ed)? (?:on|at)|pull(?:ing|s|ed)? at"
               r"|taking (?:forever|too long|ages|so long)|too long"
               r"|takes? (?:an age|ages|forever|an eternity|a lifetime)"
+              r"|(?:not so much|not as much|less|no more|too much|so much|less of the|enough)"
+              r" (?:tugging|pulling|yanking|dragging|pressing|pushing|squeezing|scrubbing"
+              r"|digging|grinding|pinching)"
               r"|(?:press|push|scrap|scrub|rubb|grind|dig|squeez|pinch|grip)(?:ing|es|e|s)?"
               r"(?: (?:it|that|the \w+|me|my \w+))? (?:too much|so much"
               r"|too hard|so hard|way too much)"
@@ -404,6 +410,7 @@ PARTIAL_UNDO = (r"too much|(?:a bit|a little|slightly|just a bit) too (?:much|fa
                 r"|(?:somewhere|something) in between|in between the two"
                 r"|(?:go )?back up (?:a touch|a bit|a little|slightly|a tad)"
                 r"|halfway|half way|middle ground|meet (?:me )?(?:in the middle|halfway)"
+                r"|split the difference|(?:go|come) halfway back"
                 r"|halve (?:it|that|this)|half (?:of )?that")
 MORE = (r"(?:a bit |a little |bit |some )?more (?:over )?(?:that way|in that direction)"
         r"|(?:further|farther) (?:over )?that way|the same way again|more|again|keep going"
@@ -496,7 +503,8 @@ _COMPLAINT = re.compile(
     r"\b(?:too|overly|way too|far too|(?<!ever )so|excessively"
     r"|(?:startling|scary|frightening|alarming|shocking|worrying|unnerving|crazy|mad) how"
     r"|(?:is|are|am|feels|feel|seems|seem|was|were|going|moving|pressing|being|getting|looks"
-    r"|going at it|going at me|coming at me|pressing on|comes|comes in|coming in|goes|moves)"
+    r"|going at it|going at me|coming at me|pressing on|comes|comes in|coming in|goes|moves"
+    r"|finding it|find it|finds it|is all|it is all)"
     r"(?: (?:quite|very|really|pretty|kind of|kinda|a bit|a little|a touch|a tad|rather|way"
     r"|sort of|super|that|still|just|maybe|perhaps|a tiny bit|a wee bit|a teeny bit"
     r"|a little bit|a small bit"

@@ -7,7 +7,12 @@ import re
 from bridge_hri.interpret.local import lexicon as lx
 from bridge_hri.interpret.local import patterns as pt
 from bridge_hri.interpret.local.intent import Mention, Parse
-from bridge_hri.interpret.local.normalize import FUNCTION_WORDS, phonetic, similarity
+from bridge_hri.interpret.local.normalize import (
+    COMMON_ENGLISH,
+    FUNCTION_WORDS,
+    phonetic,
+    similarity,
+)
 from bridge_hri.interpret.local.scope import MATERIALS, SceneInfo
 from bridge_hri.landmarks import GROUPS, part_of, split_side
 
@@ -121,11 +126,21 @@ def _add(out: list[Mention], parse: Parse, span: tuple[int, int], names: tuple[s
     parse.mentioned_names.extend(n for n in names if n not in parse.mentioned_names)
 
 
+def clipped(word: str, info: SceneInfo) -> str:
+    """The scene's word that ``word`` is a clipping of ("defib": the defibrillator), else it."""
+    if len(word) < 4 or word in info.objects or word in FUNCTION_WORDS or not info.objects \
+            or word in COMMON_ENGLISH or word in lx.BODY_WORDS:
+        return word  # ("press" is a word of its own, not the pressure cuff clipped)
+    longer = [w for w in info.objects if len(w) >= len(word) + 3 and w.startswith(word)]
+    base = min(longer, key=len, default=word)  # (the plurals of one word are that word)
+    return base if longer and all(w.startswith(base) for w in longer) else word
+
+
 def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
     out: list[Mention] = []
     taken: list[tuple[int, int]] = []
     for m in (*_PLACE_PREP.finditer(clause), *_PART_PREP.finditer(clause)):
-        w = m.group(1)
+        w = clipped(m.group(1), info)
         if w in lx.BODY_WORDS or w in info.objects or len(w) < 3 or w in info.surface \
                 or (w in MATERIALS and bool(info.objects)):
             continue
@@ -272,7 +287,7 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                 taken.append(m.span(1))
     if info.objects:
         for m in re.finditer(r"[a-z0-9]+", clause):
-            w = m.group(0)
+            w = clipped(m.group(0), info)
             prev_word = clause[:m.start()].split()[-1:]
             if w in FUNCTION_WORDS and not (prev_word and (
                     prev_word[0] in ("the", "a", "an", "that", "this", "my", "your", "of")

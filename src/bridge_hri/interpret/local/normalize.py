@@ -371,6 +371,8 @@ def basic(text: str) -> str:
     t = t.replace(",", " , ")
     t = t.replace("'", " ").replace("-", " ")
     t = re.sub(r"\b(?:back and forth|to and fro|forth and back)\b", " ", t)  # the motion itself
+    t = re.sub(r"\b(?:weight|weigh|wait) (?=(?:to|two|too) (?:much|fast|hard|rough|quick|slow"
+               r"|strong|heavy|firm|far|close)\b)", "way ", t)  # heard "weight to hard"
     t = _TOO_RE.sub("too", t)  # heard "to fast" / "two hard"
     t = re.sub(r"\b(left|right) hand (side|one|ones)\b", r"\1 \2", t)  # a side, not a hand
     for rx, rep in _IDIOMS:
@@ -390,10 +392,10 @@ def basic(text: str) -> str:
 
 # a terse setting: "force to fifty percent", "speed at 150 percent", "force times two"
 _QUANTITY = r"(speed|pace|velocity|force|pressure)"
-_SET_TO_RE = re.compile(r"\b" + _QUANTITY + r" (?:to|at|down to|up to|back to)"
+_SET_TO_RE = re.compile(r"\b" + _QUANTITY + r",? (?:to|at|down to|up to|back to)"
                         r"(?: about| around| roughly| approximately| maybe| say| something like)?"
                         r" (\d+) percent\b")  # ("the pace down to about sixty percent")
-_PLUS_RE = re.compile(r"\b" + _QUANTITY + r" (plus|minus|up|down) (\d+) percent\b")
+_PLUS_RE = re.compile(r"\b" + _QUANTITY + r",? (plus|minus|up|down) (\d+) percent\b")
 _TIMES_RE = re.compile(r"\b" + _QUANTITY + r" (?:times|x|multiplied by) (two|three|2|3|1\.5"
                        r"|one and a half)\b")
 
@@ -579,8 +581,9 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
                 continue
         nxt = toks[i + 1] if i + 1 < len(toks) else ","
         if len(tok) == 3 and prev in ("a", "little", "tiny", "wee") and tok not in _SHORT_GRADES \
-                and (nxt == "," or nxt in FUNCTION_WORDS or nxt.endswith("er")
-                     or nxt in ("slower", "faster", "softer", "harder")):
+                and (nxt == "," or (nxt in FUNCTION_WORDS and (tok != "but" or prev == "a"))
+                     or nxt.endswith("er") or nxt in ("slower", "faster", "softer", "harder")):
+            # ("speed up a little but go softer": a real "but" before the next request)
             short = next((g for g in _SHORT_GRADES if g[0] == tok[0]
                           and similarity(tok, g) >= 0.6), None)
             if short is not None:  # "slow down a bid" -> "a bit"

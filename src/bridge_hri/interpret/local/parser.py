@@ -105,6 +105,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     if pt.STOP_HERE.search(clause):
         parse.stop_here = True
         return []
+    if pt.VAGUE.search(clause) and not has_cue(clause):
+        parse.unclear = True  # ask, naming the place if one was said
+        return []
     out: list[Intent] = []
     if pt.KEEP.search(clause):
         return []  # "it's the rubbing bit I want slow", "coming back down the arm is fine"
@@ -159,7 +162,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 continue  # "take the spoon away nice and slowly": how it leaves, not a move
             if sign == -1 and m.group(0) == "away" and re.search(
                     r"\b(?:do not|never|no need to|without) (?:\w+ )?(?:whip|whisk|snatch|yank|rip"
-                    r"|jerk|pull|take|zip|tear|fling)\w* (?:it|that|the \w+) $",
+                    r"|jerk|pull|take|zip|tear|fling)\w*(?: (?:it|that|the \w+))? $",
                     clause[:m.start()]):
                 continue  # "don't whip it away": how it should leave, not a move from a place
             if sign == 1 and cues and m.group(0) == "over to" and _me_next(clause[m.end():]) \
@@ -227,7 +230,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                     if _me_next(clause[m.end():]) and "back" in info.frame_dirs:
                         # the frame is the speaker's: toward me = back, away from me = forward
                         pos.append(Intent("position", 1, k, graded, "global", mode="shift",
-                                          direction="back" if s > 0 else "forward",
+                                          direction="back" if s > 0 or m.group(0).endswith(
+                                              "back") else "forward",  # ("pull it back to me")
                                           distance=measured))
                     elif _me_next(clause[m.end():]):
                         parse.blocked.append("position")
@@ -412,6 +416,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             bare_back = re.search(r"\b(?:go|come|head)(?:ing)? back$", clause[:m.end()])
             if (stage == "retreat" or bare_back) and cues and word.startswith("back"):
                 pass  # "when you're done, go back faster": the retreat, said twice
+            elif arrival is not None and arrival.start() <= m.start() <= arrival.end() + 12:
+                pass  # "gentler when you get to the top": when, not where to move
             elif wall and word == "back" and wall.start() <= m.end() <= wall.end() + 1:
                 pass  # "towards the back edge" of a worktop: its far side (forward, below)
             elif not re.match(r"\s*(?:wrist|elbow|shoulder|arm|hand|side of (?:my|your))",
@@ -513,7 +519,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             continue
         if stage is not None and not scope_names:
             tw = pt.TOWARD.search(clause)
-            if tw and re.search(r"\b(?:back|return\w*)\b", tw.group(0)) and info.person \
+            if tw and (re.search(r"\b(?:back|return\w*)\b", tw.group(0))
+                       or re.match(r"(?:on )?(?:the |a |your )?return\b", clause)) and info.person \
                     and stage_target and not set(stage_target) & set(info.person):
                 stage, stage_target = "retreat", ()  # "back to the bowl": the trip from the person
             wps = info.stages_for(stage, stage_target, toward=tw is not None)
@@ -575,8 +582,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         if piece:
             clauses.append(piece)
             commas.append(False)
-        if "," in m.group(0) and commas:
-            commas[-1] = True  # the comma follows the last clause
+        if ("," in m.group(0) or re.search(r"\bbut\b", m.group(0))) and commas:
+            commas[-1] = True  # the comma (or a contrasting "but") follows the last clause
         pos = m.end()
     if text[pos:].strip():
         clauses.append(text[pos:].strip())
@@ -669,7 +676,9 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                 (has_place(c, info) and (pt.PLACE_PHRASE.match(c) or len(c.split()) <= 2
                                          or fixing))
                 or any(rx.search(c) for _, rx in pt.STAGES)) and not (
-                about and about.group(1) not in pt.MOTION_SUBJECTS):
+                about and about.group(1) not in pt.MOTION_SUBJECTS) \
+                and not re.match(r"(?:we|they|he|she) (?:have|has|are|is|got|will|need|had)\b", c):
+            # (not "we've got another job coming in": news of something else)
             # (not "the dog hair isn't coming up": what some other thing does)
             last = groups[-1][1][-1]
             mm = re.match(r"^(?:and |but |then |a (?:bit|little|lot) |much |way |a touch )*"

@@ -40,7 +40,9 @@ ATTRACT_STRONG = rx(r"(?<=itch is )(?:more |further |more like )?(?:over |up |do
                     r"|at|on|round|around|towards?)"
                     r"|(?:deeper|further|farther) in(?:to)?(?= (?:the|my|your) )"
                     r"|right up to(?= (?:it|them|the|my|your)\b)"
-                    r"|closer|nearer|toward(?:s)?|approach|in closer|more on"
+                    r"|closer|nearer|toward(?:s)?|in closer|more on"
+                    r"|(?<!the )(?<!that )(?<!this )(?<!your )(?<!its )(?<!an )(?<!my )approach"
+                    r"(?! (?:trajectory|path|speed|angle|route|phase|bit|part|itself)\b)"
                     r"|more to(?:ward|wards)?(?! the (?:front|back|left|right|top|bottom|middle)\b)"
                     r"|focus(?: more)? on"
                     r"|concentrate (?:more )?(?:on|near|around|at)"
@@ -62,9 +64,14 @@ ATTRACT_STRONG = rx(r"(?<=itch is )(?:more |further |more like )?(?:over |up |do
                     r"(?<!am )(?<!were )right|directly"
                     r"|exactly|squarely|bang|smack) (?:on|over|at|onto)"
                     r"(?= (?:the|my|your|that|this) )"
-                    r"(?! the (?:very )?(?:end|start|beginning|finish|moment|time|last|first)\b)"
+                    r"(?! the (?:very )?(?:end|start|beginning|finish|moment|time|last|first|spot"
+                    r"|money|mark|button|nail|target)\b)"  # ("right on the spot!": just right)
                     r"|(?:missed|missing|skipped|left) (?:a bit|a spot|some|a patch|a streak|bits"
                     r"|spots)(?= (?:by|near|around|next to|at|over by|beside|in front of) )")
+# a misgiving with nothing said to change ("something about the way you go round it bothers me")
+VAGUE = rx(r"^(?:there is )?something (?:about|in|with) (?:the way|how|what)\b.*\b(?:bothers"
+           r"|worries|bugs|unsettles|troubles|annoys|is off|is not right|is wrong|feels off"
+           r"|feels wrong|seems off|seems wrong|is weird|feels weird|is funny|feels funny)\b")
 ATTRACT_WEAK = rx(r"near|close to|on|at|to|around|over|across|onto|on top of"
                   r"|round(?= (?:my|the|your) )")
 FAR = rx(r"(?:too|so|very|a bit too|a little too|way too) far (?:away|off|from)(?: from)?"
@@ -165,6 +172,9 @@ STAGES = (
                    r"|(?:are|get|is|have got) (?:off|clear)(?= |$))"
                    r"(?: (?:from|out of|off of|off|away from) (?:me|my \w+|the \w+))?"
                    r"|(?:the )?(?:return|homeward|way back) leg"
+                   r"|^(?:the |a |your |on the )?return(?: trip| journey| run)?"
+                   r"(?= to (?:the |my |your )?(?!normal|usual|how|what|before|where)\w)"
+                   r"|(?:on|during) (?:the |your )?(?:retract|retraction|pull back|pullback|exit)\b"
                    r"|on the way (?:back|out|away)|(?:on|during) (?:the |your )?(?:way back|return"
                    r"|retreat|withdrawal)|going back|moving away from me|away from me after"
                    r"|on your way (?:back|out)"
