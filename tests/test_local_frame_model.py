@@ -16,7 +16,7 @@ from bridge_hri.errors import CaseFileError
 from bridge_hri.evaluation import frame_training as ft
 from bridge_hri.evaluation.cases import load_cases
 from bridge_hri.files import load_scene
-from bridge_hri.interpret.base import Context
+from bridge_hri.interpret.base import Context, Reply
 from bridge_hri.interpret.factory import make_interpreter
 from bridge_hri.interpret.local import LocalInterpreter
 from bridge_hri.interpret.local import learned as ml
@@ -37,7 +37,7 @@ def model(word: str, outcome: str, effects: tuple[str, ...] = (), strength: floa
     return ml.FrameModel([word], w_out, w_eff)
 
 
-def reply(interp: LocalInterpreter, text: str, scene: str = "bathing"):  # type: ignore[no-untyped-def]
+def reply(interp: LocalInterpreter, text: str, scene: str = "bathing") -> Reply:
     return interp.interpret(text, Context(load_scene(scene)))
 
 

@@ -1,8 +1,9 @@
 """LocalInterpreter: the appendix prompt's rules as code, in about a millisecond, offline.
 
 Pipeline per utterance: explicit stop (before anything else) -> normalization and speech repair
--> clause parsing into intents -> conversation references and clarification answers -> the
-:class:`Modification`, one sentence, and a confidence. Unclear utterances never change anything.
+-> clause parsing into intents -> the frame model's second opinion (``learned``: used only when
+it is sure) -> conversation references and clarification answers -> the :class:`Modification`,
+one sentence, and a confidence. Unclear utterances never change anything.
 """
 
 from __future__ import annotations
@@ -401,7 +402,7 @@ def frame_features(utterance: str, context: Context) -> list[str]:
 
 
 class LocalInterpreter:
-    """Rule-based interpreter (no model): follows the appendix prompt's rules."""
+    """The appendix prompt's rules as code, with a small learned frame model as second opinion."""
 
     name = "local"
 
@@ -413,10 +414,9 @@ class LocalInterpreter:
         self.verbosity = verbosity
         self.params = params or DEFAULT
         self.model = (model or ml.load_model()) if learned else None
-        if learned and model is None and self.model is None:
-            self.name = "local:rules"  # no model shipped: say so in reports
-        elif not learned:
-            self.name = "local:rules"
+        if self.model is None:
+            self.name = "local:rules"  # the rules alone (asked for, or no model shipped): reports
+            # say which ran
 
     # ------------------------------------------------------------------------------------------
     def interpret(self, utterance: str, context: Context) -> Reply:
