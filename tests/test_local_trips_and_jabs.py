@@ -984,6 +984,41 @@ def test_pull_it_back_towards_you() -> None:
     shift = ask(PRINT_ROOM, "Pull it back towards you a touch.").modification.shift
     assert shift.get("back", 0.0) > 0 or shift.get("forward", 0.0) < 0
 
+# round twenty-five (heldout43 and 44, demoted): phenomena in our own words
+IT_BAND = "cases/heldout43/scenes/it-band-roll.yaml"  # a leg, with a frame
+CANNULA = "cases/heldout44/scenes/cannula-balm.yaml"  # a face with a left and a right eye
+ROUND_TWENTY_FIVE_HELDOUT43_44_PHENOMENA = [
+    ("bathing", "You're rubbing him rather hard.", {"force": "down"}),  # what it does to him
+    ("bathing", "You're knocking right on my wrist bone, keep off it.",
+     {"left wrist.attract": "down"}),
+    ("scratching", "go so lower for me", {"velocity": "down"}),  # heard for "slower"
+    (IT_BAND, "Nudge everything back towards me slightly.", {"shift": "back"}),
+    ("bathing", "That's the doorbell, never mind it.", {}),
+    ("feeding", "Could you bring it up a bit higher? It's sort of under my chin.",
+     {"shift": "up"}),
+    ("feeding", "A little lower please, it keeps coming up at my nose.", {"shift": "down"}),
+    ("scratching", "Cut the pace to three quarters.", {"velocity": "down"}),
+    ("scratching", "Slower round my wrist, it bruises ever so easily.",
+     {"left wrist.velocity": "down"}),
+    ("bathing", "Only lightly touch my elbow, it's tender.", {"left elbow.force": "down"}),
+    (CANNULA, "Stay well back from my eyes.", {"left eye.attract": "down",
+                                                "right eye.attract": "down"}),
+    (IT_BAND, "Ease up a little, you're zooming up and down my leg.", {"velocity": "down"}),
+    # a grimace is a sign to ask about, and the face in it is no place
+    ("scratching", "He's making a face, I don't think he's happy.", {"clarify": "yes"}),
+]
+
+
+def test_back_to_how_it_was_before_undoes() -> None:
+    harder = ("Press harder.", "global:\n    force: 2.0\nPressing harder.")
+    m = ask("scratching", "Can we go back to how hard it was before?", (harder,)).modification
+    assert m.force == pytest.approx(0.5)
+
+
+def test_a_to_fraction_is_that_share() -> None:
+    m = ask("scratching", "Bring the speed down to two thirds.").modification
+    assert m.velocity == pytest.approx(2 / 3)
+
 
 def test_roll_that_back_undoes_and_overshot_steps_back() -> None:
     harder = ("Double the force.", "global:\n    force: 2.0\nI'll press twice as hard.")
@@ -1027,6 +1062,7 @@ def test_a_contact_force_in_newtons_is_the_factor_to_it() -> None:
     *ROUND_TWENTY_TWO_HELDOUT35_36_PHENOMENA,
     *ROUND_TWENTY_THREE_HELDOUT37_40_PHENOMENA,
     *ROUND_TWENTY_FOUR_HELDOUT41_42_PHENOMENA,
+    *ROUND_TWENTY_FIVE_HELDOUT43_44_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

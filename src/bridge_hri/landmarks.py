@@ -24,7 +24,7 @@ SIDES = ("left", "right")
 CHAINS: tuple[tuple[str, ...], ...] = (
     ("fingers", "hand", "wrist", "forearm", "elbow", "upper arm", "shoulder"),
     ("toes", "foot", "ankle", "shin", "calf", "knee", "thigh", "hip"),  # shin, calf: one level
-    ("hip", "waist", "stomach", "chest", "neck", "chin", "mouth", "nose", "eyes", "forehead",
+    ("hip", "waist", "stomach", "chest", "neck", "chin", "mouth", "nose", "eye", "forehead",
      "head"),
     ("hip", "lower back", "back", "upper back", "shoulder blade", "neck"),  # the back, upward
 )
@@ -41,8 +41,9 @@ GROUPS: Mapping[str, tuple[str, ...]] = {
     "shin": ("ankle", "shin", "knee"),
     "thigh": ("knee", "thigh", "hip"),
     "foot": ("toes", "foot", "ankle"),
-    "face": ("mouth", "nose", "chin", "cheek", "eyes", "forehead", "lips"),
-    "head": ("head", "forehead", "eyes", "nose", "mouth", "chin", "cheek", "lips", "ear"),
+    "face": ("mouth", "nose", "chin", "cheek", "eye", "eyebrow", "forehead", "lips"),
+    "head": ("head", "forehead", "eye", "eyebrow", "nose", "mouth", "chin", "cheek", "lips",
+             "ear"),
     "torso": ("chest", "stomach", "waist", "back", "lower back", "upper back"),
     "back": ("lower back", "back", "upper back", "shoulder blade"),
     "upper back": ("upper back", "shoulder blade"),

@@ -153,6 +153,9 @@ sweetie dearie lovey hon babe poppet ducky treasure angel darlin doll sugar cari
 """.split())  # noqa: SIM905
 
 
+_NEVER_MIND = re.compile(r"\bnever mind\b|\bignore (?:it|that|me)\b|\bforget (?:i said|it)\b")
+_AS_BEFORE = re.compile(r"\bback to (?:how|the way|what) (?:\w+ ){0,4}(?:before|earlier|at first"
+                        r"|originally|to start with|to begin with)\b")
 _PULL_BACK = re.compile(r"\b(?:pull|draw|bring|ease|come|move|inch|edge)(?: it| that| yourself"
                         r"| the \w+)? back\b(?! (?:down|up)\b|"
                         r" (?:to|toward|towards) (?!you\b|me\b|yourself\b))")
@@ -479,6 +482,9 @@ class LocalInterpreter:
             # "too much, back off slightly" / "bring it down a notch" / "ease off": take the
             # last change partly back, not a move or a force change of its own
             p.reference, p.intents = p.alt_reference, []
+        if p.alt_reference == "undo" and p.intents and prior is not None \
+                and _AS_BEFORE.search(text):
+            p.reference, p.intents = "undo", []  # "back to how hard you were pressing before"
         if p.alt_reference == "undo" and p.intents and prior is not None and all(
                 it.quantity in ("velocity", "force") and direction(prior, it.quantity) == -it.sign
                 for it in p.intents):
@@ -569,6 +575,8 @@ class LocalInterpreter:
                 return Modification(), "", 0.7  # "my physio says I should stretch more"
             if last is None and p.reference == "more" and _CARRY_ON.search(text):
                 return Modification(), "", 0.8  # "keep going" with nothing to repeat: go on
+            if last is None and _NEVER_MIND.search(text):
+                return Modification(), "", 0.75  # "my phone buzzing, never mind it": nothing
             if last is None and (back := _pulled_back(text, p, info)):
                 return build(back), assurance(_said_intents(back, p, info), seed,
                                               self.verbosity), conf

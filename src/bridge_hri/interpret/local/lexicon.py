@@ -109,6 +109,9 @@ UNBREAKABLE = (r"(?:i (?:will|would) not break|i am not (?:made of (?:glass|chin
 FORCE_CUES: tuple[tuple[str, int], ...] = (
     # "I won't break", "I'm not made of glass": more force is fine
     (UNBREAKABLE, +1),
+    # "barely touch my nose" asked for (not "you're barely touching me"): as light as can be
+    (r"^(?:please |just |and |so |now )?(?:barely|hardly|scarcely|only just|only lightly"
+     r"|just lightly) touch\b", -1),
     # "rub it in properly": rubbing in, said with "properly" or "really", is firmer
     (r"(?<=rub it in )(?:properly|really well|good and proper|more firmly)", +1),
     # dragging on a place is pulling on the skin there: less force (said as a complaint, also
@@ -163,7 +166,9 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"|a thing|much|(?:the|your|this|that) \w+)", +1),
 )
 # Cues that already are complaints: their sign is final (no "too" / "is" flip).
-FINAL_CUES = (r"(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|remain|sit"
+FINAL_CUES = (r"^(?:please |just |and |so |now )?(?:barely|hardly|scarcely|only just|only lightly"
+              r"|just lightly) touch\b|"
+              r"(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|remain|sit"
               r"|hover|hang|dwell)(?: there| here| around)? (?:so|as|that|too) long"
               r"|(?:stay|wait|pause|hover|hold|linger|dwell|sit|hang)(?:s|ing)?"
               r"(?: there| here| around)? too long"
@@ -225,7 +230,8 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sw
          r"|(?:keep|stay) (?:well |nicely |right )clear"
          r"|keep (?:the|my|your|that|this) (?:\w+ ){1,2}(?:well |nicely |right )?clear\b"
          r"|(?:keep|stay|get) (?:it )?out of(?= (?:the|my|your) )"
-         r"|(?:keep|stay|hold)(?: it| the \w+)? back(?: a bit| a little| a touch| slightly)? from"
+         r"|(?:keep|stay|hold)(?: it| the \w+)?(?: well| right| way)? back"
+         r"(?: a bit| a little| a touch| slightly)? from"
          r"|mind(?= (?:the|my|your) )"
          r"|(?:stay|keep|get|move|come)(?: (?:it|that|the \w+))?"
          r"(?: (?:a bit|a little|a touch|well|right|further|farther|even|more)){0,2}"
@@ -235,7 +241,9 @@ REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sw
          r"(?= (?:the|my|your) \w+(?: \w+)? (?:about|around|over|aside|out of the way)\b)"
          r"|barg\w* into|blunder\w* into|crash\w* into"
          r"|(?:hitting|bumping|knocking|banging|bashing|catching"
-         r"|clipping|scraping|brushing against)(?= (?:my|the|your|into|against) )"
+         r"|clipping|scraping|brushing against)"
+         r"(?= (?:(?:right|straight|smack) (?:on|onto) (?:the point of )?)?(?:my|the|your|into"
+         r"|against) )"
          r"|(?:poking|jabbing|prodding)(?= (?:my|your) )"
          r"|crowding|crowd(?:s|ed)? (?:me|my)|(?:right )?up (?:in|into) my face|in(?:to)? my face"
          r"|on top of me|breathing down"
@@ -274,7 +282,7 @@ BODY_WORDS: Mapping[str, str] = {
     "shoulder": "shoulder", "shoulders": "shoulder", "mouth": "mouth", "lips": "mouth",
     "lip": "mouth", "face": "face", "chin": "chin", "cheek": "cheek", "cheeks": "cheek",
     "nose": "nose", "jaw": "jaw", "teeth": "teeth", "head": "head", "forehead": "forehead",
-    "eyes": "eyes", "eye": "eyes",
+    "eyes": "eye", "eye": "eye", "eyebrow": "eyebrow",
     "neck": "neck", "chest": "chest", "stomach": "stomach", "belly": "stomach",
     "tummy": "stomach", "belly button": "stomach", "bellybutton": "stomach", "navel": "stomach",
     "tummy button": "stomach", "abdomen": "stomach", "ribs": "chest", "rib": "chest",
@@ -292,7 +300,7 @@ BODY_WORDS: Mapping[str, str] = {
     "big toe": "toes", "shins": "shin", "shinbone": "shin", "thighs": "thigh",
     "thumb": "fingers", "thumbs": "fingers", "knuckles": "hand", "knuckle": "hand",
     "palms": "hand", "armpit": "shoulder", "collarbone": "shoulder", "temple": "forehead",
-    "brow": "forehead", "eyebrows": "eyes", "nostrils": "nose", "chins": "chin",
+    "brow": "forehead", "eyebrows": "eyebrow", "nostrils": "nose", "chins": "chin",
     "lower lip": "mouth", "upper lip": "mouth", "tongue": "mouth", "gums": "mouth",
     "fingertips": "fingers", "fingertip": "fingers", "upper arms": "upper arm", "ear": "ear",
     "ears": "ear", "earlobe": "ear", "ankle bone": "ankle", "anklebone": "ankle",
@@ -426,7 +434,9 @@ LESS = (r"less|a bit less|a little less|turn it down|not as much|fewer"
         r"(?:more )?off(?: (?:it|that|this|again))?")  # "knock a little more off that"
 
 # An utterance with these and no cue is an unclear request about the motion (ask, never act).
-UNCLEAR = (r"(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quite|very|kind of"
+UNCLEAR = (r"(?:pull|mak)(?:s|es|ed|ing)? (?:a|such a|that|this|a funny) face|grimac\w*"
+           r"|winc(?:e|es|ed|ing)\b"
+           r"|(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quite|very|kind of"
            r"|ever so|really|so|a little bit|all) )?"
            r"(?:weird|strange|odd|off|wrong|bad|funny|not right|uncomfortable|iffy|dodgy|peculiar"
            r"|unusual|not normal)"
@@ -513,7 +523,7 @@ _COMPLAINT = re.compile(
     r"|(?<!when )(?<!while )(?<!whenever )(?<!as )(?<!if )(?<!once )(?<!before )(?<!after )"
     r"(?<!until )(?<!since )"
     r"(?:you are|you were|you have been|it is|it was|that is) \w+ing"
-    r"(?: me| it| things| (?:my|the|your) \w+)?"
+    r"(?: me| it| things| her| him| them| (?:my|the|your) \w+)?"
     r"(?: (?:quite|very|really|pretty|kind of|a bit|a little|rather|awfully))?"
     # ("you're dragging the material against my skin quite hard": with a grade after the place)
     r"|(?:you are|you were|you have been|it is|it was) \w+ing(?: it| (?:my|the|your|that|this)"

@@ -67,6 +67,11 @@ def magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
         if sign > 0:
             return sign, min(1.0 + p, lx.K_MAX), True
         return sign, lx.K_MAX if p >= 1 - lx.K_MIN else 1.0 / (1.0 - p), True
+    m = re.search(r"\b(?:down |back )?to (?:about |around |roughly )?(two|three) (thirds|quarters)"
+                  r"\b(?! (?:of|as) (?:the )?(?:way|distance)\b)", clause)
+    if m:  # "reduce velocity to two thirds": x 2/3
+        frac = {"two": 2, "three": 3}[m.group(1)] / (3.0 if m.group(2) == "thirds" else 4.0)
+        return -1, min(1.0 / frac, lx.K_MAX), True
     m = re.search(r"\b(a|one|two|three) (third|quarter)s?(?: of)? (?:as|the)\b", clause)
     if m:  # "a third as fast": a factor below one
         frac = {"a": 1, "one": 1, "two": 2, "three": 3}[m.group(1)] / (

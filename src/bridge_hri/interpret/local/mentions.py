@@ -188,6 +188,9 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
             continue  # "round towards my back" drying a side: the frame's back, not a place
         if not side and word in info.objects and not info.person:
             continue  # "the arm of the bench" in an object scene: the armrest, not a body
+        if word == "face" and re.search(r"\b(?:pull|mak)\w* (?:a|such a|that|this|funny) $",
+                                        clause[:m.start()]):
+            continue  # "he's pulling a face": how he looks, not his face
         if word == "arm" and not side and re.search(
                 r"\b(?:whip|whisk|swing|pull|take|move|bring|draw|lift|snatch|yank|zip|get)\w*"
                 r" (?:the|your) $", clause[:m.start()]) and re.match(

@@ -370,10 +370,13 @@ def basic(text: str) -> str:
     t = re.sub(r"[^a-z0-9.,'/ -]", " ", t)
     t = t.replace(",", " , ")
     t = t.replace("'", " ").replace("-", " ")
-    t = re.sub(r"\b(?:back and forth|to and fro|forth and back)\b", " ", t)  # the motion itself
+    t = re.sub(r"\b(?:back and forth|to and fro|forth and back|up and down)\b", " ", t)
+    # (the motion itself)
     t = re.sub(r"\b(?:weight|weigh|wait) (?=(?:to|two|too) (?:much|fast|hard|rough|quick|slow"
                r"|strong|heavy|firm|far|close)\b)", "way ", t)  # heard "weight to hard"
     t = _TOO_RE.sub("too", t)  # heard "to fast" / "two hard"
+    t = re.sub(r"\b(go|be|move|much|bit|little) so lower\b(?! (?:the|it|that|your|my|down)\b)",
+               r"\1 slower", t)  # heard "go so lower"
     t = re.sub(r"\b(left|right) hand (side|one|ones)\b", r"\1 \2", t)  # a side, not a hand
     for rx, rep in _IDIOMS:
         t = rx.sub(rep, t)

@@ -224,6 +224,12 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 names = mentions[i].names
                 if not names:
                     continue
+            elif _me_next(clause[m.end():]) and "back" in info.frame_dirs and info.person \
+                    and re.search(r"\b(?:shift|move|slide|bring|pull|draw|nudge|take|ease)\w*"
+                                  r"(?: (?:it|the whole (?:thing|lot)|everything))? back $", pre):
+                pos.append(Intent("position", 1, k, graded, "global", mode="shift",
+                                  direction="back", distance=measured))
+                continue  # "shift the whole thing back towards me": the frame's back
             elif _me_next(clause[m.end():]) or not mentions:
                 names = info.person
                 if not names:  # an object scene: "closer to me" names no landmark
@@ -253,10 +259,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                               implicit=not targets))
     # up / down
     if not pos:
-        for rx, sign in ((pt.UP, 1), (pt.DOWN, -1)):
-            um = rx.search(clause)
-            if um is None or not free(um.span(), used):
-                continue
+        for sign, um in ((sign, um) for rx, sign in ((pt.UP, 1), (pt.DOWN, -1))
+                         for um in rx.finditer(clause) if free(um.span(), used)):
+            # (every up / down word in turn: "could the spoon come up a bit higher" is its
+            # "higher", the "come up" being how it moves)
             m = um
             if (m.group(0) in ("up", "down") and re.search(
                     r"\b(?:turn|speed|hurry|pick|ease|slow|let|lighten|calm|give|tone|dial|scoop\w*"
@@ -291,6 +297,13 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                     or re.match(r" (?:lovely|nicely|well|clean|a treat|beautifully|great|good"
                                 r"|shiny|sparkling|brilliant)\b", clause[m.end():])):
                 continue  # "I don't want it down my front", "it's coming up lovely"
+            told_at = re.match(r" (?:at|into|towards?|against|onto|in) (?:my|the|your) \w+",
+                               clause[m.end():])
+            if m.group(0) in ("up", "down") and told_at and re.search(
+                    r"\b(?:it is|you are|it keeps|you keep|it has been|you have been) \w+ing $",
+                    clause[:m.start()]):
+                used.append((m.start(), m.end() + told_at.end()))
+                continue  # "it's coming up at my nose": what is wrong, the request said beside
             if m.group(0) in ("up", "down") and (re.match(r" (?:there|here|until|till|to when)\b",
                                                           clause[m.end():]) or (cues and re.match(
                     r" (?:onto|on to|into) (?:the|my|your)\b", clause[m.end():]))):
@@ -487,7 +500,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             continue  # "the traffic was slow this morning", "life moves so fast"
         if re.search(r"ly$", clause[a:b]) and re.fullmatch(
                 r"(?:it|that|this|they|the \w+|my \w+) (?!(?:is|was|goes|moves|comes|feels|seems"
-                r"|gets|keeps|needs|has|does)\b)[a-z]+s ", prefix):
+                r"|gets|keeps|needs|has|does)\b)[a-z]+s(?: over| off| up| down| out| away)?"
+                r"(?: ever so| so| very| really| quite| too)? ", prefix):
             continue  # "it chips easily", "my skin bruises easily": what it is like, no request
         if re.search(r"\b(?:a|an)\s+$", prefix) and not re.search(r"(?:er|ly)$", clause[a:b]) \
                 and re.match(r" (?!(?:touch|stroke|strokes|pressure|hand|grip|pace|speed|rub"
