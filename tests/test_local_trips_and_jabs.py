@@ -1006,6 +1006,10 @@ ROUND_TWENTY_FIVE_HELDOUT43_44_PHENOMENA = [
     (IT_BAND, "Ease up a little, you're zooming up and down my leg.", {"velocity": "down"}),
     # a grimace is a sign to ask about, and the face in it is no place
     ("scratching", "He's making a face, I don't think he's happy.", {"clarify": "yes"}),
+    # (after heldout45 and 46 were measured) the place arrived at must be in the scene
+    ("feeding", "Go gentler once you reach the teapot.", {"clarify": "yes"}),
+    ("feeding", "Hmm, the mouth approach seems a bit odd.", {"clarify": "yes"}),
+    ("bathing", "This is making me quite uneasy.", {"clarify": "yes"}),
 ]
 
 

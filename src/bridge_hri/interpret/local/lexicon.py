@@ -435,6 +435,8 @@ LESS = (r"less|a bit less|a little less|turn it down|not as much|fewer"
 
 # An utterance with these and no cue is an unclear request about the motion (ask, never act).
 UNCLEAR = (r"(?:pull|mak)(?:s|es|ed|ing)? (?:a|such a|that|this|a funny) face|grimac\w*"
+           r"|making me (?:a bit |a little |rather |quite |really |so |very )?(?:nervous|anxious"
+           r"|uneasy|jumpy|twitchy|uncomfortable|wary|tense|edgy)"
            r"|winc(?:e|es|ed|ing)\b"
            r"|(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quite|very|kind of"
            r"|ever so|really|so|a little bit|all) )?"

@@ -17,8 +17,10 @@ from bridge_hri.interpret.local.scope import MATERIALS, SceneInfo
 from bridge_hri.landmarks import GROUPS, part_of, split_side
 
 _PLACE_PREP = re.compile(r"\b(?:near|around|round|by|next to|close to|closer to|away from|from"
-                         r"|toward|towards|on|over|at|beside|along|past|pass|passing)"
-                         r" (?:the|my|your|that|this) ([a-z]+)")
+                         r"|toward|towards|on|over|at|beside|along|past|pass|passing"
+                         r"|(?:get|gets|come|comes) (?:up |over |round )?to|reach|reaches"
+                         r"|arrive at)"
+                         r" (?:the|my|your|that|this) ([a-z]+)")  # ("when you get to the sink")
 _PART_PREP = re.compile(r"\b(?:back|top|side|front|base|bottom|nape) of (?:the|my|your) ([a-z]+)")
 # "the bottom of my back" is the lower back, "the top of my arm" the upper arm
 _END_OF = re.compile(r"\b(?:the )?(bottom|base|small|top|lower part|upper part)"

@@ -42,7 +42,8 @@ ATTRACT_STRONG = rx(r"(?<=itch is )(?:more |further |more like )?(?:over |up |do
                     r"|right up to(?= (?:it|them|the|my|your)\b)"
                     r"|closer|nearer|toward(?:s)?|in closer|more on"
                     r"|(?<!the )(?<!that )(?<!this )(?<!your )(?<!its )(?<!an )(?<!my )approach"
-                    r"(?! (?:trajectory|path|speed|angle|route|phase|bit|part|itself)\b)"
+                    r"(?= (?:my|the|your|it|me|him|her|them|closer|nearer|a bit|a little|more"
+                    r"|slower|faster|gently|slowly|carefully)\b)"  # (not "the mouth approach")
                     r"|more to(?:ward|wards)?(?! the (?:front|back|left|right|top|bottom|middle)\b)"
                     r"|focus(?: more)? on"
                     r"|concentrate (?:more )?(?:on|near|around|at)"
