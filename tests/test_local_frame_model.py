@@ -168,7 +168,8 @@ def test_shipped_model_matches_its_training_sets() -> None:
 def test_held_back_sets_stay_out_of_training() -> None:
     listed = {d.name for d in ft.read_sets_file(CASES / "training-sets.txt")}
     for readme in CASES.glob("*/README.md"):
-        if readme.read_text().startswith("# ") and "**Held back.**" in readme.read_text():
+        text = readme.read_text()
+        if text.startswith("# ") and "**Held back.**" in text:
             assert readme.parent.name not in listed, f"{readme.parent.name} is held back"
 
 

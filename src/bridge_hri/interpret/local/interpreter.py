@@ -396,12 +396,15 @@ def _normalized(utterance: str, info: SceneInfo) -> Normalized:
     return replace(norm, text=norm.text[said.end():]) if said else norm
 
 
+def _features(text: str, p: Parse, context: Context, prior: Modification | None) -> list[str]:
+    return ml.features(text, p, pending=bool(context.pending_question), prior=prior is not None)
+
+
 def frame_features(utterance: str, context: Context) -> list[str]:
     """What the frame model reads for ``utterance`` (the same features the interpreter uses)."""
     info = cached_info(context.scene, context.labels)
     text = _normalized(utterance, info).text
-    return ml.features(text, parse(text, info), pending=bool(context.pending_question),
-                       prior=last_change(context) is not None)
+    return _features(text, parse(text, info), context, last_change(context))
 
 
 class LocalInterpreter:
@@ -457,16 +460,15 @@ class LocalInterpreter:
             return self._stop()
         seed = text or utterance
         p = parse(text, info)
-        frame = self.model.read(ml.features(
-            text, p, pending=bool(context.pending_question),
-            prior=last_change(context) is not None)) if self.model is not None else None
+        prior = last_change(context)
+        frame = self.model.read(_features(text, p, context, prior)) \
+            if self.model is not None else None
         question_names: tuple[str, ...] = ()
         if context.pending_question and not p.intents and p.reference is None:
             p, question_names = self._answer(text, p, context, info)
         elif context.pending_question:
             question_names = self._question_names(context, info)
         conf = max(0.55, 0.93 - 0.08 * len(norm.repairs) - 0.04 * min(norm.unknown, 3))
-        prior = last_change(context)
         if p.alt_reference and p.intents and all(it.mode == "shift" for it in p.intents) \
                 and prior is not None and "position" not in prior.quantities():
             p.reference, p.intents = p.alt_reference, []  # "too much, bring it back down a bit"

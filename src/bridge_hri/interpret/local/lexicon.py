@@ -103,15 +103,24 @@ JAB = r"(?:" + JAB_VERBS + r")\w* (?:the \w+ |it |that \w+ )?(?:into|against|at|
 MASH = (r"(?:mash|squash|squish|crush|yank|wrench|tug)(?:es|ed|ing|s|g|ged|ging)?"
         r"(?: (?:it|that|the \w+))?"
         r"(?: (?:over|onto|on|into|against|at))?")
+# "barely touch my nose" asked for (not "you're barely touching me"): as light as can be
+BARELY_TOUCH = (r"^(?:please |just |and |so |now )?(?:barely|hardly|scarcely|only just"
+                r"|only lightly|just lightly) touch\b")
+# "not so much tugging", "less pressing": less of what presses
+LESS_OF_IT = (r"(?:not so much|not as much|less|no more|too much|so much|less of the|enough)"
+              r" (?:tugging|pulling|yanking|dragging|pressing|pushing|squeezing|scrubbing"
+              r"|digging|grinding|pinching)")
+# "you're pressing it too hard", "don't squeeze my wrist so much"
+PRESSING_TOO_MUCH = (r"(?:press|push|scrap|scrub|rubb|grind|dig|squeez|pinch|grip)(?:ing|es|e|s)?"
+                     r"(?: (?:it|that|the \w+|me|my \w+))? (?:too much|so much|too hard|so hard"
+                     r"|way too much)")
 # "I won't break", "I'm not made of glass": said to have it firmer
 UNBREAKABLE = (r"(?:i (?:will|would) not break|i am not (?:made of (?:glass|china)|going to break"
                r"|(?:that |so )?(?:fragile|delicate))|(?:you|it) (?:will|would) not break me)")
 FORCE_CUES: tuple[tuple[str, int], ...] = (
     # "I won't break", "I'm not made of glass": more force is fine
     (UNBREAKABLE, +1),
-    # "barely touch my nose" asked for (not "you're barely touching me"): as light as can be
-    (r"^(?:please |just |and |so |now )?(?:barely|hardly|scarcely|only just|only lightly"
-     r"|just lightly) touch\b", -1),
+    (BARELY_TOUCH, -1),
     # "rub it in properly": rubbing in, said with "properly" or "really", is firmer
     (r"(?<=rub it in )(?:properly|really well|good and proper|more firmly)", +1),
     # dragging on a place is pulling on the skin there: less force (said as a complaint, also
@@ -123,11 +132,8 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"(?! \w+ly| gentl| soft| light)", +1),
     (r"(?:press|push)(?:ing)?(?: (?:a|a bit|a little|a tad|a touch|slightly|just|somewhat|much"
      r"|a lot|way|bit|little|tad|touch|notch))* (?:less|lighter|softer)", -1),
-    (r"(?:not so much|not as much|less|no more|too much|so much|less of the|enough) (?:tugging"
-     r"|pulling|yanking|dragging|pressing|pushing|squeezing|scrubbing|digging|grinding|pinching)",
-     -1),
-    (r"(?:press|push|scrap|scrub|rubb|grind|dig|squeez|pinch|grip)(?:ing|es|e|s)?"
-     r"(?: (?:it|that|the \w+|me|my \w+))? (?:too much|so much|too hard|so hard|way too much)", -1),
+    (LESS_OF_IT, -1),
+    (PRESSING_TOO_MUCH, -1),
     (r"(?:press|push)(?:ing|es)? (?:a lot|that much|really hard|very hard)", +1),
     (r"press(?:ing)? (?:down )?(?:harder|more(?! \w+ly| gentl| soft| light| careful)|firmer|in)"
      r"|push(?:ing)? (?:harder|more(?! \w+ly| gentl| soft| light)"
@@ -166,9 +172,8 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"|a thing|much|(?:the|your|this|that) \w+)", +1),
 )
 # Cues that already are complaints: their sign is final (no "too" / "is" flip).
-FINAL_CUES = (r"^(?:please |just |and |so |now )?(?:barely|hardly|scarcely|only just|only lightly"
-              r"|just lightly) touch\b|"
-              r"(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|remain|sit"
+FINAL_CUES = (BARELY_TOUCH +
+              r"|(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|remain|sit"
               r"|hover|hang|dwell)(?: there| here| around)? (?:so|as|that|too) long"
               r"|(?:stay|wait|pause|hover|hold|linger|dwell|sit|hang)(?:s|ing)?"
               r"(?: there| here| around)? too long"
@@ -179,12 +184,7 @@ FINAL_CUES = (r"^(?:please |just |and |so |now )?(?:barely|hardly|scarcely|only 
               r"|(?:dragg?|tugg?)(?:ing|s|ed)? (?:on|at)|pull(?:ing|s|ed)? at"
               r"|taking (?:forever|too long|ages|so long)|too long"
               r"|takes? (?:an age|ages|forever|an eternity|a lifetime)"
-              r"|(?:not so much|not as much|less|no more|too much|so much|less of the|enough)"
-              r" (?:tugging|pulling|yanking|dragging|pressing|pushing|squeezing|scrubbing"
-              r"|digging|grinding|pinching)"
-              r"|(?:press|push|scrap|scrub|rubb|grind|dig|squeez|pinch|grip)(?:ing|es|e|s)?"
-              r"(?: (?:it|that|the \w+|me|my \w+))? (?:too much|so much"
-              r"|too hard|so hard|way too much)"
+              r"|" + LESS_OF_IT + "|" + PRESSING_TOO_MUCH +
               r"|like a (?:snail|turtle|tortoise)|snail pace|sluggish|" + JAB + "|" + MASH +
               r"|heavy handed|" + UNBREAKABLE +
               r"|(?:a bit of a|such a|a real|all a|in a|in such a|too much of a) (?:rush|hurry)"
