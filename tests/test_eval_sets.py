@@ -110,6 +110,8 @@ SETS = {
     "heldout48": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
     "heldout49": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
     "heldout50": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
+    "heldout51": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
+    "heldout52": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
 }
 # exactly one gold reply per utterance (heldout6 has one utterance twice, with the same reply;
 # heldout17 one utterance in two writers' files, and one merged reply passes both cases; heldout20
@@ -122,7 +124,8 @@ ONE_REPLY = ("heldout2", "heldout3", "heldout4", "heldout5", "heldout7", "heldou
              "heldout29", "heldout30", "heldout31", "heldout32", "heldout33", "heldout34",
              "heldout35", "heldout36", "heldout37", "heldout38", "heldout39", "heldout40",
              "heldout41", "heldout42", "heldout43", "heldout44", "heldout45", "heldout46",
-             "heldout47", "heldout48", "heldout49", "heldout50")
+             "heldout47", "heldout48", "heldout49", "heldout50", "heldout51",
+             "heldout52")
 # gold written to the strict parser; heldout4's ignore replies carry a sentence (its writers' brief
 # allowed one), which the lenient parser reads as no change
 STRICT = ("heldout2", "heldout3", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9",
@@ -133,7 +136,8 @@ STRICT = ("heldout2", "heldout3", "heldout5", "heldout6", "heldout7", "heldout8"
           "heldout29", "heldout30", "heldout31", "heldout32", "heldout33", "heldout34",
           "heldout35", "heldout36", "heldout37", "heldout38", "heldout39", "heldout40",
           "heldout41", "heldout42", "heldout43", "heldout44", "heldout45", "heldout46",
-          "heldout47", "heldout48", "heldout49", "heldout50")
+          "heldout47", "heldout48", "heldout49", "heldout50", "heldout51",
+          "heldout52")
 
 
 def earlier(split: str) -> tuple[str, ...]:
