@@ -127,9 +127,9 @@ def test_ask_or_ignore_follows_a_sure_model() -> None:
     asks = LocalInterpreter(model=model("zorp", "clarify"))
     r = reply(asks, "Zorp.")
     assert r.clarification and r.sentence.endswith("?")
-    ignores = LocalInterpreter(model=model("dunno", "ignore"))
+    ignores = LocalInterpreter(model=model("sure", "ignore"))
     rules = LocalInterpreter(learned=False)
-    text = "Hmm, I dunno about this."
+    text = "Hmm, I'm not sure about this."
     assert reply(rules, text).clarification  # the rules ask ...
     r = reply(ignores, text)
     assert not r.clarification and not r.changes  # ... a sure model lets it pass

@@ -29,6 +29,8 @@ CHAINS: tuple[tuple[str, ...], ...] = (
     ("hip", "lower back", "back", "upper back", "shoulder blade", "neck"),  # the back, upward
 )
 
+_CHAIN_BASES = frozenset(b for chain in CHAINS for b in chain)
+
 # Group word -> body parts it covers (unsided base names).
 GROUPS: Mapping[str, tuple[str, ...]] = {
     "arm": ("hand", "wrist", "forearm", "elbow", "upper arm", "shoulder"),
@@ -216,8 +218,10 @@ class Landmarks:
             chosen = sided or unsided or (hits if side is None else [])
             out.extend(h for h in chosen if h not in out)
         if base in GROUPS and out:  # a group holds the compound places on it ("top of the head")
+            # (not a place of its own chain: the shoulder blade is on the back, not the arm)
             on = [n for n in self.names if n not in out and split_side(n)[1] not in bases
-                  and part_of(split_side(n)[1]) in bases and split_side(n)[0] in (None, side)]
+                  and part_of(split_side(n)[1]) in bases and split_side(n)[0] in (None, side)
+                  and split_side(n)[1] not in _CHAIN_BASES]
             out.extend(on)
         if not out:  # "neck" for "back of neck", "wrist" for "inner wrist": the part it is on
             hits = [n for n in self.names if part_of(split_side(n)[1]) in bases] or [

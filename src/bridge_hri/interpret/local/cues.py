@@ -73,6 +73,18 @@ def described(prefix: str, cue: str, suffix: str = "") -> bool:
 _REQUEST = re.compile(r"\b(?:please|could|can|would|will|should|try|want|like|need)\b")
 
 
+def eased_apart(clause: str, found: list[tuple[str, int, int, int, bool]], at: int,
+                speed_talk: list[re.Match[str]] | None = None) -> bool:
+    """"slow down, and ease off round the ankle": every speed word belongs to a speed cue said
+    before, and a conjunction stands between: the easing is a second change (of force)."""
+    if speed_talk is None:
+        speed_talk = list(pt.SPEED_TALK.finditer(clause))
+    vel = [f for f in found if f[0] == "velocity" and f[3] <= at]
+    return bool(vel) and all(any(v[2] <= t.start() < v[3] for v in vel) for t in speed_talk) \
+        and all(t.start() < at for t in speed_talk) \
+        and re.search(r"\b(?:and|but|also|plus|then)\b", clause[vel[-1][3]:at]) is not None
+
+
 def find_cues(clause: str, used: list[tuple[int, int]]) -> list[tuple[str, int, int, int, bool]]:
     """(quantity, sign, start, end, is_noun) for velocity/force cues, longest patterns first."""
     found: list[tuple[str, int, int, int, bool]] = []
@@ -84,7 +96,8 @@ def find_cues(clause: str, used: list[tuple[int, int]]) -> list[tuple[str, int, 
                     used.append(m.span())
                     q = quantity
                     if q == "force" and speed_talk and pt.AMBIGUOUS.fullmatch(m.group(0)) \
-                            and not pt.FORCE_TALK.search(clause):
+                            and not pt.FORCE_TALK.search(clause) \
+                            and not eased_apart(clause, found, m.start(), speed_talk):
                         q = "velocity"  # "take it easier on the pace": the speed, not force
                         used.extend(t.span() for t in speed_talk if free(t.span(), used))
                         if any(f[0] == "velocity" for f in found):
@@ -139,13 +152,17 @@ _FIRST = re.compile(r"\b(?:at|in) the (?:very )?(?:start|beginning)\b|\bat first
                     r"|scratch|row|run|lap|swipe)\b"
                     r"|\bto begin with\b"
                     r"|\b(?:you )?first (?:come|go|move|head|get|approach|bring|reach)\b"
-                    r"|\bthe first time\b")
+                    r"|\bthe first time\b"
+                    r"|\bfirst (?:retreat|return|exit|pull back|pullback|withdrawal|approach"
+                    r"|way back|way in|way out)\b")
 _LAST = re.compile(r"\bat the (?:very )?end\b|\bthe (?:last|final) time\b"
-                   r"|\bback to (?:your|the) (?:spot|place|corner|base|home|start|parking spot"
+                   r"|\bback to (?:your|the) (?:spot|place|corner|base|home|dock|start|parking spot"
                    r"|rest position|starting point|start position)\b"
                    r"|\b(?:the )?(?:last|final) (?:bite|spoonful|mouthful|wipe|stroke|pass"
                    r"|scratch|row|one|round|go|sweep|run|lap|swipe)\b"
-                   r"|\b(?:you )?(?:finally|last) (?:leave|go|move|head|come|pull)\b")
+                   r"|\b(?:you )?(?:finally|last) (?:leave|go|move|head|come|pull)\b"
+                   r"|\b(?:last|final) (?:retreat|return|exit|pull back|pullback|withdrawal"
+                   r"|approach|way back|way in|way out)\b")
 
 
 def first_or_last(clause: str, stage: str, wps: tuple[int, ...], lead: tuple[int, ...] = ()

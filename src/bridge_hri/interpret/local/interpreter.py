@@ -21,7 +21,7 @@ from bridge_hri.interpret.base import Context, Reply
 from bridge_hri.interpret.local import learned as ml
 from bridge_hri.interpret.local import lexicon as lx
 from bridge_hri.interpret.local import patterns as pt
-from bridge_hri.interpret.local.cues import has_cue
+from bridge_hri.interpret.local.cues import find_stage, first_or_last, has_cue
 from bridge_hri.interpret.local.history import (
     all_changes,
     correct,
@@ -113,16 +113,31 @@ _PAST = re.compile(r"\b(?:last (?:night|week|weekend|year|month)|yesterday|the o
                    r"|^(?:oh,? |well,? |so,? )?i (?:caught|banged|bumped|knocked|scraped|grazed"
                    r"|burnt|burned|tripped|fell|twisted|sprained|broke|cut|trapped|stubbed|jammed)"
                    r" (?:it|myself|my \w+|over|on|down)"
-                   r"|\bsilly me\b)\b")
+                   r"|\bsilly me\b"
+                   # a habit of long ago, or an ache of the week ("did the foxtrot every Saturday",
+                   # "this itch has been driving me mad all week")
+                   r"|\b(?:did|went|danced|played|used) .*\bevery (?:saturday|sunday|monday"
+                   r"|tuesday|wednesday|thursday|friday|week|weekend|morning|night|summer|year)"
+                   r"|\b(?:has|have) been .*\b(?:all (?:week|day|month|morning|night)|for (?:days"
+                   r"|weeks|ages|months)|since (?:monday|tuesday|wednesday|thursday|friday|saturday"
+                   r"|sunday|last \w+|the \w+)))\b")
 # a remark about things in general ("these hospital beds are so uncomfortable")
 _GENERAL = re.compile(r"^(?:oh,? |honestly,? |well,? )?(?:these|those|all these|all those)"
                       r" (?:\w+ ){0,2}\w+s (?:are|were|always|never|get|make)\b")
 # a correction of the last turn: "no, I meant slower", "no, my elbow", "not there, my elbow"
-_CORRECTION = re.compile(r"^(?:oh )?(?:(?:no|nope|nah|wrong|oops|sorry|not that|not there"
-                         r"|correction|scratch that|scrap that)\b"
+_CORRECTION = re.compile(r"^(?:(?:oh|um|er|ah|erm),? )*(?:(?:no|nope|nah|wrong|oops|sorry|not that"
+                         r"|not there|correction|scratch that|scrap that)\b"
                          r"|not (?:my|the|your) \w+(?: \w+)?,)"
-                         r"|\bi (?:meant|said|wanted|asked for|was talking about)\b"
-                         r"|\b(?:wrong|other) (?:place|spot|one|side)\b")
+                         r"|\bi (?:(?:actually|really|just|did|think i|think i actually) )?(?:meant"
+                         r"|said|wanted|asked for|was talking about)\b"
+                         r"|\b(?:wrong|other) (?:place|spot|one|side)\b"
+                         # "it's her elbow she was on about, not the wrist"
+                         r"|\b(?:she|he|they) (?:meant|means|was on about|was talking about)\b"
+                         r"|\b(?:it is|it was) (?:my|the|her|his|their) (?:\w+ ){0,5}?\w+,? not"
+                         r" (?:my|the|her|his|their|your) \w+")
+# "I meant my right": a side or a way of the frame, said to correct a move
+_SIDE_MEANT = re.compile(r"\b(?:meant|mean|said|wanted|other way,?|no,?) (?:my |your |the |to the "
+                         r"|to my |more to the )?(left|right|forward|back|up|down)\b")
 # "I said harder, not faster": the last change was the wrong one, this one instead
 _INSTEAD = re.compile(r"\bi (?:said|meant|wanted|asked for) (?:\w+ )?\w+"
                       r"(?: (?:for|on|at|with|near) (?:her|him|them|me|my \w+|the \w+))?,? not\b"
@@ -136,7 +151,8 @@ _VOCATIVE = re.compile(r"^\s*(?:(?i:hey|oh|um|er|so|and|okay|ok|right|well|now|a
                        r"([A-Z][a-z]{2,})\s*,")
 _SAYING = re.compile(r"^(?:(?:he|she|they) (?:is|are|keeps|keep) (?:saying|telling me)"
                      r"|(?:he|she) says|(?:he|she) said|they say)(?: that)?,? "
-                     r"(?=(?:you|it|the \w+|this|that)\b)")
+                     r"(?=(?:you|it|the \w+|this|that|go|be|slow|speed|press|push|ease|take|keep"
+                     r"|not|no|less|more|softer|gentler|slower|faster|harder|firmer|lighter)\b)")
 _VOCATIVE_END = re.compile(r",\s*([A-Z][a-z]{2,})\s*[?.!]*\s*$")
 _NOT_NAMES = frozenset("""
 hmm hmmm mm mmm ow oww ouch oops ooh oh ah ahh aah eek whoa woah hey um uh er erm yikes argh ugh
@@ -604,6 +620,25 @@ class LocalInterpreter:
             if there is not None:
                 return (there.clamped(lx.K_MIN, lx.K_MAX),
                         assurance(_said_mod(there, info), seed, self.verbosity), min(conf, 0.85))
+        turn = _SIDE_MEANT.search(text) if prior is not None and prior.shift else None
+        if prior is not None and turn and _CORRECTION.search(text) and not p.intents \
+                and lx.SHIFT_DIRS[turn.group(1)] in info.frame_dirs:
+            # "sorry, I meant my right" after "move a little to the left": that move, this way
+            size = max(abs(v) for v in prior.shift.values())
+            there = Modification(shift=shift_from_direction(lx.SHIFT_DIRS[turn.group(1)], size))
+            if there.shift != prior.shift:
+                return (prior.inverse().then(there), assurance(_said_mod(there, info), seed,
+                                                               self.verbosity), min(conf, 0.85))
+        if prior is not None and _CORRECTION.search(text) and not p.intents \
+                and not p.mentioned_names and (prior.waypoints or prior.landmarks):
+            stage, _ = find_stage(text, [])  # "no, I meant when you're leaving" after "slower
+            wps = first_or_last(text, stage, info.stages_for(stage),  # coming in"
+                                info.stages.get("start", ())) if stage else ()
+            at = extend(prior, (), wps) if wps and set(wps) != set(prior.waypoints) else None
+            if at is not None:
+                there = prior.inverse().then(at)
+                return (there.clamped(lx.K_MIN, lx.K_MAX),
+                        assurance(_said_mod(at, info), seed, self.verbosity), min(conf, 0.85))
         other_side = _other_side(text, prior, info)
         if other_side and not p.intents and not p.mentioned_names and pt.EXTEND.search(text):
             ext = extend(prior, other_side) if prior is not None else None  # "the same on the left"
@@ -630,10 +665,15 @@ class LocalInterpreter:
             return Modification(), "", 0.7  # "I used to swim every morning": the past
         other = pt.OTHER_SUBJECT.match(text)
         past = bool(_PAST.search(text)) and not has_cue(text)
-        news = (not p.unclear or past) and not any(w.split()[-1] in lx.BODY_WORDS
-                                                   for w in p.missing) and (
+        news = (not p.unclear or past) and (past or not any(w.split()[-1] in lx.BODY_WORDS
+                                                            for w in p.missing)) and (
             (not has_cue(text) and (_NEWS.search(text) or _PAST.search(text))) or (
                 other is not None and other.group(1) not in pt.MOTION_SUBJECTS))
+        if p.missing and info.objects and not info.person and not has_cue(text) \
+                and all(w.split()[-1] in lx.BODY_WORDS for w in p.missing) \
+                and not re.search(r"\b(?:you|your|please|could|can|would|will|robot|mind|careful"
+                                  r"|watch|avoid|keep|stay|not|be|stop|go|move)\b", text):
+            return Modification(), "", 0.7  # "my knees are killing me" while it wipes a thing
         if p.missing and not news:  # ("there's a robin on the fence": news, not a request)
             miss = p.missing[0]
             return self._ask(seed, miss if miss.startswith("the ") else f"your {miss}",

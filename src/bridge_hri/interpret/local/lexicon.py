@@ -30,6 +30,7 @@ GRADES: tuple[tuple[str, float], ...] = (
      r"|dramatically|enormously|immensely|incredibly|unbelievably|insanely|ridiculously"
      r"|hugely|as much as (?:you can|possible)", 3.0),
     (r"quite a bit|a fair bit|a good bit|a fair amount|a good amount|quite a lot", 1.9),
+    (r"(?<=it )way(?= (?:down|up)\b)|^way(?= (?:down|up)\b)", 2.5),  # "slow it way down"
     (r"(?:a )?(?:little |wee |small )?bit|a little|(?:^|(?<=pressure )|(?<=speed ))little"
      r"(?= \w+er\b| more\b| less\b)"
      r"|slightly|somewhat|a touch"
@@ -53,6 +54,9 @@ NEGATIONS = ("not", "never", "stop", "quit", "without", "nor")
 VELOCITY_CUES: tuple[tuple[str, int], ...] = (
     (r"in (?:about |roughly |around )?half the time", +1),
     (r"(?:a bit of a|such a|a real|all a|in a|in such a|too much of a) (?:rush|hurry)", -1),
+    # "it's all a bit rushed", "kind of rushed": said of the motion, a complaint
+    (r"(?<!not )(?<!never )(?:is|are|feels|feel|seems|seem|was|all|bit|little|of|so|too|very)"
+     r" rushed", -1),
     (r"(?:take|taking|takes) (?:twice|double) as long", -1),
     # "stop at the bowl a bit longer", "take longer over it": more time there, i.e. slower
     (r"(?:a (?:bit|little|touch|tad|moment|second) |much |a lot |a few seconds )?longer"
@@ -62,7 +66,8 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
     (r"(?:race|racing|dash|dashing|charge|charging|shoot|shooting|zoom|zooming|whizz|whizzing"
      r"|scoot|scooting|bolt|bolting)(?= off\b)", +1),  # "don't race off afterwards"
     (r"(?:whizz|whiz|zip|zoom|nip|shoot|dash|scoot|race)(?:es|zes|s|ing|zing|ping|ting)?"
-     r" (?:straight |right )?(?:back (?:out|off|away|home)|back(?= to)|off|away|out)\b", +1),
+     r" (?:straight |right )?(?:back (?:out|off|away|home)|back(?= to)|off|away|out)\b"
+     r"(?! from\b)", +1),  # (not "scoot away from it a smidge": a move away from a place)
     (r"speed (?:it |things |this )?(?:up|along)|(?:zip|zipping|whizz|whizzing|zoom|zooming|race"
      r"|racing|breeze|breezing) (?:along|past|through|by)|hurry(?: up)?|rush(?:ing|ed)?"
      r"|pick up the pace|hurr(?:ying|ied|ies)(?= me| us| him| her)"
@@ -116,7 +121,8 @@ PRESSING_TOO_MUCH = (r"(?:press|push|scrap|scrub|rubb|grind|dig|squeez|pinch|gri
                      r"|way too much)")
 # "I won't break", "I'm not made of glass": said to have it firmer
 UNBREAKABLE = (r"(?:i (?:will|would) not break|i am not (?:made of (?:glass|china)|going to break"
-               r"|(?:that |so )?(?:fragile|delicate))|(?:you|it) (?:will|would) not break me)")
+               r"|(?:that |so )?(?:fragile|delicate))|(?:you|it) (?:will|would) not break me"
+               r"|(?:i promise |honestly )?(?:it|that) (?:will|would) not hurt(?: me)?)")
 FORCE_CUES: tuple[tuple[str, int], ...] = (
     # "I won't break", "I'm not made of glass": more force is fine
     (UNBREAKABLE, +1),
@@ -159,7 +165,8 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"|let up|take (?:it|things) easy|heavy handed", -1),  # ("heavy-handed": too hard, FINAL)
     (r"hard(?:er)?|firm(?:er|ly)?|strong(?:er|ly)?|deep(?:er|ly)?(?! in(?:to)? (?:the|my|your)\b)"
      r"|heav(?:ier|y|ily)(?! handed)"
-     r"|rough(?:er|ly)?|intense|vigorous(?:ly)?|(?<!in )tight(?:er|ly)?|forceful(?:ly)?|brutal"
+     r"|rough(?:er|ly)?|intense|vigorous(?:ly)?|(?<!in )tight(?:er|ly)?"
+     r"(?! (?:bit|bits|spot|part|area|patch|place|muscle|muscles)\b)|forceful(?:ly)?|brutal"
      r"|snug(?:ger|ly)?|on the tight side"
      r"|hardest|firmest|strongest|deepest", +1),
     (r"loos(?:er|en|en it|en off)|loser|less tight|slacker"  # a bandage, a scarf: looser
@@ -188,6 +195,8 @@ FINAL_CUES = (BARELY_TOUCH +
               r"|like a (?:snail|turtle|tortoise)|snail pace|sluggish|" + JAB + "|" + MASH +
               r"|heavy handed|" + UNBREAKABLE +
               r"|(?:a bit of a|such a|a real|all a|in a|in such a|too much of a) (?:rush|hurry)"
+              r"|(?<!not )(?<!never )(?:is|are|feels|feel|seems|seem|was|all|bit|little|of|so"
+              r"|too|very) rushed"
               r"|(?:can ?not|barely|hardly|scarcely|do not|can only just) feel"
               r" (?:(?:the|your|this|that) )?\w+")
 # Nouns that name a quantity; the direction then comes from a nearby verb/adjective.
@@ -219,7 +228,9 @@ NOUN_DOWN = (r"(?<!and a )half|halve|a third of|thirds?|quarters?"
 ATTRACT = (r"closer|nearer|close|near|toward(?:s)?|approach|in closer|come in|move in|get in"
            r"|lean in|stay (?:on|with)|focus (?:on|more on)|concentrate on|more on|over to"
            r"|go to|move to|aim for|head (?:for|to)")
-REPEL = (r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sweep|mop|scrub)"
+REPEL = (r"crowd(?:ing|s)?(?= (?:the|my|your|his|her) )|"  # "don't crowd the cuff"
+         r"(?<!of )(?<!the )(?<!some )(?<!any )"  # (not "a ring of dust round the jar": a noun)
+         r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sweep|mop|scrub)"
          r" a?round(?! (?:to|towards?|the front|the back|more|further)\b)|steer clear"
     r"|(?<!scrubbing )(?<!rubbing )(?<!scratching )(?<!working )(?<!wiping )(?<!polishing )away"
          r"|leave (?:the|my|that|this|your) (?:\w+ ){1,2}alone|skip|miss(?: out)?(?= (?:the|my))"
@@ -305,7 +316,13 @@ BODY_WORDS: Mapping[str, str] = {
     "fingertips": "fingers", "fingertip": "fingers", "upper arms": "upper arm", "ear": "ear",
     "ears": "ear", "earlobe": "ear", "ankle bone": "ankle", "anklebone": "ankle",
     "scalp": "head", "hairline": "forehead", "nape": "neck", "throat": "neck", "jawline": "jaw",
-    "temples": "forehead",
+    "temples": "forehead", "eyelid": "eye", "eyelids": "eye", "bum": "hip", "backside": "hip",
+    # anatomy a care scene may name that has no chain of its own: the nearest part that has one
+    "stump": "shin", "residual limb": "shin", "sternum": "chest",
+    "breastbone": "chest", "spine": "back", "tailbone": "lower back", "coccyx": "lower back",
+    "sacrum": "lower back", "buttock": "hip", "buttocks": "hip", "groin": "hip", "pelvis": "hip",
+    "underarm": "shoulder", "achilles": "ankle", "hamstring": "thigh", "quad": "thigh",
+    "quads": "thigh",
 }
 LIMB_BASES = frozenset({"fingers", "hand", "wrist", "forearm", "elbow", "upper arm", "shoulder",
                         "toes", "foot", "ankle", "shin", "calf", "knee", "thigh", "hip", "arm",
@@ -365,6 +382,8 @@ UNDO = (r"undo|un do|(?:maybe|perhaps|actually|on second thoughts?),? not(?: (?:
         r"|forget (?:that|it|this|what i (?:just )?said|about it|i said that)"
         r"|never ?mind|cancel (?:that|it|the last)|revert|scratch that"
         r"|take (?:that|it) back(?! down| up| a little| a bit| slightly| some)"
+        r"|put (?:that|it|things|everything) back(?= *$|,| please| then| again| the way| how| as"
+        r"| to how| to the way| like)"
         r"|i did not mean (?:that|it)|(?:that is|that was|it is) not what i (?:meant|wanted|said)"
         r"|let us not do that"
         r"|(?:go|get|put it) back to (?:how|the way) (?:fast|quick|slow|hard|firm|gentle|soft)"
@@ -426,7 +445,10 @@ MORE = (r"(?:a bit |a little |bit |some )?more (?:over )?(?:that way|in that dir
         r"|do (?:that|it) again|once more|do more|keep it up|continue|still not enough"
         r"|not enough|more of that|still|that direction|go on|turn it up"
         r"|(?:increase|boost|raise|amplify|intensify|strengthen|up) (?:it|that|this|them)"
-        r"|(?:double|triple) (?:it|that|this)|twice that|do (?:it|that) twice")
+        r"|(?:double|triple) (?:it|that|this)|twice that|do (?:it|that) twice"
+        r"|another (?:step|notch|level|bit|little bit|touch|go|dose|round)"
+        r"(?: up| on that| of that)?"
+        r"|another \d+ ?percent|another (?:half|third|quarter)")
 LESS = (r"less|a bit less|a little less|turn it down|not as much|fewer"
         r"|(?:reduce|decrease|lessen|lower|cut|soften|weaken|scale back|tone down) (?:it|that|this"
         r"|them)(?! down| up)|(?:reduce|decrease|lessen|cut back|scale back|scale down)(?= |$)"
@@ -450,6 +472,16 @@ UNCLEAR = (r"(?:pull|mak)(?:s|es|ed|ing)? (?:a|such a|that|this|a funny) face|gr
            r"|stop(?:ping|s)? and start(?:ing|s)?|jerky|juddering|stuttering|go smoothly"
            r"|(?:sort|kind) of,? no$|(?:was not|is not|not) (?:very |that |so )?nice\b"
            r"|\bawkward\b|not (?:really |quite )?hitting the spot"
+           r"|(?:is|that is|it is) not (?:quite |really )?working"
+           r"|(?:does|do|did) not (?:like|love|enjoy) something about"
+           r"|(?:is|that is|it is|this is) not (?:very |that |so |really |too )?"
+           r"(?:comfy|comfortable|pleasant)|do not know about (?:this|that|it)"
+           r"|not sure about (?:this|that|it)"
+           r"|(?:is|that is|it is|this is) not (?:really |quite )?doing (?:much|anything|a lot)"
+           r" for me"
+           r"|in two minds|(?:does not|do not|did not) feel (?:how|like|the way) it (?:normally"
+           r"|usually) (?:does|did|feels)|not (?:how|like|the way) it (?:normally|usually)"
+           r" (?:is|feels|goes)"
            r"|(?:is|that is|it is) not (?:really |quite )?doing it(?: for me)?\b"
            r"|i do not (?:really )?care for (?:that|this|it)"
            r"|i (?:can not|could not|would not) (?:say|pretend) (?:that )?i (?:care for|like|love"

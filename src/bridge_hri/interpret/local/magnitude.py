@@ -67,6 +67,11 @@ def magnitude(clause: str, prefix: str, suffix: str, sign: int, cue: str = "|"
         if sign > 0:
             return sign, min(1.0 + p, lx.K_MAX), True
         return sign, lx.K_MAX if p >= 1 - lx.K_MIN else 1.0 / (1.0 - p), True
+    m = re.search(r"\b(?:down |back )?to (?:about |around |roughly |just )?(?:a|one)"
+                  r" (third|quarter)"
+                  r"\b(?! (?:of|as) (?:the )?(?:way|distance)\b)", clause)
+    if m:  # "cut the speed to a third": x 1/3
+        return -1, min(3.0 if m.group(1) == "third" else 4.0, lx.K_MAX), True
     m = re.search(r"\b(?:down |back )?to (?:about |around |roughly )?(two|three) (thirds|quarters)"
                   r"\b(?! (?:of|as) (?:the )?(?:way|distance)\b)", clause)
     if m:  # "reduce velocity to two thirds": x 2/3

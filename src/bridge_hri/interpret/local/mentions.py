@@ -6,6 +6,7 @@ import re
 
 from bridge_hri.interpret.local import lexicon as lx
 from bridge_hri.interpret.local import patterns as pt
+from bridge_hri.interpret.local.cues import find_cues
 from bridge_hri.interpret.local.intent import Mention, Parse
 from bridge_hri.interpret.local.normalize import (
     COMMON_ENGLISH,
@@ -21,6 +22,11 @@ _PLACE_PREP = re.compile(r"\b(?:near|around|round|by|next to|close to|closer to|
                          r"|(?:get|gets|come|comes) (?:up |over |round )?to|reach|reaches"
                          r"|arrive at)"
                          r" (?:the|my|your|that|this) ([a-z]+)")  # ("when you get to the sink")
+# "be gentle with the guitar amp" in an object scene: a thing (not "with the pulling")
+_CAREFUL_WITH = re.compile(r"\b(?:gentle|gentler|careful|easy|easier|softer|rough|lighter) with"
+                           r" (?:the|that|this) ([a-z]+(?<!ing))\b")
+# "give the trolley handles a good hard scrub": the thing to work on, when said with a change
+_GIVEN = re.compile(r"\bgive (?:the|that|this|my|your) ([a-z]+)")
 _PART_PREP = re.compile(r"\b(?:back|top|side|front|base|bottom|nape) of (?:the|my|your) ([a-z]+)")
 # "the bottom of my back" is the lower back, "the top of my arm" the upper arm
 _END_OF = re.compile(r"\b(?:the )?(bottom|base|small|top|lower part|upper part)"
@@ -34,6 +40,7 @@ hairy ticklish numb stiff tight achy scabby weepy inflamed delicate fragile thin
 hurting sticky rough scarred damp
 """.split())  # noqa: SIM905
 _NOT_PLACES = frozenset("""
+dust dirt grime muck mess fluff gunk stains stain marks smears smudges
 end start beginning way top bottom middle moment time same rest edge side corner area spot place
 front left right back first last whole other start finish next part table counter shelf motion
 lower upper top bottom middle second third big small little far near same
@@ -69,7 +76,7 @@ iron cloth spoon brush sponge towel rag scratcher razor comb duster mop wipe hos
 """.split())  # noqa: SIM905
 
 
-_END_WORDS = {"lower": ("lower", "small", "bottom", "base"), "upper": ("upper", "top")}
+_END_WORDS = {"lower": ("lower", "small", "bottom", "base"), "upper": ("upper", "top", "crown")}
 
 
 def _covers_most(info: SceneInfo, group: str) -> bool:
@@ -138,12 +145,57 @@ def clipped(word: str, info: SceneInfo) -> str:
     return base if longer and all(w.startswith(base) for w in longer) else word
 
 
+def _compound_head(after: str, info: SceneInfo) -> str:
+    """The words after a word that is no place of its own ("heart") that make it part of a
+    thing's name ("heart rate strap"), when that thing is not in the scene; else ""."""
+    words = re.findall(r"[a-z]+", after[:40])
+    got: list[str] = []
+    for w in words[:2]:
+        if w in FUNCTION_WORDS or w in _GENERIC or w in _CONDITIONS or w.endswith("ly") \
+                or w not in COMMON_ENGLISH or w in info.objects or w in info.surface \
+                or find_cues(w, []):
+            break
+        got.append(w)
+    rest = words[len(got):]
+    if not got or any(w in _VERBS for w in got) or (rest and rest[0] not in _ENDERS):
+        return ""
+    return " ".join(got)
+
+
+_ENDERS = frozenset((  # what may follow a thing's name ("round the heart rate strap, please")
+    "please", "too", "as", "when", "while", "again", "now", "then", "thanks", "and", "but", "so",
+    "because", "if", "for", "with", "on", "in", "at", "by", "near", "round", "around", "over",
+    "there", "here", "whilst", "once", "before", "after", "or",
+))
+_VERBS = frozenset((  # a request said next ("over the counter, take it slower")
+    "take", "go", "move", "be", "press", "keep", "slow", "make", "get", "come", "do", "give",
+    "put", "let", "try", "stay", "stop", "speed", "ease", "push", "wipe", "clean", "dust",
+))
+# words of _NOT_PLACES that say which or how ("the whole counter"), not a thing's first word
+_MODIFIERS = frozenset((
+    "whole", "entire", "same", "other", "left", "right", "top", "bottom", "front", "back",
+    "middle", "lower", "upper", "first", "last", "next", "second", "third", "big", "small",
+    "little", "far", "near", "old", "poor", "bad", "good", "dodgy", "gammy", "weak", "tired",
+    "aching", "achy", "painful", "injured", "swollen", "bruised", "stiff", "tender", "very", "own",
+    "rest", "side", "edge", "corner", "end", "start", "finish", "area", "spot", "place", "part",
+))
+# a place said of another ("the heart bit", "the middle part"): no name of a thing
+_GENERIC = frozenset((
+    "bit", "bits", "part", "parts", "one", "ones", "side", "sides", "edge", "edges", "end",
+    "ends", "area", "spot", "place", "way", "time", "moment", "thing", "things", "top", "bottom",
+    "middle", "corner", "same", "rest",
+))
+
+
 def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
     out: list[Mention] = []
     taken: list[tuple[int, int]] = []
-    for m in (*_PLACE_PREP.finditer(clause), *_PART_PREP.finditer(clause)):
+    careful = _CAREFUL_WITH.finditer(clause) if info.objects and not info.person else ()
+    given = _GIVEN.finditer(clause) if find_cues(clause, []) else ()
+    for m in (*_PLACE_PREP.finditer(clause), *_PART_PREP.finditer(clause), *careful, *given):
         w = clipped(m.group(1), info)
-        if w in lx.BODY_WORDS or w in info.objects or len(w) < 3 or w in info.surface \
+        if w in lx.BODY_WORDS or w in info.objects or (len(w) < 3 and w not in ("tv", "pc")) \
+                or w in info.surface \
                 or (w in MATERIALS and bool(info.objects)):
             continue
         if w == "wall" and info.wall_is_forward() and re.search(
@@ -160,6 +212,13 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
         if w in _CONDITIONS and re.match(r" (?:bit|bits|part|parts|spot|spots|patch|area|place)\b",
                                          clause[m.end(1):]):
             continue  # "on the raw bit": the sore place itself, said by how it is, not a name
+        if w in _NOT_PLACES and w not in _MODIFIERS and info.objects and not info.person \
+                and (head := _compound_head(clause[m.end(1):], info)):
+            # "round the heart rate strap": a thing named in several words, not "the heart"
+            parse.missing.append(f"the {w} {head}")
+            out.append(Mention(m.start(1), m.end(1), (), w))
+            taken.append((m.start(1), m.end(1)))
+            continue
         if w in _NOT_PLACES and not (heard and clause[m.start(1) - 3:m.start(1)] == "my "):
             continue  # (but "on my next" is heard for "on my neck" where a neck is worked on)
         after = clause[m.end(1):].split(maxsplit=1)
@@ -179,9 +238,9 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
         side, word = m.group(1), m.group(2)
         if word == "back" and info.objects and not info.person:
             continue  # "right into the back by the tiles": the far side of the surface
-        if word == "leg" and re.search(r"\b(?:return|homeward|outward|first|last|final|next|other"
-                                       r"|way back|second) $", clause[:m.start()]) \
-                and not info.body_part("leg", None):
+        if word in ("leg", "legs") and (re.match(r" from\b", clause[m.end():]) or re.search(
+                r"\b(?:return|homeward|outward|first|last|final|next|other|way back|second) $",
+                clause[:m.start()])) and not info.body_part("leg", None):
             continue  # "the return leg": a part of the trip, not a leg
         if word == "back" and not side and "back" in info.frame_dirs \
                 and not info.body_part("back", None) and re.search(
@@ -314,8 +373,10 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                 nxt = clause[m.end():].split(maxsplit=1)
                 whole = [n for n in onames if nxt and f"{w} {nxt[0]}" in n.lower()]
                 heads = {n.lower().split()[-1] for n in onames}
-                if not whole and w not in heads and (w in lx.SHIFT_DIRS or w in _TOOLS):
-                    continue  # "to the left" is not the "left cuff"; "the iron" is the tool
+                if not whole and w not in heads and (w in lx.SHIFT_DIRS or w in _TOOLS
+                                                     or w in lx.QUANTITY_NOUNS):
+                    continue  # "to the left" is not the "left cuff"; "the iron" is the tool;
+                    # "halve your speed" is not the "speed buttons"
                 if out and out[-1].end == m.start() - 1 and out[-1].names and not whole \
                         and not set(out[-1].names) & set(onames) and w in heads:
                     prev = out.pop()  # "the speaker bar": a bar, named after a speaker

@@ -43,6 +43,18 @@ def similarity(a: str, b: str) -> float:
     return 1.0 - prev[-1] / max(len(a), len(b))
 
 _CONTRACTIONS = (
+    # Scots and northern English forms ("dinnae press sae hard", "summat's not reyt wi' me
+    # elbow"), before the apostrophes go
+    (r"\b(?:dinnae|dinna)\b", "do not"), (r"\bdidnae\b", "did not"),
+    (r"\b(?:cannae|canna)\b", "can not"), (r"\b(would|could|should|is|was|will|does)nae\b",
+                                           r"\1 not"),
+    (r"\bwisnae\b", "was not"), (r"\bintae\b", "into"), (r"\bontae\b", "onto"),
+    (r"\bsae\b", "so"), (r"\bma(?= [a-z]{3,})", "my"), (r"\bye\b", "you"), (r"\byer\b", "your"),
+    (r"\bwi'(?= )", "with"), (r"\bno'(?= )", "not"), (r"\bnae\b", "no"),
+    (r"(?<= )a'(?=\W|$)", "all"),
+    (r"\bsummat\b", "something"), (r"\bnowt\b", "nothing"), (r"\bowt\b", "anything"),
+    (r"\breyt\b", "right"), (r"\bnaw\b", "no"), (r"\bawfy\b", "very"),
+    (r"\bgonnae\b", "going to"), (r"\bt'(?=[a-z]{3,})", "the "),
     (r"\bt'other\b", "the other"), (r"\bcan't\b|\bcannot\b", "can not"),
     (r"\bwon't\b", "will not"), (r"\bain't\b", "is not"),
     (r"\bshan't\b", "shall not"), (r"n't\b", " not"), (r"'re\b", " are"), (r"'m\b", " am"),
@@ -156,6 +168,7 @@ CONFUSIONS = {
     "shoal der": "shoulder", "mount": "mouth", "stap": "stop", "stob": "stop",
     "lite": "light", "lyte": "light", "liter": "lighter", "moor": "more",
     "preshure": "pressure", "presure": "pressure", "pressures": "pressure", "ruff": "rough",
+    "press harbour": "press harder", "press harbor": "press harder",
 }
 # Real words that are damage only where a quantity noun goes ("too much precious on my elbow",
 # not "the vase is precious").
@@ -270,6 +283,8 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     # "bring it down a notch", "take it down a peg": less of whatever it is, not lower
     (r"\b(?:bring|take|knock|tone|dial|turn|ease) (?:it|that|things|everything|this)"
      r" (down|back) (?:a|one) (?:notch|peg|touch|tad|smidge)\b", "turn it down a little"),
+    (r"\b(?:bring|take|knock|tone|dial|turn|ease) (?:it|that|things|everything|this)"
+     r" (down|back) another (?:notch|peg|touch|tad|smidge|bit)\b", "less again"),
     (r"\bput (?:your|some|a bit of|a little|more|real) (?:back|muscle|weight|effort)"
      r"(?: into it| in it| into this)?", "harder"),
     # a noun idiom for force is the noun "pressure"; bare or with "some" it asks for more
@@ -306,7 +321,8 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b(?:at this rate )?(?:we will|we are going to) be here (?:all day|all night|till christmas"
      r"|until christmas|forever|for ever|till doomsday|all week)\b", "too slow"),
     (r"^(?:oof|ooh|oops|whoops|whoopsie|eek|yikes|argh|aargh|crikey|blimey),? ", ""),
-    (r"^(?:right|alright|all right)(?: then| so| okay)?,? (?=(?:you|i|we|can|could|let|now|so"
+    (r"^(?:right|alright|all right)(?: then| so| okay)?(?:\s*,)?\s+(?=(?:you|i|we|can|could|let"
+     r"|now|so"
      r"|well)\b)", ""),  # "right you can go faster then": a discourse word, not a side
     (r"\b(?:like the clappers|like the wind|like a rocket|like a mad thing|hell for leather)\b",
      "too fast"),
@@ -316,6 +332,75 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b((?:squeez|press|push|grip|pinch|clamp)\w* (?:my|the|your) \w+) (?:so|too) much\b",
      r"\1 too hard"),  # "stop squeezing my wrist so much"
     (r"\bspeed of(?= (?:a bit|a little|a touch|would you|please)\b| *$)", "speed up"),
+    # "can't you go faster?": a request, not a negation
+    (r"\b(can|could|will|would) not you\b", r"\1 you"), (r"\bcannot you\b", "can you"),
+    # "bit gentle are round it" heard for "gentler": the ending heard as a word
+    (r"\b(fast|slow|hard|soft|light|firm|quick)(?: are| a)(?= (?:on|round|around|near|by|at|over"
+     r"|please|with|there|here|now)\b| *$)", r"\1er"),
+    (r"\bgentle (?:are|a)(?= (?:on|round|around|near|by|at|over|please|with|there|here|now)\b"
+     r"| *$)", "gentler"),
+    (r"\blet(?: us| is|s)? (?=(?:pressure|force|speed)(?: on| round| around| near| at| by"
+     r"| over| please| there| here| now|$))", "less "),  # "let's pressure on my elbow"
+    (r"\b(too|so|very|really|way|far|bit|little|rather|pretty) (?:darn|damn|dang|bloody"
+     r"|flipping|freaking|frigging|ruddy|blooming|blinking|effing|darned|damned|danged) ", r"\1 "),
+    (r"\b(my|the|your|his|her) for head\b", r"\1 forehead"),
+    (r"\bthe hole (?=(?:thing|lot|way|time|counter|table|surface|top|desk|area|length|arm|leg"
+     r"|back|floor|bench|worktop|side|front|face|shelf)\b)", "the whole "),
+    (r"\bget(?:s|ting)? (?:really |properly )?stuck in(?:to it| there)?\b", "press harder"),
+    # "that's awful hard on my wrist": too hard (an intensifier said as a complaint)
+    (r"(?<=\bis )(?:awful|awfully|terribly|dreadfully|horribly|frightfully|desperately)"
+     r"(?= (?:hard|fast|rough|quick|slow|firm|strong|heavy|rushed|close|near|far)\b)", "too"),
+    # "there's nothing delicate there": why it may go faster, not a call to be gentle
+    (r"\bthere is nothing (?:delicate|fragile|breakable|to break|to worry about)"
+     r"(?: (?:there|here|on it|about it))?\b", ""),
+    # "speed and pressure, each down by half": each one so
+    (r"\b(speed|pace|rate|pressure|force) and (speed|pace|rate|pressure|force)(?:\s*,)?\s+"
+     r"(?:each |both )?"
+     r"(down|up)"
+     r"\b", r"\1 \3 and \2 \3"),
+    (r"\b(less|more|some|the|too much|much|bit of|lot of) press her\b", r"\1 pressure"),
+    (r"\b(less|more|some|too much|much|bit of|lot of) for us\b", r"\1 force"),  # heard so
+    # the weather: "it's turned nippy out", "has the drizzle let up", "the rain's picked up"
+    (r"\b(?:turned |getting |a bit |proper |very |rather )*nippy(?= out\b| outside\b| today\b"
+     r"| this morning\b| is not it\b| has not it\b| *$| ,)", "cold"),
+    (r"\b(rain|drizzle|weather|snow|wind|sky|storm|sun|fog|mist|shower)( has| is| will| would)?"
+     r" (?:let up|lets up|eased off|eased up|eases off|cleared up|clear up|picked up|let off)\b",
+     r"\1\2 changed"),
+    # "raise the temperature": the water or the room, not the motion
+    (r"\b(?:raise|lower|turn up|turn down|increase|decrease|bump up|put up|warm up|cool down)"
+     r" the (?:temperature|temp|heat|heating|water temperature|volume|music|radio|telly|tv"
+     r"|thermostat)\b", "change the temperature"),
+    # "pressing about twice as hard as you need to": half as hard would do
+    (r"\b(?:about |roughly |around |maybe |nearly )?(?:twice|two times|double) as (hard|fast|firm"
+     r"|rough|quick|heavy|strong) as (?:you need to|necessary|it needs to be|needed|you should"
+     r"|i need|i want|is needed)\b", r"half as \1"),
+    (r"\blean(?:ing)? (?:on|in|into it|on it) ((?:a (?:bit|little|touch|tad|lot) |much |a lot )?)"
+     r"more\b", r"press \1harder"),
+    (r"\b(is|that is|it is|feels|this is) no right\b", r"\1 not right"),  # Scots
+    (r"\bdunno\b", "do not know"),
+    (r"\b(press\w*|push\w*|scrub\w*|rub\w*) (?:to|too|two) heart\b", r"\1 too hard"),
+    (r"\b(my|your|his|her) (?:write|rist|wrest)\b", r"\1 wrist"),
+    (r"(?:^|(?<=\bbit )|(?<=\bgo )|(?<=\bbe )|(?<=\blittle ))(?:sew|sow) lower\b", "slower"),
+    # an errand said aloud ("I must pick up more sandpaper from the shop")
+    (r"^(?:i|we) (?:must|need to|have to|should|ought to|will have to|have got to|am going to)"
+     r" (?:pick up|buy|get|grab|remember to|ring|call|phone|book|order|collect|fetch)\b.*",
+     "just an errand"),
+    # "another notch up on that": more of the last change, not a move up
+    (r"\banother (?:notch|step|level|peg|bit|touch|click)(?: up)?(?: on that| on it| of that)?"
+     r"(?! down)\b", "more"),
+    (r"\banother (?:notch|step|level|peg|bit|touch|click) down(?: on that| on it| of that)?\b",
+     "less"),
+    # "is it okay if you slow down?": a polite request, not a condition
+    (r"\b(?:is|would|will) it (?:be )?(?:okay|ok|alright|all right|possible|fine)"
+     r" (?:if you|for you to)\b", "could you"),
+    # "can use low it down" for "can you slow it down": the "s" heard on the word before
+    (r"\buse low(?= (?:it |that |things |them |everything )?down\b)", "you slow"),
+    (r"(?<!\bthe )\blow(?= (?:it|that|things|them|everything) down\b)", "slow"),
+    # "speed up a bit its fine" (no comma heard): the reassurance is said apart from the request
+    (r"(?<=[a-z])(?<!\bthink)(?<!\bguess)(?<!\bhope)(?<!\bsure)(?<!\bsay)(?<!\bif)(?<!\bso)"
+     r"(?<!\band)(?<!\bbut)(?<!\bknow)(?<!\bsuppose)(?<!\breckon)(?<!\bbecause)(?<!\bhow)"
+     r" (?=(?:it|that) is (?:fine|okay|ok|alright|all right)\b(?! with| for| to| if| by| as"
+     r"| when| where| that| because| near| at| on| round| around| there| here))", ", "),
     (r"\bback of(?= (?:from|a bit|a little|a touch|slightly)\b)", "back off"),  # heard "back of"
     (r"\bpress your(?= (?:in|on|at|near|round|around|by|please|there)\b| *$)", "pressure"),
     # "you're scrubbing my wrist raw": far too hard there
@@ -535,9 +620,13 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
                              named_set if named_here and tok not in _BODY else scene, named_here)
                 long_half = len(toks[i + 1]) > 4 and toks[i + 1] not in _FRAGMENTS \
                     and tok in COMMON_ENGLISH  # ("jen taller": a first half that is no word)
+                two_words = toks[i + 1] in FUNCTION_WORDS and toks[i + 1] not in _FRAGMENTS \
+                    and tok in COMMON_ENGLISH and cand not in known_set \
+                    and cand not in places  # ("cheek so", "boot to"; not "teeth in ring")
                 if cand is not None and (tok not in protected or toks[i + 1] in _FRAGMENTS
                                          or (named_here and cand in named_set)) \
-                        and cand != tok and not (long_half and cand not in named_set):
+                        and cand != tok and not (long_half and cand not in named_set) \
+                        and not two_words:
                     # (a scene's own name where a name goes: "the hair rush" is the hairbrush)
                     # a split word's second half is short ("fast or", "jen tell", "tool box");
                     # two whole words ("soup hotter") are not one damaged word

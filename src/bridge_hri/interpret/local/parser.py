@@ -14,6 +14,7 @@ from bridge_hri.interpret.local import lexicon as lx
 from bridge_hri.interpret.local import patterns as pt
 from bridge_hri.interpret.local.cues import (
     CUE_WORD,
+    eased_apart,
     find_cues,
     find_stage,
     first_or_last,
@@ -57,6 +58,26 @@ def _me_next(rest: str) -> bool:
                               r"\s+)?(?:the\s+)?", "", rest)) is not None
 
 
+# "keep it a wee bit higher": how high it is held (the frame's up), not a step up the arm
+_HELD = re.compile(r"\b(?:hold|keep|carry) (?:it|the \w+|things|that) (?:a (?:bit|little|touch"
+                   r"|tad|wee bit|smidge|little bit) |slightly |much )?(?:higher|lower)\b")
+# "those strokes up my arm feel rushed": the way the strokes go, said before the complaint
+_STROKES = re.compile(r"\b(?:strokes?|wipes?|pass|passes|sweeps?|rubs?|runs?|trips?|movements?"
+                      r"|moves|circles|going|coming|way|bit|part)\s+$")
+_TIME_LEAD = re.compile(r"^(?:once|when|after|as soon as|the moment) (?:i|i have|i am|i have got"
+                        r"|it is|it has|the \w+ is|the \w+ has)\b")
+# "hug the handle a bit tighter", "come in a bit tighter to the wrist" (not "a good bit tighter")
+_HUGGED = re.compile(r"\b(?:hug|cling|stick|keep|stay|get|go|tuck|come|move|work)(?:s|es|ed|ing"
+                     r"|ging|ting|ged)?\b.*\btight(?:er|ly)?$")
+
+
+def _easing_apart(text: str) -> bool:
+    """"slow down, and ease off round the ankle": the easing is a second change, of force."""
+    found = find_cues(text, [])
+    return any(q == "force" and pt.AMBIGUOUS.fullmatch(text[a:b]) and eased_apart(text, found, a)
+               for q, _, a, b, _ in found)
+
+
 def _scoped(it: Intent, ref: Intent) -> Intent:
     """``it`` at the place or stage of ``ref`` ("near my elbow, slower and gentler")."""
     return replace(it, where=ref.where, names=ref.names, stage=ref.stage, waypoints=ref.waypoints)
@@ -73,16 +94,40 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     stage_spans = [stage_span] if stage_span is not None else []
     stage_target: tuple[str, ...] = ()
     if stage_span is not None:
-        inside = [mm for mm in mentions if stage_span[0] <= mm.start < stage_span[1] + 16]
+        inside = sorted((mm for mm in mentions if stage_span[0] <= mm.start < stage_span[1] + 16),
+                        key=lambda mm: mm.start)
+        for later in (m for n, rx in pt.STAGES if n == stage and not inside
+                      for m in rx.finditer(clause, stage_span[1])):
+            # "bring it in more slowly when you first come at my feet": the same stage said
+            # again, with its place
+            inside = [mm for mm in mentions if later.start() <= mm.start < later.end() + 16]
+            if inside:
+                if stage_span in used:
+                    used.remove(stage_span)
+                stage_span = later.span()
+                used.append(stage_span)
+                break
         dest = inside and re.search(
             r"\b(?:to|toward|towards|from|leave|leaving|reach|reaching|near|at|off|onto|on|into|of"
             r"|approach|approaching|off of|for)"
             r" (?:my |the |your |her |his |their )?$",
             clause[stage_span[0]:inside[0].start])
+        if inside and dest and len(inside) > 1 and dest.group(0).startswith("from") \
+                and re.fullmatch(r" (?:up |over |across )?(?:to|toward|towards)"
+                                 r" (?:my |the |your |her |his )?",
+                                 clause[inside[0].end:inside[1].start]):
+            # "the leg from the bowl to my mouth": the trip to the second place
+            mentions = [mm for mm in mentions if mm is not inside[0]]
+            inside = inside[1:]
+            dest = re.search(r"to (?:my |the |your |her |his )?$", clause[:inside[0].start])
         if inside and dest:
             stage_target = inside[0].names
             if stage == "approach" and re.match(r"from\b", dest.group(0)):
                 stage = "retreat"  # "the trip up from the bowl": leaving the bowl
+            elif stage == "retreat" and re.match(r"(?:to|toward|towards)\b", dest.group(0)) \
+                    and re.search(r"\breturn", clause[stage_span[0]:stage_span[1]]) \
+                    and not set(stage_target) & set(info.person):
+                stage_target = ()  # "the return legs to the bowl": the trips from the person
             mentions = [mm for mm in mentions if mm is not inside[0]]
             stage_span = (stage_span[0], max(stage_span[1], inside[0].end))
             used.append(stage_span)
@@ -102,7 +147,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     mention_spans = {(mm.start, mm.end) for mm in mentions}
     explicit_global = bool(pt.GLOBAL.search(pt.PURPOSE.split(clause, maxsplit=1)[0]))
     # ("slower round the bowls so you don't slop water everywhere": the everywhere is the mess's)
-    if pt.STOP_HERE.search(clause):
+    if pt.STOP_HERE.search(clause) and not pt.PRAISE_THERE.search(clause):
         parse.stop_here = True
         return []
     if pt.VAGUE.search(clause) and not has_cue(clause):
@@ -112,6 +157,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     if pt.KEEP.search(clause):
         return []  # "it's the rubbing bit I want slow", "coming back down the arm is fine"
     cues = find_cues(clause, used)
+    for c in [c for c in cues if c[0] == "force" and _HUGGED.search(clause[:c[3]])]:
+        cues.remove(c)  # "hug the left handle a bit tighter": closer, not harder
+        used.remove((c[2], c[3]))
     if not cues and pt.PUT_ON.search(clause):
         return []  # "put some starch on the collar", "a bit more on the spoon": not the motion
     if stage is not None and not cues and stage_span in used and not (
@@ -142,6 +190,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         for m in rx.finditer(clause):
             if not free(m.span(), [u for u in used if u not in mention_spans]):
                 continue  # a place may sit inside the cue ("give my elbow more room")
+            if m.group(0).endswith("up against") and not any(
+                    mm.names and m.end() <= mm.start <= m.end() + 6 for mm in mentions):
+                continue  # "the leaves are right up against the window": no place of ours
             if sign == -1 and m.group(0).startswith("off") and "up" in info.frame_dirs \
                     and re.search(r"\b(?:up|higher)(?: \w+){0,3} $",
                                   clause[:m.start()]):
@@ -215,7 +266,11 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 s = 1  # "you're drifting off the hip": come back onto it
             if sign == 1 and (re.search(r"\b(?:not|no|never|stop|do not)\b(?: \w+){0,4}\s*$", pre)
                              or re.search(r"\b(?:too|so) far(?: up| down| over| in)?\s*$", pre)
-                             or lx.complaint_before(pre, strict=True)):
+                             or lx.complaint_before(pre, strict=True)
+                             or (m.group(0).endswith("up against") and re.search(
+                                 r"\b(?:you are|you keep|it is|it keeps|you have been)"
+                                 r" (?:\w+ing )?(?:right )?$", pre))):  # ("you're brushing right
+                # up against the photo": too close)
                 s = -s
             _, k, graded = magnitude(clause, pre, clause[m.end():], s, m.group(0))
             if targets:
@@ -316,7 +371,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                     and clause[:m.start()].strip():
                 continue  # "cut the bits up", "it fills up", "right up until I was eighty"
             along = re.match(r" (?:the|my|your) (\w+)(?: (\w+))?", clause[m.end():])
-            if m.group(0) in ("up", "down") and any(c[2] < m.start() for c in cues) and along \
+            if m.group(0) in ("up", "down") and along and (
+                    any(c[2] < m.start() for c in cues) or (cues and _STROKES.search(
+                        clause[:m.start()]))) \
                     and (pt.ALONG_BODY.match(clause, m.end())
                          or any(g in info.objects for g in along.groups() if g)):
                 continue  # "a bit fast down my back / the gap": the way the stroke goes
@@ -373,7 +430,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             off_body = bool(re.search(r"^(?: \w+){0,4} off (?:of )?(?:my|the|your)\b",
                                       clause[m.end():]))  # "up a bit higher off my arm"
             vertical = (measured is not None or bool(re.search(r"\b(?:lift|rais)\w*\b", clause))
-                        or off_body) \
+                        or off_body or bool(_HELD.search(clause))) \
                 and ("up" if sign > 0 else "down") in info.frame_dirs \
                 and m.group(0) in ("higher", "lower", "up", "down") \
                 and (not limb_words or off_body)
@@ -402,8 +459,17 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         weak = [*pt.CONTACT_VERB.finditer(clause), *pt.ATTRACT_WEAK.finditer(clause)]
         for m in weak:
             verb = m.re is pt.CONTACT_VERB
-            if not free(m.span(), used) or not (verb or pt.MOVE_VERB.search(clause[:m.start()])):
+            if not free(m.span(), used) or not (verb or any(
+                    not clause[:v.start()].endswith("a ")  # ("a touch more on the toes")
+                    for v in pt.MOVE_VERB.finditer(clause[:m.start()]))):
                 continue
+            if verb and re.search(r"\ba $", clause[:m.start()]):
+                continue  # "a touch more on the toes": an amount, not a touch
+            if (sh := pt.SHIFT.search(clause)) and sh.start() <= m.start() \
+                    and free(sh.span(), used) and (
+                    not verb or re.search(r"\ba $", clause[:m.start()])) and re.search(
+                        r"\b(?:the|your|my) (?:left|right)$|(?:left|right)wards?$", sh.group(0)):
+                continue  # "shift to the left a touch on my shoulder blade": which way, there
             after = [i for i, mm in enumerate(mentions) if mm.start >= m.end()]
             if not after or not mentions[after[0]].names:
                 continue
@@ -433,11 +499,15 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 pass  # "gentler when you get to the top": when, not where to move
             elif wall and word == "back" and wall.start() <= m.end() <= wall.end() + 1:
                 pass  # "towards the back edge" of a worktop: its far side (forward, below)
-            elif not re.match(r"\s*(?:wrist|elbow|shoulder|arm|hand|side of (?:my|your))",
-                              clause[m.end():m.end() + 20]):
+            elif not re.match(r"\s*(?:side of (?:my|your))", clause[m.end():m.end() + 20]) \
+                    and not (re.match(r" ([a-z]+(?: [a-z]+)?)", clause[m.end():])
+                             and pt.BODY.match(clause, m.end() + 1)):  # ("my right cheek")
                 d = lx.SHIFT_DIRS[word]
                 overshot = re.search(r"\b(?:too|so) far (?:over |across |out |off )?(?:to )?"
-                                     r"(?:the |my |your )?$", clause[:m.start(m.lastindex or 0)])
+                                     r"(?:the |my |your )?$|\b(?:are|is|been|bit|little|slightly"
+                                     r"|way) off (?:over )?(?:to )?(?:the |my |your )?$",
+                                     clause[:m.start(m.lastindex or 0)])  # ("a bit off to the
+                # right": drifted there)
                 if (pt.DRIFT.search(clause[:m.end()]) or overshot) \
                         and OPPOSITE.get(d) in info.frame_dirs:
                     d = OPPOSITE[d]  # "you're wandering off to the right": come back left
@@ -473,10 +543,6 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         if quantity in seen:
             continue
         prefix, suffix = clause[:a], clause[b:]
-        if quantity == "force" and re.fullmatch(r"tight(?:er|ly)?", clause[a:b]) \
-                and re.search(r"\b(?:hug|cling|stick|keep|stay|get|go|tuck)(?:s|es|ed|ing|ging"
-                              r"|ting|ged)?\b", prefix):  # (not "a good bit tighter")
-            continue  # "hug the left handle a bit tighter": closer, not harder
         if raw_question and not re.search(r"\b(?:too|so)\b", prefix):
             continue
         if pt.SELF.search(prefix) and not pt.ADDRESS.search(prefix + " " + suffix):
@@ -493,6 +559,11 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         final = noun or pt.FINAL.fullmatch(clause[a:b]) is not None
         if pt.THIRD_PARTY.match(clause) and not (final and not noun):
             continue  # "my son drives too fast", "I used to run fast" ("I can't feel it" is ours)
+        if re.match(r"^(?:oh,? |well,? )?(?:the|that|this|my) (?:itch|knot|ache|pain|tension"
+                    r"|tightness|soreness|stiffness) (?:is|feels|seems|goes) (?:\w+ )?"
+                    r"(?:deep|strong|bad|intense|hard)\b", clause) \
+                and b <= clause.find(" is ") + 20:
+            continue  # "that itch is really deep, you can dig in harder": why, not how hard
         other = pt.OTHER_SUBJECT.match(clause)
         if other and other.end() <= a and other.group(1) not in pt.MOTION_SUBJECTS \
                 and other.group(1) not in lx.BODY_WORDS and other.group(1) not in info.objects \
@@ -527,7 +598,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             k, graded = lx.DEFAULT_K, False  # "not so much pressure": less, by the usual step
         seen.add(quantity)
         amb = quantity == "force" and bool(pt.AMBIGUOUS.fullmatch(clause[a:b])) \
-            and not pt.FORCE_TALK.search(clause)
+            and not pt.FORCE_TALK.search(clause) and not eased_apart(clause, cues, a)
         if scope_missing and not scope_names:
             parse.blocked.append(quantity)
             continue
@@ -671,6 +742,9 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         if not pending_scope and pt.CONTACT_REASON.match(c) and any(
                 it.quantity == "position" for _, g in groups for it in g):
             continue  # "bit lower, you're barely touching the top": why it should move
+        if not pending_scope and i + 1 < len(clauses) and _TIME_LEAD.match(c) \
+                and not has_cue(c) and find_stage(clauses[i + 1], [])[0] is not None:
+            continue  # "once it's in my mouth, pull away slowly": when; the stage says where
         got = _clause(pending_scope + c, info, p, raw_question)
         if not got and i + 1 < len(clauses) and own_scope(c, info) and not fixing \
                 and not pt.STOP_HERE.search(c) \
@@ -796,6 +870,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             ref = nxt[0]
             groups[i] = (c, [_scoped(it, ref) for it in got])
     intents = [it for _, got in groups for it in got]
+    if any(it.ambiguous for it in intents) and _easing_apart(text):
+        intents = [replace(it, ambiguous=False) for it in intents]
     if any(it.ambiguous for it in intents) and not pt.FORCE_TALK.search(text) and any(
             it.quantity == "velocity" and it.where == "global" and not it.explicit_global
             and any(a.ambiguous and a.sign == it.sign and a.where != "global" for a in intents)

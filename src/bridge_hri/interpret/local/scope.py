@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from bridge_hri.interpret.local.lexicon import BODY_WORDS, LIMB_BASES, OBJECT_SYNONYMS
+from bridge_hri.interpret.local.normalize import COMMON_ENGLISH
 from bridge_hri.landmarks import CHAINS, GROUPS, Landmarks, part_of, split_side
 from bridge_hri.scene import Scene
 
@@ -274,6 +275,7 @@ def scene_info(scene: Scene, labels: Sequence[str | None]) -> SceneInfo:
             for form in _plurals(syn):  # ("remote control": the remote's "clicker" too)
                 if name not in objects.setdefault(form, []):
                     objects[form].append(name)
+    _add_compound_heads(objects, lms.names, surface)
     traj = scene.trajectory
     stages = _stages(labels, traj.x, traj.f, person, lms)
     return SceneInfo(lms, tuple(labels), lms.visited_side(labels), visited, person, stages,
@@ -283,6 +285,44 @@ def scene_info(scene: Scene, labels: Sequence[str | None]) -> SceneInfo:
                      tuple(dict.fromkeys(w for n in lms.names if is_body(n)
                                          for w in re.findall(r"[a-z]+", n.lower())
                                          if w not in ("left", "right") and len(w) >= 3)))
+
+
+_INFLECTED = re.compile(r"(?:ing|ings|less|let|lets|ness|ment|ments|ship|day|days)$")
+_SUFFIXES = frozenset((  # second halves that only inflect ("counting")
+    "ing", "ings", "less", "let", "lets", "day", "days", "ness", "ment", "ments", "able", "ful",
+    "ship", "ion", "ions", "ling", "ward", "wards", "ish", "ism", "ist", "ity", "age", "ery",
+    "est", "ers", "ies", "per", "pers",
+))
+# first halves that are words of the request itself ("turn it down" is not the turntable)
+_NOT_HEADS = frozenset((
+    "turn", "talk", "play", "work", "stand", "take", "make", "back", "push", "pull", "lift",
+    "press", "wipe", "wash", "rest", "over", "under", "down", "with", "side", "hold", "keep",
+    "move", "slow", "fast", "hard", "soft", "light", "high", "wind",
+))
+
+
+def _add_compound_heads(objects: dict[str, list[str]], names: Sequence[str],
+                        surface: frozenset[str]) -> None:
+    """"the handle" for the "handlebar", "the foot plates" for a "footrest": a name's word made
+    of two common words goes by its first too, where nothing else in the scene does."""
+    found: dict[str, list[str]] = {}
+    for name in names:
+        if is_body(name):
+            continue
+        for t in re.findall(r"[a-z]+", name.lower()):
+            if _INFLECTED.search(t):
+                continue  # "reading glasses", "cordless drill": no compound there
+            for i in range(4, len(t) - 2):
+                a, b = t[:i], t[i:]
+                if a in COMMON_ENGLISH and b in COMMON_ENGLISH and not a.endswith("s") \
+                        and b not in _SUFFIXES and a not in _NOT_HEADS and a not in surface \
+                        and a not in BODY_WORDS:
+                    for form in _plurals(a):
+                        if name not in found.setdefault(form, []):
+                            found[form].append(name)
+    for form, owners in found.items():
+        if form not in objects:
+            objects[form] = owners
 
 
 _CACHE: dict[tuple[int, int], tuple[Scene, tuple[str | None, ...], SceneInfo]] = {}
