@@ -303,8 +303,9 @@ _NOT_HEADS = frozenset((
 
 def _add_compound_heads(objects: dict[str, list[str]], names: Sequence[str],
                         surface: frozenset[str]) -> None:
-    """"the handle" for the "handlebar", "the foot plates" for a "footrest": a name's word made
-    of two common words goes by its first too, where nothing else in the scene does."""
+    """"the handle" for the "handlebar", "the letter" for the "letterbox": a name's word made of
+    two common words goes by its first too, where nothing else in the scene does (and that first
+    half is no body word, surface or word of a request)."""
     found: dict[str, list[str]] = {}
     for name in names:
         if is_body(name):
