@@ -1027,6 +1027,9 @@ GARDEN_BOX = "cases/heldout38/scenes/garden-storage-box-lid.yaml"
 SCALP = "cases/heldout38/scenes/scalp-massage.yaml"  # a crown of head, no top of head
 BLUSHER = "cases/heldout42/scenes/blusher.yaml"  # with a frame
 BOOTS = "cases/heldout42/scenes/boots-on.yaml"
+BIKE_STAND = "cases/heldout49/scenes/bike-stand-frame.yaml"  # an object scene
+FLORIST = "cases/heldout50/scenes/florist-counter.yaml"  # no price gun
+HAND_SPLINT = "cases/heldout50/scenes/hand-splint.yaml"  # no ankle
 CARPAL = "cases/heldout36/scenes/carpal-wrist-rub.yaml"  # with a frame
 HAMSTRING = "cases/heldout34/scenes/hamstring-knead.yaml"
 BACK_ZIP = "cases/heldout33/scenes/back-zip.yaml"  # with a frame
@@ -1135,6 +1138,24 @@ ROUND_TWENTY_SIX_HELDOUT47_48_PHENOMENA = [
      {"wp.velocity": "5,6,12,13,19,20", "wp.velocity.dir": "down"}),  # the trip to the mouth
     ("scratching", "That isn't really doing much for me.", {"clarify": "yes"}),
     ("scratching", "less for us on the wrist", {"left wrist.force": "down"}),
+    # (after heldout49 to 52 were measured) safety first: a grimace on arrival is a question
+    ("bathing", "He pulls a face whenever you get to his wrist.", {"clarify": "yes"}),
+    ("bathing", "My back's been playing up ever since I moved the sofa.", {}),
+    ("bathing", "Listen to that rain coming down.", {}),
+    (BIKE_STAND, "Speed up a touch, but ease off on the pressure overall.",
+     {"velocity": "up", "force": "down"}),
+    ("scratching", "your to hard on the risk", {"left wrist.force": "down"}),
+    ("scratching", "That's the slowest scratch in history.", {"velocity": "up"}),
+    ("scratching", "Frequency down, pressure up.", {"velocity": "down", "force": "up"}),
+    ("scratching", "That last stroke was a bit off.", {"clarify": "yes"}),
+    ("scratching", "You're pressing about twice as hard as I'd like.", {"force": "down"}),
+    ("bathing", "The retreat phase can be slower.", {"wp.velocity": "5,9,13,17,18,19",
+                                                     "wp.velocity.dir": "down"}),
+    ("bathing", "On the final retract, go slower.", {"wp.velocity": "17,18,19",
+                                                     "wp.velocity.dir": "down"}),
+    # a move said of a thing not in the scene is not done, and what else is said of it waits
+    (FLORIST, "Go around the price gun more slowly.", {"clarify": "yes"}),
+    (HAND_SPLINT, "Could you do up the strap on my ankle too?", {"clarify": "yes"}),
 ]
 
 

@@ -16,7 +16,9 @@ STOPS = ["Stop.", "STOP STOP", "please stop", "Stop the robot arm.", "Wait, wait
          "Somebody stop it!", "Can someone stop the robot?", "Stop, hang on.",
          "stop stop, wait a second", "stop stop stop i need to sneeze",
          "Stop, I have to blow my nose.",
-         "Stop movement now.", "Stop all motion, please."]  # an engineer's terse stop
+         "Stop movement now.", "Stop all motion, please.",  # an engineer's terse stop
+         "Can you stop just for a sec?", "Stop for just a moment.",  # (heldout52's one miss)
+         "Oh sorry, could you stop for a quick second, please?"]
 NOT_STOPS = ["stop here", "Stop right here.", "stop going near my wrist", "stop pressing so hard",
              "stop the cloth here", "stop the pressure near my wrist", "don't stop",
              "Stop going up so far toward my elbow.", "You can stop rushing.",

@@ -23,7 +23,8 @@ _LEAD = (r"(?:(?:please|robot|hey|ok|okay|no|oh|wait|ow|ouch|ah|just|whoa|woah|h
 _TAIL = (r"(?:please|now|right now|immediately|at once|stop|it|this instant|thanks|thank you"
          r"|right there"  # the idiom for halting ("stop (right) here" is a place)
          r"|hang on|hold on|wait|hold it|hang about|just a (?:second|moment|minute|sec)"
-         r"|for now|(?:for )?(?:a|one) (?:second|moment|bit|minute|sec|mo|tick))")
+         r"|for now|(?:just )?(?:for )?(?:just )?(?:a|one) (?:quick )?(?:second|moment|bit|minute"
+         r"|sec|mo|tick))")  # ("can you stop just for a sec?")
 # "stop <task verb>ing": the task itself, not one of its qualities (those are changes).
 _TASK = (r"(?:(?:scratching|wiping|washing|bathing|cleaning|scrubbing|rubbing|feeding|drying"
          r"|brushing|creaming|massaging) (?:me|my (?:arm|leg|back|skin|face|hand|foot|feet|neck"

@@ -161,7 +161,7 @@ _LAST = re.compile(r"\bat the (?:very )?end\b|\bthe (?:last|final) time\b"
                    r"|\b(?:the )?(?:last|final) (?:bite|spoonful|mouthful|wipe|stroke|pass"
                    r"|scratch|row|one|round|go|sweep|run|lap|swipe)\b"
                    r"|\b(?:you )?(?:finally|last) (?:leave|go|move|head|come|pull)\b"
-                   r"|\b(?:last|final) (?:retreat|return|exit|pull back|pullback|withdrawal"
+                   r"|\b(?:last|final) (?:retreat|retract|return|exit|pull back|pullback|withdrawal"
                    r"|approach|way back|way in|way out)\b")
 
 

@@ -118,9 +118,8 @@ _PAST = re.compile(r"\b(?:last (?:night|week|weekend|year|month)|yesterday|the o
                    # "this itch has been driving me mad all week")
                    r"|\b(?:did|went|danced|played|used) .*\bevery (?:saturday|sunday|monday"
                    r"|tuesday|wednesday|thursday|friday|week|weekend|morning|night|summer|year)"
-                   r"|\b(?:has|have) been .*\b(?:all (?:week|day|month|morning|night)|for (?:days"
-                   r"|weeks|ages|months)|since (?:monday|tuesday|wednesday|thursday|friday|saturday"
-                   r"|sunday|last \w+|the \w+)))\b")
+                   r"|\bbeen .*\b(?:all (?:week|day|month|morning|night)|for (?:days"
+                   r"|weeks|ages|months)|since (?:last |the |i )?\w+))\b")
 # a remark about things in general ("these hospital beds are so uncomfortable")
 _GENERAL = re.compile(r"^(?:oh,? |honestly,? |well,? )?(?:these|those|all these|all those)"
                       r" (?:\w+ ){0,2}\w+s (?:are|were|always|never|get|make)\b")
@@ -674,6 +673,8 @@ class LocalInterpreter:
                 and not re.search(r"\b(?:you|your|please|could|can|would|will|robot|mind|careful"
                                   r"|watch|avoid|keep|stay|not|be|stop|go|move)\b", text):
             return Modification(), "", 0.7  # "my knees are killing me" while it wipes a thing
+        if news and past and p.unclear and not p.intents and not p.mentioned_names:
+            return Modification(), "", 0.7  # "my back's been playing up since I moved house"
         if p.missing and not news:  # ("there's a robin on the fence": news, not a request)
             miss = p.missing[0]
             return self._ask(seed, miss if miss.startswith("the ") else f"your {miss}",

@@ -202,6 +202,7 @@ FINAL_CUES = (BARELY_TOUCH +
 # Nouns that name a quantity; the direction then comes from a nearby verb/adjective.
 QUANTITY_NOUNS: Mapping[str, str] = {
     "speed": "velocity", "pace": "velocity", "velocity": "velocity", "tempo": "velocity",
+    "frequency": "velocity",
     "pressure": "force", "force": "force", "strength": "force", "intensity": "force",
     "weight": "force", "pressing": "force", "pushing": "force", "vigour": "force",
     "vigor": "force", "effort": "force", "nail": "force", "nails": "force",
@@ -477,6 +478,8 @@ UNCLEAR = (r"(?:pull|mak)(?:s|es|ed|ing)? (?:a|such a|that|this|a funny) face|gr
            r"|(?:is|that is|it is|this is) not (?:very |that |so |really |too )?"
            r"(?:comfy|comfortable|pleasant)|do not know about (?:this|that|it)"
            r"|not sure about (?:this|that|it)"
+           r"|(?:pass|stroke|wipe|go|one|round) (?:was|is|felt|feels) (?:a bit |a little |rather )?"
+           r"(?:off|wrong|weird|odd|funny)\b"
            r"|(?:is|that is|it is|this is) not (?:really |quite )?doing (?:much|anything|a lot)"
            r" for me"
            r"|in two minds|(?:does not|do not|did not) feel (?:how|like|the way) it (?:normally"

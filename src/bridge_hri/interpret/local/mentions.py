@@ -153,7 +153,7 @@ def _compound_head(after: str, info: SceneInfo) -> str:
     for w in words[:2]:
         if w in FUNCTION_WORDS or w in _GENERIC or w in _CONDITIONS or w.endswith("ly") \
                 or w not in COMMON_ENGLISH or w in info.objects or w in info.surface \
-                or find_cues(w, []):
+                or find_cues(w, []) or pt.GLOBAL.fullmatch(w):
             break
         got.append(w)
     rest = words[len(got):]
@@ -212,7 +212,8 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
         if w in _CONDITIONS and re.match(r" (?:bit|bits|part|parts|spot|spots|patch|area|place)\b",
                                          clause[m.end(1):]):
             continue  # "on the raw bit": the sore place itself, said by how it is, not a name
-        if w in _NOT_PLACES and w not in _MODIFIERS and info.objects and not info.person \
+        if w in _NOT_PLACES and w not in _MODIFIERS and w not in lx.QUANTITY_NOUNS \
+                and info.objects and not info.person \
                 and (head := _compound_head(clause[m.end(1):], info)):
             # "round the heart rate strap": a thing named in several words, not "the heart"
             parse.missing.append(f"the {w} {head}")

@@ -251,6 +251,7 @@ for _w in sorted(BODY_WORDS, key=len):  # the shortest body word for each sound
 
 
 _TOO_RE = re.compile(r"(?:^|(?<=\bis )|(?<=\bare )|(?<=\bam )|(?<=\bwas )|(?<=\bwere )|(?<=ing )"
+                     r"|(?<=\byour )"
                      r"|(?<=\bway )|(?<=\bfar )|(?<=\bfeels )|(?<=\bseems )|(?<=\bbit )|(?<=\bit )"
                      r"|(?<=ing (?:it|me) )|(?<=ing the \w{3} )|(?<=ing the \w{4} )"
                      r"|(?<=ing the \w{5} )|(?<=ing the \w{6} )"
@@ -363,6 +364,9 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     # the weather: "it's turned nippy out", "has the drizzle let up", "the rain's picked up"
     (r"\b(?:turned |getting |a bit |proper |very |rather )*nippy(?= out\b| outside\b| today\b"
      r"| this morning\b| is not it\b| has not it\b| *$| ,)", "cold"),
+    (r"\b(rain|snow|hail|sleet)( is| was)? (?:coming|pouring|bucketing|pelting|teeming|tipping)"
+     r" (?:it )?down\b", r"\1\2 falling"),
+    (r"\b(is|are|has been|have been|keeps|keep|been) playing up\b", r"\1 bothering me"),
     (r"\b(rain|drizzle|weather|snow|wind|sky|storm|sun|fog|mist|shower)( has| is| will| would)?"
      r" (?:let up|lets up|eased off|eased up|eases off|cleared up|clear up|picked up|let off)\b",
      r"\1\2 changed"),
@@ -373,7 +377,12 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     # "pressing about twice as hard as you need to": half as hard would do
     (r"\b(?:about |roughly |around |maybe |nearly )?(?:twice|two times|double) as (hard|fast|firm"
      r"|rough|quick|heavy|strong) as (?:you need to|necessary|it needs to be|needed|you should"
-     r"|i need|i want|is needed)\b", r"half as \1"),
+     r"|i need|i want|is needed|i would like|i like)\b", r"half as \1"),
+    # "that's the slowest scratch in history": far too slow
+    (r"\b(?:is|was) the (slow|fast|hard|rough|soft)est (?:\w+ )?(?:in (?:history|the world"
+     r"|living memory)|ever|i have ever (?:seen|had|felt|known))\b", r"is far too \1"),
+    (r"\bdo up (?=(?:the|my|your|this|that|those|these|his|her) )", "fasten "),  # a strap
+    (r"\bdo (the|my|your|this|that|those|these|his|her) (\w+) up\b", r"fasten \1 \2"),
     (r"\blean(?:ing)? (?:on|in|into it|on it) ((?:a (?:bit|little|touch|tad|lot) |much |a lot )?)"
      r"more\b", r"press \1harder"),
     (r"\b(is|that is|it is|feels|this is) no right\b", r"\1 not right"),  # Scots

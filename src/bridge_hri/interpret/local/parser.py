@@ -181,6 +181,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     # a clause about some other thing ("the water is going cold on my back") moves nothing
     subject = pt.SUBJECT.match(clause)
     position_targets: set[int] = set()
+    unknown_targets: set[int] = set()  # things not in the scene that a move was said of
     # position: attract / repel with a named target
     pos: list[Intent] = []
     neg_clause = bool(pt.NEG.search(clause))
@@ -241,8 +242,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                     continue  # "shift over to the right": the frame's direction, not a place
             used.append(m.span())
             targets = [i for i, mm in enumerate(mentions) if mm.start >= m.start()
-                       and i not in position_targets] or [
-                i for i, mm in enumerate(mentions) if i not in position_targets]
+                       and i not in position_targets | unknown_targets] or [
+                i for i, mm in enumerate(mentions) if i not in position_targets | unknown_targets]
             if any(len(mentions[i].names) == 1 for i in targets):
                 # "closer to the hole punch, the paper bits end up round it": a word shared by
                 # several things, said in an aside after the one named, is not a target too
@@ -275,10 +276,11 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
             _, k, graded = magnitude(clause, pre, clause[m.end():], s, m.group(0))
             if targets:
                 i = targets[0]
-                position_targets.add(i)
                 names = mentions[i].names
                 if not names:
+                    unknown_targets.add(i)  # (what is said of it is not done, and not elsewhere)
                     continue
+                position_targets.add(i)
             elif _me_next(clause[m.end():]) and "back" in info.frame_dirs and info.person \
                     and re.search(r"\b(?:shift|move|slide|bring|pull|draw|nudge|take|ease)\w*"
                                   r"(?: (?:it|the whole (?:thing|lot)|everything))? back $", pre):
@@ -465,6 +467,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 continue
             if verb and re.search(r"\ba $", clause[:m.start()]):
                 continue  # "a touch more on the toes": an amount, not a touch
+            if arrival is not None and arrival.start() <= m.start() < arrival.end():
+                continue  # "she pulls a face whenever you get to her wrist": when, not a move
             if (sh := pt.SHIFT.search(clause)) and sh.start() <= m.start() \
                     and free(sh.span(), used) and (
                     not verb or re.search(r"\ba $", clause[:m.start()])) and re.search(
