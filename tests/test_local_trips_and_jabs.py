@@ -1156,6 +1156,9 @@ ROUND_TWENTY_SIX_HELDOUT47_48_PHENOMENA = [
     # a move said of a thing not in the scene is not done, and what else is said of it waits
     (FLORIST, "Go around the price gun more slowly.", {"clarify": "yes"}),
     (HAND_SPLINT, "Could you do up the strap on my ankle too?", {"clarify": "yes"}),
+    ("feeding", "The return stroke to the bowl can be quicker.",
+     {"wp.velocity": BACK_TRIP, "wp.velocity.dir": "up"}),
+    ("scratching", "That's real hard.", {"force": "down"}),  # "real" for "really"
 ]
 
 

@@ -382,6 +382,8 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b(?:is|was) the (slow|fast|hard|rough|soft)est (?:\w+ )?(?:in (?:history|the world"
      r"|living memory)|ever|i have ever (?:seen|had|felt|known))\b", r"is far too \1"),
     (r"\bdo up (?=(?:the|my|your|this|that|those|these|his|her) )", "fasten "),  # a strap
+    (r"\breal (?=(?:slow|fast|quick|hard|rough|gentle|soft|firm|heavy|light|close|far)\b)",
+     "really "),  # "it's real slow"
     (r"\bdo (the|my|your|this|that|those|these|his|her) (\w+) up\b", r"fasten \1 \2"),
     (r"\blean(?:ing)? (?:on|in|into it|on it) ((?:a (?:bit|little|touch|tad|lot) |much |a lot )?)"
      r"more\b", r"press \1harder"),

@@ -186,7 +186,7 @@ STAGES = (
                    r"(?= (?:nice and |really |very |a (?:bit|little|lot|touch) |much |more |even "
                    r"|so )*(?:slow|slowly|slower|quick|quickly|quicker|fast|faster|gently|gentle"
                    r"|gentler|carefully|steadily|smoothly)\b)"
-                   r"|(?:the )?(?:return|homeward|way back) legs?"
+                   r"|(?:the )?(?:return|homeward|way back) (?:legs?|strokes?|journeys?|runs?)"
                    r"|^(?:the |a |your |on the )?return(?: trip| journey| run)?"
                    r"(?= to (?:the |my |your )?(?!normal|usual|how|what|before|where)\w)"
                    r"|(?:on|during) (?:the |your )?(?:retract|retraction|pull back|pullback|exit)\b"
