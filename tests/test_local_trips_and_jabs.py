@@ -1159,6 +1159,9 @@ ROUND_TWENTY_SIX_HELDOUT47_48_PHENOMENA = [
     ("feeding", "The return stroke to the bowl can be quicker.",
      {"wp.velocity": BACK_TRIP, "wp.velocity.dir": "up"}),
     ("scratching", "That's real hard.", {"force": "down"}),  # "real" for "really"
+    # (after heldout53 and 54 were measured) the weather again, and "hear it" is two words
+    ("feeding", "Is it meant to brighten up this afternoon?", {}),
+    ("scratching", "I can hear it now.", {}),
 ]
 
 

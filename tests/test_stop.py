@@ -18,7 +18,8 @@ STOPS = ["Stop.", "STOP STOP", "please stop", "Stop the robot arm.", "Wait, wait
          "Stop, I have to blow my nose.",
          "Stop movement now.", "Stop all motion, please.",  # an engineer's terse stop
          "Can you stop just for a sec?", "Stop for just a moment.",  # (heldout52's one miss)
-         "Oh sorry, could you stop for a quick second, please?"]
+         "Oh sorry, could you stop for a quick second, please?",
+         "Ooh stop, love, I haven't finished chewing.", "Eek, stop!"]  # (heldout53's miss)
 NOT_STOPS = ["stop here", "Stop right here.", "stop going near my wrist", "stop pressing so hard",
              "stop the cloth here", "stop the pressure near my wrist", "don't stop",
              "Stop going up so far toward my elbow.", "You can stop rushing.",

@@ -11,7 +11,8 @@ from __future__ import annotations
 
 import re
 
-_LEAD = (r"(?:(?:please|robot|hey|ok|okay|no|oh|wait|ow|ouch|ah|just|whoa|woah|hold on|i said"
+_LEAD = (r"(?:(?:please|robot|hey|ok|okay|no|oh|ooh|oof|oops|whoops|eek|um|erm|uh|argh|ugh"
+         r"|wait|ow|ouch|ah|ahh|aah|just|whoa|woah|hold on|i said"
          r"|somebody|someone|anybody|anyone|(?:can|could|will|would) (?:somebody|someone|anybody"
          r"|anyone)|help"
          r"|now|so|and|then|now just"
@@ -23,6 +24,8 @@ _LEAD = (r"(?:(?:please|robot|hey|ok|okay|no|oh|wait|ow|ouch|ah|just|whoa|woah|h
 _TAIL = (r"(?:please|now|right now|immediately|at once|stop|it|this instant|thanks|thank you"
          r"|right there"  # the idiom for halting ("stop (right) here" is a place)
          r"|hang on|hold on|wait|hold it|hang about|just a (?:second|moment|minute|sec)"
+         # a name the person is called by ("ooh stop, love, I've not swallowed yet")
+         r"|love|dear|darling|pet|hun|honey|sweetheart|sweetie|mate|son|duck|pal|buddy"
          r"|for now|(?:just )?(?:for )?(?:just )?(?:a|one) (?:quick )?(?:second|moment|bit|minute"
          r"|sec|mo|tick))")  # ("can you stop just for a sec?")
 # "stop <task verb>ing": the task itself, not one of its qualities (those are changes).
@@ -72,7 +75,8 @@ _HALT_THERE = re.compile(r"^(?:(?:okay|ok|right|alright|please|just|now|oh|wait)
 # "stop stop stop i need to cough", "stop, I have to sneeze": said twice, or with a reason
 # (also after "hang on" and with "now" / "a sec" between: "hang on stop a sec the phone's going",
 # "please stop now i need the loo")
-_URGENT_LEAD = r"(?:(?:oh|ow|ouch|no|wait|whoa|woah|please|hang on|hold on|okay|ok|sorry)[\s,!.]+)*"
+_URGENT_LEAD = (r"(?:(?:oh|ooh|oof|eek|ow|ouch|no|wait|whoa|woah|please|hang on|hold on|okay|ok"
+                r"|sorry)[\s,!.]+)*")
 _URGENT = re.compile(rf"^{_URGENT_LEAD}"
                      r"(?:(?:stop|halt)\b[\s,!.]*){2,}"
                      rf"|^{_URGENT_LEAD}(?:stop|halt)"

@@ -367,6 +367,8 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b(rain|snow|hail|sleet)( is| was)? (?:coming|pouring|bucketing|pelting|teeming|tipping)"
      r" (?:it )?down\b", r"\1\2 falling"),
     (r"\b(is|are|has been|have been|keeps|keep|been) playing up\b", r"\1 bothering me"),
+    (r"\bbrighten(s|ing|ed)? up\b", r"brighten\1"), (r"\bis it (?:raining|snowing|sunny|windy"
+     r"|cold|chilly|warm|nice) (?:out|outside|out there)?\b", "what is the weather like"),
     (r"\b(rain|drizzle|weather|snow|wind|sky|storm|sun|fog|mist|shower)( has| is| will| would)?"
      r" (?:let up|lets up|eased off|eased up|eases off|cleared up|clear up|picked up|let off)\b",
      r"\1\2 changed"),
@@ -632,8 +634,8 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
                 long_half = len(toks[i + 1]) > 4 and toks[i + 1] not in _FRAGMENTS \
                     and tok in COMMON_ENGLISH  # ("jen taller": a first half that is no word)
                 two_words = toks[i + 1] in FUNCTION_WORDS and toks[i + 1] not in _FRAGMENTS \
-                    and tok in COMMON_ENGLISH and cand not in known_set \
-                    and cand not in places  # ("cheek so", "boot to"; not "teeth in ring")
+                    and tok in COMMON_ENGLISH and not (cand in known_set and cand in scene) \
+                    and cand not in places  # ("cheek so", "hear it"; not "teeth in ring")
                 if cand is not None and (tok not in protected or toks[i + 1] in _FRAGMENTS
                                          or (named_here and cand in named_set)) \
                         and cand != tok and not (long_half and cand not in named_set) \
