@@ -49,14 +49,18 @@ _NUM_WORDS = {"two": 2.0, "three": 3.0, "four": 4.0, "five": 5.0, "six": 6.0, "s
 # Words that flip a cue: "not so fast", "less hard", "stop rushing", "too fast".
 NEGATIONS = ("not", "never", "stop", "quit", "without", "nor")
 
+# Said of the motion, complaints of speed that hold their own way (so also in FINAL_CUES below)
+IN_A_RUSH = r"(?:a bit of a|such a|a real|all a|in a|in such a|too much of a) (?:rush|hurry)"
+# "it's all a bit rushed", "kind of rushed" (not "I don't feel rushed")
+RUSHED = (r"(?<!not )(?<!never )(?:is|are|feels|feel|seems|seem|was|all|bit|little|of|so|too"
+          r"|very) rushed")
+
 # Quantity cues: (regex, quantity, sign). sign +1 means "more of it" (faster, harder, closer,
 # up), -1 "less of it". Complaint words ("too fast") flip the sign in the parser.
 VELOCITY_CUES: tuple[tuple[str, int], ...] = (
     (r"in (?:about |roughly |around )?half the time", +1),
-    (r"(?:a bit of a|such a|a real|all a|in a|in such a|too much of a) (?:rush|hurry)", -1),
-    # "it's all a bit rushed", "kind of rushed": said of the motion, a complaint
-    (r"(?<!not )(?<!never )(?:is|are|feels|feel|seems|seem|was|all|bit|little|of|so|too|very)"
-     r" rushed", -1),
+    (IN_A_RUSH, -1),
+    (RUSHED, -1),
     (r"(?:take|taking|takes) (?:twice|double) as long", -1),
     # "stop at the bowl a bit longer", "take longer over it": more time there, i.e. slower
     (r"(?:a (?:bit|little|touch|tad|moment|second) |much |a lot |a few seconds )?longer"
@@ -194,9 +198,7 @@ FINAL_CUES = (BARELY_TOUCH +
               r"|" + LESS_OF_IT + "|" + PRESSING_TOO_MUCH +
               r"|like a (?:snail|turtle|tortoise)|snail pace|sluggish|" + JAB + "|" + MASH +
               r"|heavy handed|" + UNBREAKABLE +
-              r"|(?:a bit of a|such a|a real|all a|in a|in such a|too much of a) (?:rush|hurry)"
-              r"|(?<!not )(?<!never )(?:is|are|feels|feel|seems|seem|was|all|bit|little|of|so"
-              r"|too|very) rushed"
+              r"|" + IN_A_RUSH + "|" + RUSHED +
               r"|(?:can ?not|barely|hardly|scarcely|do not|can only just) feel"
               r" (?:(?:the|your|this|that) )?\w+")
 # Nouns that name a quantity; the direction then comes from a nearby verb/adjective.

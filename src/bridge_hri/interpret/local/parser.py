@@ -66,6 +66,10 @@ _STROKES = re.compile(r"\b(?:strokes?|wipes?|pass|passes|sweeps?|rubs?|runs?|tri
                       r"|moves|circles|going|coming|way|bit|part)\s+$")
 _TIME_LEAD = re.compile(r"^(?:once|when|after|as soon as|the moment) (?:i|i have|i am|i have got"
                         r"|it is|it has|the \w+ is|the \w+ has)\b")
+# "that itch is really deep": what the person feels, said as the reason for a change
+_FELT = re.compile(r"^(?:oh,? |well,? )?(?:the|that|this|my) (?:itch|knot|ache|pain|tension"
+                   r"|tightness|soreness|stiffness) (?:is|feels|seems|goes) (?:\w+ )?"
+                   r"(?:deep|strong|bad|intense|hard)\b")
 # "hug the handle a bit tighter", "come in a bit tighter to the wrist" (not "a good bit tighter")
 _HUGGED = re.compile(r"\b(?:hug|cling|stick|keep|stay|get|go|tuck|come|move|work)(?:s|es|ed|ing"
                      r"|ging|ting|ged)?\b.*\btight(?:er|ly)?$")
@@ -96,10 +100,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     if stage_span is not None:
         inside = sorted((mm for mm in mentions if stage_span[0] <= mm.start < stage_span[1] + 16),
                         key=lambda mm: mm.start)
-        for later in (m for n, rx in pt.STAGES if n == stage and not inside
-                      for m in rx.finditer(clause, stage_span[1])):
-            # "bring it in more slowly when you first come at my feet": the same stage said
-            # again, with its place
+        # "bring it in more slowly when you first come at my feet": the same stage said again,
+        # with its place
+        for later in ([] if inside else (m for n, rx in pt.STAGES if n == stage
+                                         for m in rx.finditer(clause, stage_span[1]))):
             inside = [mm for mm in mentions if later.start() <= mm.start < later.end() + 16]
             if inside:
                 if stage_span in used:
@@ -469,9 +473,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 continue  # "a touch more on the toes": an amount, not a touch
             if arrival is not None and arrival.start() <= m.start() < arrival.end():
                 continue  # "she pulls a face whenever you get to her wrist": when, not a move
-            if (sh := pt.SHIFT.search(clause)) and sh.start() <= m.start() \
-                    and free(sh.span(), used) and (
-                    not verb or re.search(r"\ba $", clause[:m.start()])) and re.search(
+            if not verb and (sh := pt.SHIFT.search(clause)) and sh.start() <= m.start() \
+                    and free(sh.span(), used) and re.search(
                         r"\b(?:the|your|my) (?:left|right)$|(?:left|right)wards?$", sh.group(0)):
                 continue  # "shift to the left a touch on my shoulder blade": which way, there
             after = [i for i, mm in enumerate(mentions) if mm.start >= m.end()]
@@ -563,10 +566,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         final = noun or pt.FINAL.fullmatch(clause[a:b]) is not None
         if pt.THIRD_PARTY.match(clause) and not (final and not noun):
             continue  # "my son drives too fast", "I used to run fast" ("I can't feel it" is ours)
-        if re.match(r"^(?:oh,? |well,? )?(?:the|that|this|my) (?:itch|knot|ache|pain|tension"
-                    r"|tightness|soreness|stiffness) (?:is|feels|seems|goes) (?:\w+ )?"
-                    r"(?:deep|strong|bad|intense|hard)\b", clause) \
-                and b <= clause.find(" is ") + 20:
+        if (felt := _FELT.match(clause)) and b <= felt.end():
             continue  # "that itch is really deep, you can dig in harder": why, not how hard
         other = pt.OTHER_SUBJECT.match(clause)
         if other and other.end() <= a and other.group(1) not in pt.MOTION_SUBJECTS \
