@@ -1165,6 +1165,85 @@ ROUND_TWENTY_SIX_HELDOUT47_48_PHENOMENA = [
 ]
 
 
+HEEL_PADS = "cases/heldout51/scenes/heel-pad-dressing.yaml"  # right heel, then left: 7, 8 between
+CAST = "cases/heldout51/scenes/cast-edge-care.yaml"  # hand, then elbow: 7, 8 between
+ROUND_TWENTY_SEVEN_TRANSFER_PHENOMENA = [
+    # the moves from one place worked on to the next are a stage of their own, and its places
+    # are not where the change goes
+    (HEEL_PADS, "Be quicker going from one foot to the other.",
+     {"wp.velocity": "7,8", "wp.velocity.dir": "up"}),
+    (HEEL_PADS, "Don't dawdle when you switch over to the other foot.",
+     {"wp.velocity": "7,8", "wp.velocity.dir": "up"}),
+    (HEEL_PADS, "Slow down moving across from the right heel to the left.",
+     {"wp.velocity": "7,8", "wp.velocity.dir": "down"}),
+    (HEEL_PADS, "Going back and forth between my feet, go faster.",
+     {"wp.velocity": "7,8", "wp.velocity.dir": "up"}),
+    (CAST, "Slower when you move from my thumb over to my elbow.",
+     {"wp.velocity": "7,8", "wp.velocity.dir": "down"}),
+    # ... but between two places on the person is a place, and so is a trip to the person
+    (HEEL_PADS, "Gentler between my toes.", {"right toes.force": "down",
+                                             "left toes.force": "down"}),
+    ("feeding", "Slower going from the bowl to my mouth.",
+     {"wp.velocity": "5,6,12,13,19,20", "wp.velocity.dir": "down"}),
+    ("feeding", "Faster heading from my mouth to the bowl.",
+     {"wp.velocity": BACK_TRIP, "wp.velocity.dir": "up"}),
+]
+
+
+HEARING = "cases/heldout55/scenes/hearing-aids.yaml"  # one aid in each ear, the right first
+TICKETS = "cases/heldout55/scenes/station-ticket-machine.yaml"  # a "touch screen"
+BROWS = "cases/heldout56/scenes/brow-groom.yaml"
+BED_RAIL = "cases/heldout56/scenes/hospital-bed-rail.yaml"  # wiping the rail; an IV pole
+ROUND_TWENTY_SEVEN_HELDOUT55_56_PHENOMENA = [
+    # overshooting toward a place is too close to it
+    (BROWS, "You're wandering too far out toward my temple.", {"right temple.attract": "down"}),
+    (BROWS, "Go less far towards my temple.", {"right temple.attract": "down"}),
+    # a name said to the robot between a complaint and its fix does not part them
+    ("feeding", "You're digging that spoon into me lips, pet. Softer.", {"mouth.force": "down"}),
+    # "a touch" is an amount, even where a thing is called a touch screen
+    (TICKETS, "Lighter, just a touch.", {"force": "down"}),
+    (TICKETS, "Slow down by the touch screen.", {"touch screen.velocity": "down"}),
+    # a plural place worked on each side is both sides; so is the head
+    (HEARING, "Gentler in my ears, please.", {"right ear.force": "down",
+                                              "left ear.force": "down"}),
+    (HEARING, "Softer in my ear.", {"right ear.force": "down"}),
+    # what it is doing, then how: a complaint
+    ("scratching", "It's rubbing a little bit hard.", {"force": "down"}),
+    ("bathing", "You're wiping a bit fast.", {"velocity": "down"}),
+    # turning a quantity back is turning it down; pushing down more is more force
+    ("bathing", "Could you wind the pace back a little?", {"velocity": "down"}),
+    ("bathing", "Bring the pressure back up.", {"force": "up"}),
+    ("bathing", "Press down slightly more.", {"force": "up"}),
+    # a quick trip back to the start once the work is done is the last retreat, faster
+    (TICKETS, "Zip back to the start once you're done.",
+     {"wp.velocity": "24,25", "wp.velocity.dir": "up"}),
+    # a place's own verb: leaving it, said with how fast, is the retreat from it
+    (HEARING, "Come away from my ear more gently.", {"wp.velocity": "8,9,10,11,12",
+                                                     "wp.velocity.dir": "down"}),
+    (HEARING, "Come away from my ear a little.", {"right ear.attract": "down"}),
+    # out from a place is away from it; skimming a place is too close to it
+    (HEARING, "Stay further out from my cheek.", {"right cheek.attract": "down"}),
+    (HEARING, "You're grazing my cheek.", {"right cheek.attract": "down"}),
+    # "come in lower" is a way to go; "father back" was heard for further back
+    (HEARING, "Come in a touch lower.", {"shift": "down"}),
+    (HEARING, "tuck it father back please", {"shift": "back"}),
+    # how close it is, said of how it feels, is no move
+    (BROWS, "Slower, I don't like anything that close to my eyes.", {"velocity": "down"}),
+    ("feeding", "You're getting awful close to my face, ease back.", {"mouth.attract": "down"}),
+    ("feeding", "Bring it up to my gob.", {"mouth.attract": "up"}),
+    # the rail being wiped is the surface, not the pole; a drip stand is the IV pole
+    (BED_RAIL, "A bit lighter along the rail.", {"force": "down"}),
+    (BED_RAIL, "Keep clear of the drip stand.", {"IV pole.attract": "down"}),
+    # after a step up the arm, "above the elbow" says how far
+    ("bathing", "Go further up my arm, above the elbow.", {"left shoulder.attract": "up"}),
+    # stories and one's own doings are no requests; a multiple of the "seed" is of the speed
+    ("scratching", "You know, we used to have a cat that scratched the sofa like this.", {}),
+    ("scratching", "Sorry, I was just sneezing.", {}),
+    ("bathing", "go at double the seed", {"velocity": "up"}),
+    ("bathing", "That's not the thing I was after.", {"clarify": "yes"}),
+]
+
+
 @pytest.mark.parametrize("utterance", ["It was her wrist he meant, not the elbow.",
                                        "It's my wrist, not the elbow."])
 def test_it_is_this_place_not_that_one_moves_the_last_change(utterance: str) -> None:
@@ -1271,6 +1350,19 @@ def test_a_contact_force_in_newtons_is_the_factor_to_it() -> None:
     *ROUND_TWENTY_FOUR_HELDOUT41_42_PHENOMENA,
     *ROUND_TWENTY_FIVE_HELDOUT43_44_PHENOMENA,
     *ROUND_TWENTY_SIX_HELDOUT47_48_PHENOMENA,
+    *ROUND_TWENTY_SEVEN_TRANSFER_PHENOMENA,
+    *ROUND_TWENTY_SEVEN_HELDOUT55_56_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)
+
+
+def test_negative_opens_a_correction_and_better_before_of_a_place_undoes() -> None:
+    # "negative" is a radio operator's "no", not a name called out to someone else
+    slower = ("Slower by the bowl.", "bowl:\n    velocity: 1/2.0\nOkay.")
+    r = ask("feeding", "Negative, I meant by my mouth.", (slower,))
+    assert effects(r) == {"bowl.velocity": "up", "mouth.velocity": "down"}
+    # it was better there before: the change there, undone
+    gentler = ("Softer in my right ear.", "right ear:\n    force: 1/2.0\nOkay.")
+    assert effects(ask(HEARING, "No, it was better in that ear before.", (gentler,))) == {
+        "right ear.force": "up"}

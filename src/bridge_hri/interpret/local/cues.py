@@ -53,9 +53,13 @@ def polarity(prefix: str, suffix: str, sign: int, cue: str = "") -> int | None:
 
 
 _BASE_ADJ = re.compile(r"slow|fast|quick|hard|rough|firm|strong|heavy|soft|gentle|light|weak")
-_GRADED_TAIL = re.compile(r"(?:^|\b(?:still|but|now|yet|and|okay|hmm|um|it|this|that)) "
-                          r"(?:(?:a bit|a little|kind of|rather|quite|pretty|very|really|somewhat"
-                          r"|slightly|a tad|a touch|way|all|just|is all|is just|is) )+$")
+_GRADE = (r"a bit|a little|kind of|rather|quite|pretty|very|really|somewhat|slightly|a tad"
+          r"|a touch|way|all|just|is all|is just|is")
+_GRADED_TAIL = re.compile(r"(?:^|\b(?:still|but|now|yet|and|okay|hmm|um|it|this|that))"
+                          r" (?:(?:" + _GRADE + r") )+$"
+                          # "it's scratching a little bit hard": what it does, and how
+                          r"|\b(?:it|this|that|you) (?:is|are) (?!going to\b)\w+ing"
+                          r" (?:(?:a little bit|" + _GRADE + r") )+$")
 _VERB = re.compile(r"\b(?:go|move|be|press|scratch|wipe|take|keep|stay|make|do|get|push|rub"
                    r"|scrub|feed|dust|clean|wash)\b")
 

@@ -124,7 +124,8 @@ _PAST = re.compile(r"\b(?:last (?:night|week|weekend|year|month)|yesterday|the o
 _GENERAL = re.compile(r"^(?:oh,? |honestly,? |well,? )?(?:these|those|all these|all those)"
                       r" (?:\w+ ){0,2}\w+s (?:are|were|always|never|get|make)\b")
 # a correction of the last turn: "no, I meant slower", "no, my elbow", "not there, my elbow"
-_CORRECTION = re.compile(r"^(?:(?:oh|um|er|ah|erm),? )*(?:(?:no|nope|nah|wrong|oops|sorry|not that"
+_CORRECTION = re.compile(r"^(?:(?:oh|um|er|ah|erm),? )*(?:(?:no|nope|nah|negative|wrong|oops|sorry"
+                         r"|not that"
                          r"|not there|correction|scratch that|scrap that)\b"
                          r"|not (?:my|the|your) \w+(?: \w+)?,)"
                          r"|\bi (?:(?:actually|really|just|did|think i|think i actually) )?(?:meant"
@@ -162,6 +163,7 @@ blast cor lordy jeepers
 mate buddy pal love darling sweetheart friend machine sir madam honey
 honestly seriously frankly really truly basically personally obviously clearly anyway oof ugh meh
 bless cripes golly goodness gracious heck drat
+negative affirmative roger copy correct incorrect wrong negatory
 man dude lad lass pet duck chuck hun hen boss chief petal flower nay naw ta righto
 och ach eh ay ey aw gah bah pah tsk pfft phew whew sheesh yeesh hmph
 sweetie dearie lovey hon babe poppet ducky treasure angel darlin doll sugar cariad mo bab
@@ -659,9 +661,14 @@ class LocalInterpreter:
             return self._ask(seed, kind="here", conf=0.6)
         if p.ack:
             return Modification(), "", 0.9
-        if re.match(r"(?:i|we) used to\b|did i (?:leave|turn|switch|lock|forget|put)\b", text) \
-                and not has_cue(text):
-            return Modification(), "", 0.7  # "I used to swim every morning": the past
+        if re.match(r"(?:(?:you know|y know|ya know|so|well|oh|anyway|honestly|actually"
+                    r"|mind you),? )*"
+                    r"(?:(?:i|we) used to\b|did i (?:leave|turn|switch|lock|forget|put)\b"
+                    r"|(?:(?:sorry|oops|excuse me|pardon me|pardon),? )?i (?:was|am) just"
+                    r" \w+ing\b)",
+                    text) and not has_cue(text):
+            return Modification(), "", 0.7  # "I used to swim every morning": the past; "sorry,
+            # I was just clearing my throat": what the person did, not a request
         other = pt.OTHER_SUBJECT.match(text)
         past = bool(_PAST.search(text)) and not has_cue(text)
         news = (not p.unclear or past) and (past or not any(w.split()[-1] in lx.BODY_WORDS

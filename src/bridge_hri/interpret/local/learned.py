@@ -11,7 +11,9 @@ sets (``cases/``), never from a set still held back, with two linear models over
   ``pos_toward``, ``pos_away``, ``pos_dir`` (independent sigmoids).
 
 Features are the words and word pairs of the repaired utterance with every landmark mention
-replaced by ``lm`` (so "my wrist" and "the toaster" read alike), plus what the rules saw (intents,
+replaced by ``lm`` (so "my wrist" and "the toaster" read alike), the same with words replaced by
+their classes (``data/word_clusters.txt``: groups of words of like meaning, from a sentence
+encoder, so a word no tuning case used still says something), plus what the rules saw (intents,
 a reference to the last change, a question pending). The weights ship as ``data/frame.npz``; the
 training sets and a digest of their files are recorded in it so a stale model is caught by a test.
 Scoring an utterance is a few dozen dictionary lookups and one small sum: tens of microseconds.
@@ -34,15 +36,31 @@ from numpy.typing import NDArray
 
 from bridge_hri.interpret.local.cues import find_stage, has_cue
 from bridge_hri.interpret.local.intent import Intent, Parse
+from bridge_hri.interpret.local.lexicon import BODY_WORDS
 from bridge_hri.interpret.local.magnitude import grade
+from bridge_hri.interpret.local.patterns import MOTION_SUBJECTS
 from bridge_hri.interpret.local.scope import SceneInfo
 
 OUTCOMES = ("change", "clarify", "ignore", "no_change", "stop")
 EFFECTS = ("vel_up", "vel_down", "for_up", "for_down", "pos_toward", "pos_away", "pos_dir")
 MODEL_PATH = Path(__file__).parent / "data" / "frame.npz"
+CLUSTERS_PATH = Path(__file__).parent / "data" / "word_clusters.txt"
 
 _WORD = re.compile(r"[a-z']+|\d+")
 FloatArray = NDArray[np.float64]
+
+
+@lru_cache(maxsize=1)
+def word_classes() -> dict[str, tuple[str, str]]:
+    """Each common word's coarse and fine class (``tools/make_word_clusters.py``)."""
+    out: dict[str, tuple[str, str]] = {}
+    if CLUSTERS_PATH.is_file():
+        for line in CLUSTERS_PATH.read_text(encoding="utf-8").splitlines():
+            if line and not line.startswith("#"):
+                w, a, b = line.split()
+                out[w] = (f"c1:{a}", f"c2:{b}")
+    return out
+
 
 
 def features(text: str, p: Parse, *, pending: bool, prior: bool) -> list[str]:
@@ -55,6 +73,17 @@ def features(text: str, p: Parse, *, pending: bool, prior: bool) -> list[str]:
     seq = ["<s>", *toks, "</s>"]
     out = set(toks)
     out.update(f"{a}_{b}" for a, b in itertools.pairwise(seq))
+    # each word's classes, and each pair with one word by its fine class: what was learned of
+    # "bruised" and "sore" carries to "battered", a word no tuning case used
+    classes = word_classes()
+    for w in toks:
+        if (c := classes.get(w)) is not None:
+            out.update(c)
+    for a, b in itertools.pairwise(seq):
+        if (cb := classes.get(b)) is not None:
+            out.add(f"{a}_{cb[1]}")
+        if (ca := classes.get(a)) is not None:
+            out.add(f"{ca[1]}_{b}")
     flags = {"#pending": pending, "#prior": prior, "#unclear": p.unclear,
              "#missing": bool(p.missing), "#int": bool(p.intents), "#cue": has_cue(text)}
     out.update(k for k, on in flags.items() if on)
@@ -174,9 +203,17 @@ def _fresh(effect: str, text: str, p: Parse, info: SceneInfo) -> Intent | None:
     return Intent(quantity, sign, k, graded)
 
 
+# "some gravy has run down my chin": news of another thing, never a request to rescue
+_OTHER_THING = re.compile(r"^(?:some|the|a|my|this|that|our|his|her) (?:\w+ )?(\w+)"
+                          r" (?:has|have|had|is|are|was|were|keeps|got|gone|went|ran|run)\b")
+
+
 def rescue(frame: Frame, text: str, p: Parse, info: SceneInfo) -> list[Intent] | None:
     """Intents for an utterance the rules found no request in, when the model is sure of one."""
     want = frame.sure_change(RESCUE_LEVEL)
+    other = _OTHER_THING.match(text)
+    if other and other.group(1) not in MOTION_SUBJECTS and other.group(1) not in BODY_WORDS:
+        return None
     if not want or p.missing or p.blocked or has_cue(text):
         return None  # (a speed or force word the rules read and made nothing of was negated or
         # reported: "no faster than this", "she said I walk too fast")

@@ -70,8 +70,9 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
     (r"(?:race|racing|dash|dashing|charge|charging|shoot|shooting|zoom|zooming|whizz|whizzing"
      r"|scoot|scooting|bolt|bolting)(?= off\b)", +1),  # "don't race off afterwards"
     (r"(?:whizz|whiz|zip|zoom|nip|shoot|dash|scoot|race)(?:es|zes|s|ing|zing|ping|ting)?"
-     r" (?:straight |right )?(?:back (?:out|off|away|home)|back(?= to)|off|away|out)\b"
-     r"(?! from\b)", +1),  # (not "scoot away from it a smidge": a move away from a place)
+     r"(?: (?:straight |right )?(?:back (?:out|off|away|home)|off|away|out)\b(?! from\b)"
+     r"|(?= (?:straight |right )?back to\b))", +1),
+    # (not "scoot away from it a smidge": a move away from a place; the trip back is the stage's)
     (r"speed (?:it |things |this )?(?:up|along)|(?:zip|zipping|whizz|whizzing|zoom|zooming|race"
      r"|racing|breeze|breezing) (?:along|past|through|by)|hurry(?: up)?|rush(?:ing|ed)?"
      r"|pick up the pace|hurr(?:ying|ied|ies)(?= me| us| him| her)"
@@ -137,8 +138,8 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
     # negated: "don't drag on it like that")
     (r"(?:(?:dragg?|tugg?)(?:ing|s|ed)? (?:on|at)|pull(?:ing|s|ed)? at)"
      r"(?= (?:it|them|that|this|my|the|your)\b)", -1),
-    (r"(?:press|push)(?:ing)?(?: (?:a|a bit|a little|a tad|a touch|slightly|just|somewhat|much"
-     r"|a lot|way|bit|little|tad|touch|notch))+ (?:more|harder|firmer|deeper)"
+    (r"(?:press|push)(?:ing)?(?: (?:down|in))?(?: (?:a|a bit|a little|a tad|a touch|slightly|just"
+     r"|somewhat|much|a lot|way|bit|little|tad|touch|notch))+ (?:more|harder|firmer|deeper)"
      r"(?! \w+ly| gentl| soft| light)", +1),
     (r"(?:press|push)(?:ing)?(?: (?:a|a bit|a little|a tad|a touch|slightly|just|somewhat|much"
      r"|a lot|way|bit|little|tad|touch|notch))* (?:less|lighter|softer)", -1),
@@ -228,7 +229,8 @@ NOUN_DOWN = (r"(?<!and a )half|halve|a third of|thirds?|quarters?"
              r"|turn down|bring down|halve|minimi[sz]e|lighten|ease")
 
 # Position cues.
-ATTRACT = (r"closer|nearer|close|near|toward(?:s)?|approach|in closer|come in|move in|get in"
+ATTRACT = (r"closer|nearer|(?<!this )(?<!that )close|near|toward(?:s)?|approach|in closer|come in"
+           r"|move in|get in"
            r"|lean in|stay (?:on|with)|focus (?:on|more on)|concentrate on|more on|over to"
            r"|go to|move to|aim for|head (?:for|to)")
 REPEL = (r"crowd(?:ing|s)?(?= (?:the|my|your|his|her) )|"  # "don't crowd the cuff"
@@ -239,6 +241,7 @@ REPEL = (r"crowd(?:ing|s)?(?= (?:the|my|your|his|her) )|"  # "don't crowd the cu
          r"|leave (?:the|my|that|this|your) (?:\w+ ){1,2}alone|skip|miss(?: out)?(?= (?:the|my))"
          r"|pull(?:ing)? (?:\w+ ){0,2}back|short of|stop before"
          r"|further from|farther from|(?:long|good|fair|safe|decent) way (?:away )?from"
+         r"|(?:further|farther|well|right) out from"
          r"|back off|back away|keep (?:your |some )?distance"
          r"|give me (?:some |more )?(?:space|room)|avoid|keep clear|clear of"
          r"|(?:keep|stay) (?:well |nicely |right )clear"
@@ -255,13 +258,14 @@ REPEL = (r"crowd(?:ing|s)?(?= (?:the|my|your|his|her) )|"  # "don't crowd the cu
          r"(?= (?:the|my|your) \w+(?: \w+)? (?:about|around|over|aside|out of the way)\b)"
          r"|barg\w* into|blunder\w* into|crash\w* into"
          r"|(?:hitting|bumping|knocking|banging|bashing|catching"
-         r"|clipping|scraping|brushing against)"
+         r"|clipping|scraping|brushing against|(?<!only )(?<!just )(?<!barely )skimming|grazing)"
          r"(?= (?:(?:right|straight|smack) (?:on|onto) (?:the point of )?)?(?:my|the|your|into"
          r"|against) )"
          r"|(?:poking|jabbing|prodding)(?= (?:my|your) )"
          r"|crowding|crowd(?:s|ed)? (?:me|my)|(?:right )?up (?:in|into) my face|in(?:to)? my face"
          r"|on top of me|breathing down"
-         r"|(?:a bit|a little|bit|quite|rather|very|really|awfully|pretty|a touch|kinda|kind of"
+         r"|(?:a bit|a little|bit|quite|rather|very|really|awfully|awful|pretty|a touch|kinda"
+         r"|kind of"
          r"|sort of|a tad) (?:close|near)"
          r"(?= (?:to|by)\b)|(?:further|farther|more) (?:back|away) from"
          r"|(?<!is )(?<!that )(?<!it )not (?:right|directly|exactly|straight) on"
@@ -273,6 +277,9 @@ REPEL = (r"crowd(?:ing|s)?(?= (?:the|my|your|his|her) )|"  # "don't crowd the cu
          r"|too close|so close|off (?:of )?my|distance|further away|farther away|not near"
          r"|(?:too|so) near|not (?:so|too|that) (?:close|near)"
          r"|(?:so|too|that|as) (?:far|deep)(?: in| into| inside)"
+         # "going too far out towards my temple", "not so far round toward my hip": overshooting
+         r"|(?:too|so|that|as|less) far(?: (?:out|over|round|around|across|in|up|down|along))?"
+         r" (?:toward|towards|to|into|onto|at)(?= (?:the|my|your|his|her) (?!left\b|right\b))"
          r"|(?<=\w )in (?:so|too|that) (?:far|deep)"
          r"|(?:more|some|a bit more|a little more|extra|enough) (?:space|room|clearance)"
          r"|give (?:me|it|my \w+|the \w+|your \w+)(?: \w+){0,3} (?:space|room|clearance|berth)")
@@ -294,6 +301,7 @@ BODY_WORDS: Mapping[str, str] = {
     "lower arm": "forearm", "elbow": "elbow", "elbows": "elbow", "upper arm": "upper arm",
     "bicep": "upper arm", "biceps": "upper arm", "arm": "arm", "arms": "arm",
     "shoulder": "shoulder", "shoulders": "shoulder", "mouth": "mouth", "lips": "mouth",
+    "gob": "mouth",
     "lip": "mouth", "face": "face", "chin": "chin", "cheek": "cheek", "cheeks": "cheek",
     "nose": "nose", "jaw": "jaw", "teeth": "teeth", "head": "head", "forehead": "forehead",
     "eyes": "eye", "eye": "eye", "eyebrow": "eyebrow",
@@ -311,7 +319,8 @@ BODY_WORDS: Mapping[str, str] = {
     "shoulderblade": "shoulder blade", "calf": "calf", "calves": "calf", "kneecap": "knee",
     "kneecaps": "knee", "knee cap": "knee",
     "heel": "foot", "heels": "foot", "sole": "foot", "instep": "foot", "toe": "toes",
-    "big toe": "toes", "shins": "shin", "shinbone": "shin", "thighs": "thigh",
+    "big toe": "toes", "big toes": "toes", "little toes": "toes", "shins": "shin",
+    "shinbone": "shin", "thighs": "thigh",
     "thumb": "fingers", "thumbs": "fingers", "knuckles": "hand", "knuckle": "hand",
     "palms": "hand", "armpit": "shoulder", "collarbone": "shoulder", "temple": "forehead",
     "brow": "forehead", "eyebrows": "eyebrow", "nostrils": "nose", "chins": "chin",
@@ -353,6 +362,7 @@ OBJECT_SYNONYMS: Mapping[str, tuple[str, ...]] = {
     "fridge": ("refrigerator",), "refrigerator": ("fridge",), "kettle": ("jug",),
     "latch": ("catch", "handle", "lock"), "handle": ("knob",), "knob": ("handle",),
     "rail": ("rod", "pole", "bar"), "rod": ("rail", "pole"), "pole": ("rail", "rod"),
+    "iv": ("drip",),
     "curtain": ("curtains", "drapes"), "curtains": ("curtain", "drapes"),
     "sofa": ("couch", "settee"), "couch": ("sofa", "settee"), "chair": ("seat",),
     "seat": ("chair",), "pillow": ("cushion",), "cushion": ("pillow",),
@@ -387,7 +397,8 @@ UNDO = (r"undo|un do|(?:maybe|perhaps|actually|on second thoughts?),? not(?: (?:
         r"|take (?:that|it) back(?! down| up| a little| a bit| slightly| some)"
         r"|put (?:that|it|things|everything) back(?= *$|,| please| then| again| the way| how| as"
         r"| to how| to the way| like)"
-        r"|i did not mean (?:that|it)|(?:that is|that was|it is) not what i (?:meant|wanted|said)"
+        r"|i did not mean (?:that|it)|(?:that is|that was|it is) not (?:what|the \w+) i"
+        r" (?:meant|wanted|said|am after|was after|had in mind|asked for)"
         r"|let us not do that"
         r"|(?:go|get|put it) back to (?:how|the way) (?:fast|quick|slow|hard|firm|gentle|soft)"
         r" (?:you were|it was)(?: going| pressing| doing it)?(?: before)?"
@@ -399,7 +410,8 @@ UNDO = (r"undo|un do|(?:maybe|perhaps|actually|on second thoughts?),? not(?: (?:
         r"|(?:go|change it|set it) back to (?:how|the way|what) it was"
         r"|(?:back to|like) (?:before|how it was|the way it was|normal)|the way it was|as it was"
         r"|go back to before|i changed my mind|ignore (?:that|what i said)|disregard (?:that|it)"
-        r"|(?:was|it was) better before"
+        r"|(?:was|it was|it felt|that was|that felt) better (?:(?:on|at|in|with|near|around|round"
+        r"|by|for) (?:that|this|the|my|your) \w+ )?before"
         r"|(?:liked|preferred|prefer) (?:it )?(?:better )?(?:before|the"
         r" way it was|how it was)|(?:change|put|set|turn) it back|back the way it was"
         r"|(?:put|set|turn|bring|change|take|get) (?:it|that|this|things|everything|the \w+)"
@@ -417,7 +429,9 @@ UNDO = (r"undo|un do|(?:maybe|perhaps|actually|on second thoughts?),? not(?: (?:
 RESET = (r"(?:how|the way|where|what) (?:it|things|everything|you|they) (?:was|were|started"
          r"|used to be)(?: \w+)? (?:at the (?:very )?(?:beginning|start)|originally|to begin with"
          r"|at first|in the first place|when we started)"
-         r"|back to (?:the )?(?:very )?(?:beginning|start|original)(?! of)(?= *$| please|,)"
+         r"|(?<!zip )(?<!whizz )(?<!whiz )(?<!nip )(?<!dash )(?<!rush )(?<!hurry )(?<!scoot )"
+         r"(?<!zoom )(?<!pop )"  # ("zip back to the start" once done: the trip, quicker)
+         r"back to (?:the )?(?:very )?(?:beginning|start|original)(?! of)(?= *$| please|,)"
          r"|back to square one|(?:start|begin) (?:again |over )?from scratch"
          r"|undo (?:everything|all (?:of )?(?:that|it|those|them|the changes|my changes))"
          r"|all the way back(?= *$| to (?:how|the way|the start|the beginning|normal))"

@@ -291,6 +291,9 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
             taken.append((m.start(), m.end()))
             continue
         lit = info.body_part(word, side) if word != base and word not in GROUPS else []
+        if not lit and " " in word and word.endswith("s"):  # "the big toes": each big toe
+            lit = [n for sd in ((side,) if side else ("left", "right"))
+                   for n in info.landmarks.resolve(word[:-1], sd)]
         if word in ("arm", "arms") and re.search(r"\bunder(?:neath)? (?:my|the|your) $",
                                                    clause[:m.start()]):
             lit = info.body_part("armpit", side)  # "under my arm": the armpit, if it is one
@@ -300,6 +303,12 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
             # (a group word, "back", "leg", not "knee"; "over my head" pulling a jumper over
             # the head onto the chest and waist is the head)
         names = tuple(lit or info.body_part(base, side))  # "thumb": the thumb, if it is one
+        if not side and not lit and (word in (f"{base}s", f"{base}es") or base in ("head", "face")
+                                     or (base, word) in (("foot", "feet"), ("tooth", "teeth"))):
+            pair = [*info.body_part(base, "left"), *info.body_part(base, "right")]
+            if {split_side(n)[0] for n in pair if n in info.visited} >= {"left", "right"}:
+                names = tuple(dict.fromkeys(pair))  # "in my ears" fitting one aid in each: both
+                # of them; "my head" going to each ear: the whole head
         called = ()
         if not names and not side and not re.match(r" of\b", clause[m.end():]):
             names = called = _part_called(info, word)  # "at the back": the back of the head
@@ -374,6 +383,8 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                 nxt = clause[m.end():].split(maxsplit=1)
                 whole = [n for n in onames if nxt and f"{w} {nxt[0]}" in n.lower()]
                 heads = {n.lower().split()[-1] for n in onames}
+                if not whole and prv == ["a"] and w in _GRADE_NOUNS:
+                    continue  # "ease off just a touch": how much, not the "touch screen"
                 if not whole and w not in heads and (w in lx.SHIFT_DIRS or w in _TOOLS
                                                      or w in lx.QUANTITY_NOUNS):
                     continue  # "to the left" is not the "left cuff"; "the iron" is the tool;
@@ -389,6 +400,10 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                 parse.mentioned.append(mm.word)
                 parse.mentioned_names.extend(n for n in mm.names if n not in parse.mentioned_names)
     return out
+
+
+_GRADE_NOUNS = frozenset(("touch", "tad", "bit", "hair", "notch", "fraction", "smidge", "shade",
+                          "lot", "little", "wee"))
 
 
 def own_scope(clause: str, info: SceneInfo) -> bool:

@@ -270,6 +270,13 @@ _YOUR_RE = re.compile(r"\byour (?!(?:thing|things|ring|morning|evening|wedding|b
 _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b(?:and )?on top of (?:that|this|it all)(?= *(?:$|,)| please\b)", ""),  # "as well"
     (r"\bslow(s|ing|ed)? right down\b", r"slow\1 down a lot"),  # "slowing right down"
+    # heard "twice the seed": the speed, where a multiple asks for one
+    (r"\b(twice|double|triple|treble|half|halve|times) the (?:seed|speech|spied|sped)\b",
+     r"\1 the speed"),
+    # heard "move it father back": further, where a way follows
+    (r"\bfather (?=(?:back|up|down|away|in|out|along|over|forward|left|right|off)\b)", "further "),
+    # "come in a little lower": the way to go, not closer
+    (r"\bcome in (?=(?:a (?:little|bit|touch|tad) |slightly |just )?(?:lower|higher)\b)", "go "),
     (r"\bat (?:this|that|any|the) rate\b(?! of)", " "),  # an idiom, not the speed ("the rate")
     (r"\ba way from\b", "away from"), (r"\bweight back\b", "way back"),  # heard so
     (r"\b(speed|pace|force|pressure) (?:halved|cut in half)\b", r"half the \1"),
@@ -286,6 +293,9 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
      r" (down|back) (?:a|one) (?:notch|peg|touch|tad|smidge)\b", "turn it down a little"),
     (r"\b(?:bring|take|knock|tone|dial|turn|ease) (?:it|that|things|everything|this)"
      r" (down|back) another (?:notch|peg|touch|tad|smidge|bit)\b", "less again"),
+    # "dial the speed back twenty percent", "knock the pace back a bit": turned down
+    (r"\b(dial|wind|knock|turn|bring|take|ease|pull|scale|roll|tone|ratchet|throttle)"
+     r" (the|your) (speed|pace|pressure|force|velocity) back\b(?! up\b)", r"\1 \2 \3 down"),
     (r"\bput (?:your|some|a bit of|a little|more|real) (?:back|muscle|weight|effort)"
      r"(?: into it| in it| into this)?", "harder"),
     # a noun idiom for force is the noun "pressure"; bare or with "some" it asks for more
@@ -454,6 +464,8 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
 _TAKE_OFF_RE = re.compile(r"\b(?:take|knock|shave|cut|trim|drop)(?: about| maybe| roughly)?"
                           r" (\d+ percent|a (?:bit|little|touch|third|quarter|tad)|half)"
                           r" off (?:of )?(?:the |your )?(pressure|force|speed|pace)\b")
+_VOCATIVE_RE = re.compile(r"\s+,\s+(?:my )?(?:love|lovey|dear|dearie|mate|pet|hon|honey|darling"
+                          r"|sweetheart|sweetie|duck|ducky|chuck|pal|buddy)(?=\s+,\s|\s*$)")
 _ROUGHLY_RE = re.compile(r"\broughly (?=(?:a|an|one|two|three|four|half|twice|double|triple"
                          r"|the same|as|by|\d+)\b)")
 
@@ -480,6 +492,8 @@ def basic(text: str) -> str:
         t = rx.sub(rep, t)
     t = _ROUGHLY_RE.sub("about ", t)  # "roughly a third faster": a hedge, not rough handling
     t = _YOUR_RE.sub("you are ", t)  # heard "your pressing too hard"
+    t = _VOCATIVE_RE.sub(" , ", t)  # "against me lips, love. gentler": the name said to the
+    # robot is no clause of its own, so the "gentler" after it still follows the lips
     t = " ".join(t.split())
     t = re.sub(r"^(?:, )+|(?: ,)+$", "", re.sub(r"(?:, )+,", ",", t)).strip(" ,")
     t = t.replace(" ,", ",")

@@ -87,6 +87,25 @@ def _scoped(it: Intent, ref: Intent) -> Intent:
     return replace(it, where=ref.where, names=ref.names, stage=ref.stage, waypoints=ref.waypoints)
 
 
+_PAST = re.compile(r"(?:and |just |right |so )?(above|below|beneath|past|beyond)"
+                   r" (?:the|my|his|her|your) ")
+
+
+def _past_step(clause: str, info: SceneInfo, last: Intent) -> str | None:
+    """After a step up or down the body, "above the elbow" / "past my knee": the place one step
+    on from the one named, that way; None when the clause says no such thing."""
+    m = _PAST.match(clause)
+    if m is None or last.mode != "step":
+        return None
+    probe = Parse()
+    find_mentions(clause, info, probe)
+    if not probe.mentioned_names:
+        return None
+    way = -1 if m.group(1) in ("below", "beneath") else 1 if m.group(1) == "above" \
+        else 1 if last.direction == "up" else -1
+    return info.landmarks.step(probe.mentioned_names[0], way)
+
+
 def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> list[Intent]:
     measured = distance(clause)  # "move 2 cm left": the length, then the words without it
     if measured is not None:
@@ -97,7 +116,9 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     all_mentions = list(mentions)
     stage_spans = [stage_span] if stage_span is not None else []
     stage_target: tuple[str, ...] = ()
-    if stage_span is not None:
+    if stage == "transfer" and stage_span is not None:  # its places say where it goes between
+        mentions = [mm for mm in mentions if not stage_span[0] <= mm.start < stage_span[1]]
+    elif stage_span is not None:
         inside = sorted((mm for mm in mentions if stage_span[0] <= mm.start < stage_span[1] + 16),
                         key=lambda mm: mm.start)
         # "bring it in more slowly when you first come at my feet": the same stage said again,
@@ -120,10 +141,16 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 and re.fullmatch(r" (?:up |over |across )?(?:to|toward|towards)"
                                  r" (?:my |the |your |her |his )?",
                                  clause[inside[0].end:inside[1].start]):
-            # "the leg from the bowl to my mouth": the trip to the second place
-            mentions = [mm for mm in mentions if mm is not inside[0]]
-            inside = inside[1:]
-            dest = re.search(r"to (?:my |the |your |her |his )?$", clause[:inside[0].start])
+            # "the leg from the bowl to my mouth": the trip to the second place; but "from my
+            # mouth to the bowl" is the trip away from the person
+            if set(inside[0].names) & set(info.person) \
+                    and not set(inside[1].names) & set(info.person):
+                mentions = [mm for mm in mentions if mm is not inside[1]]
+                inside = inside[:1]
+            else:
+                mentions = [mm for mm in mentions if mm is not inside[0]]
+                inside = inside[1:]
+                dest = re.search(r"to (?:my |the |your |her |his )?$", clause[:inside[0].start])
         if inside and dest:
             stage_target = inside[0].names
             if stage == "approach" and re.match(r"from\b", dest.group(0)):
@@ -471,6 +498,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 continue
             if verb and re.search(r"\ba $", clause[:m.start()]):
                 continue  # "a touch more on the toes": an amount, not a touch
+            if m.group(0) == "close to" and re.search(r"\b(?:this|that) $", clause[:m.start()]):
+                continue  # "I get nervous with things this close to my eyes": how it is
             if arrival is not None and arrival.start() <= m.start() < arrival.end():
                 continue  # "she pulls a face whenever you get to her wrist": when, not a move
             if not verb and (sh := pt.SHIFT.search(clause)) and sh.start() <= m.start() \
@@ -785,6 +814,9 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                     comma_after.append(commas[i])
                     leads.append(False)
                     continue
+            if (step := _past_step(c, info, last)) is not None:
+                groups[-1][1][-1] = replace(last, names=(step,))  # "further up, past the elbow"
+                continue
             extra = _clause(f"near {c}", info, Parse(), raw_question) if last.where == \
                 "landmark" else []
             if last.where == "landmark" and not extra:
@@ -873,6 +905,13 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             # my lip": the lip is where the pushing is, not where to slow down)
             ref = nxt[0]
             groups[i] = (c, [_scoped(it, ref) for it in got])
+    for i in range(1, len(groups)):
+        c, got = groups[i]
+        prev = groups[i - 1][1]
+        if prev and len(got) == 1 and got[0].mode == "attract" and got[0].sign > 0 \
+                and (step := _past_step(c, info, prev[-1])) is not None:
+            prev[-1] = replace(prev[-1], names=(step,))  # "further up his arm, above the elbow":
+            groups[i] = (c, [])  # the step goes past the elbow, not to it
     intents = [it for _, got in groups for it in got]
     if any(it.ambiguous for it in intents) and _easing_apart(text):
         intents = [replace(it, ambiguous=False) for it in intents]

@@ -146,7 +146,25 @@ BODY = re.compile(_START + r"(?:(left|right|other)\s+)?(" + lx.body_word_pattern
 _SPEED_VERBS = ("zip", "whizz", "nip", "scoot", "zoom", "buzz", "shoot", "dash", "rush", "hurry",
                 "race", "whip", "pop", "zipping", "whizzing", "rushing", "hurrying", "racing",
                 "dashing", "zooming", "shooting")
+_PART = r"(?:left |right |other )?(?:" + lx.body_word_pattern() + r")(?: end| side)?"
+_OTHER = r"(?:the|my|your|her|his) (?:other|second|next)(?: one| \w+)?"
+_TRAVEL = (r"(?:go|goes|going|went|mov\w*|cross\w*|switch\w*|swap\w*|chang\w*|travel\w*"
+           r"|transfer\w*|head\w*|get|gets|getting|nip\w*|hop\w*|skip\w*|swing\w*|com\w*"
+           r"|shift\w*|jump\w*|zip\w*|whizz\w*|scoot\w*|pass\w*|work\w*)")
 STAGES = (
+    # the moves between two places worked on, neither the first approach nor the last retreat:
+    # "from one cheek to the other", "going across from my hand to the elbow end", "switching
+    # over to the other foot", "between the two feet"
+    ("transfer", rx(r"(?:from|between) (?:one|the one|the first|one of (?:my|the|your|her|his)"
+                    r" \w+)(?: \w+)? (?:over |across |round )?(?:to|and|onto|over to) " + _OTHER
+                    + r"|" + _TRAVEL + r"(?: (?:over|across|round|back|on))? (?:on)?to " + _OTHER
+                    + r"|" + _TRAVEL + r"(?: (?:over|across|round|back))? from (?:my|the|your"
+                    r"|her|his) " + _PART + r" (?:over |across |round |up |down )?(?:to|onto)"
+                    r" (?:(?:my|the|your|her|his) " + _PART + r"|the (?:left|right|other)\b)"
+                    # (not "wash between my toes": that is a place; moving between them is not)
+                    + r"|" + _TRAVEL + r"(?: (?:back and forth|to and fro|across|over))?"
+                    r" (?:in )?between (?:my|the|your|her|his|both|the two) (?:two )?"
+                    r"(?:" + lx.body_word_pattern() + r")")),
     # one run of the contact ("on the last pass"): first_or_last picks which
     ("contact", rx(r"(?:on|during|for|in|with) (?:the|your|each) (?:very )?(?:first|last|final"
                    r"|second|opening|closing) (?:pass|stroke|wipe|go|round|sweep|scratch|row|run"
@@ -164,6 +182,11 @@ STAGES = (
                    r"|cleaning|massaging|drying|polishing|dusting|brushing|creaming|shaving"
                    r"|touching|working) (?:part|bit|stage|itself)")),
     ("retreat", rx(r"on (?:the|your) way back (?:up|down)(?! to)"
+                   # "pull away from my ear more slowly": the leaving, said with how fast
+                   r"|^(?:and |then |please |just )?(?:pull|come|move|draw|lift|ease|back|get)"
+                   r" (?:away|off|back) from (?:my|the|your) \w+(?= (?:(?:a bit|a little|a lot"
+                   r"|a touch|a tad|much|even|way) )?(?:more )?(?:slowly|quickly|gently|faster"
+                   r"|slower|quicker|gentler)\b)"
                    r"|on the way back from (?:my|the|your) \w+"
                    r"|(?:when|while|as|whenever|once|if|after|where)"
                    r" (?:you are |you have |you |we are |we have |it is "
@@ -204,7 +227,13 @@ STAGES = (
                    r"|(?:whip|whisk|snatch|zip)\w* (?:it|the \w+) (?:away|back|off|out)"
                    r"|(?:whip|tak|bring|swing|carr|mov|zip|pull|send|whisk)\w* (?:it|the \w+) back"
                    r"(?= (?:down |over )?to )"
-                   r"|(?:nip|pop|zip|whizz|scoot|dash|hurr|whip|whisk)\w* back"
+                   # (the verb stays outside the stage: "you can whizz back to the start" is the
+                   # speed there)
+                   r"|(?:(?<=dash )|(?<=dashing )|(?<=hurry )|(?<=hurrying )|(?<=nip )|"
+                   r"(?<=nipping )|(?<=pop )|(?<=popping )|(?<=rush )|(?<=rushing )|"
+                   r"(?<=scoot )|(?<=scooting )|(?<=whip )|(?<=whipping )|(?<=whisk )|"
+                   r"(?<=whisking )|(?<=whiz )|(?<=whizz )|(?<=whizzing )|(?<=zip )|"
+                   r"(?<=zipping )|(?<=zoom )|(?<=zooming ))back"
                    r"(?= (?:down |over |up )?to )"
                    # ("don't hurry off": the stage is the "off", the hurrying is the speed)
                    r"|(?:(?<=rush )|(?<=rushing )|(?<=hurry )|(?<=hurrying )|(?<=dash )"
@@ -303,7 +332,9 @@ STAGES = (
                     r"|(?:getting|bringing|carrying) (?:it|that|the \w+|the food|food) over"
                     r"(?! to| there)"
                     r"|(?:reach\w*) (?:for|over to) (?:me|my \w+)"
-                    r"|(?:the )?(?:leg|trip|journey|run|move) from (?:the |my |your )?\w+"
+                    r"|(?:(?:the )?(?:leg|trip|journey|run|move)|going|moving|coming|getting"
+                    r"|heading|travelling|traveling|on (?:the|your) way)"
+                    r" from (?:the |my |your )?\w+"
                     r" (?:up |over |across )?(?:to|toward|towards)(?= \w)"
                     r"|(?:when|while|as|once|each time|every time) (?:you )?(?:first )?(?:bring"
                     r"|take|move|lift|carry)\w* (?:it|that|the \w+) (?:over |up |across )?"

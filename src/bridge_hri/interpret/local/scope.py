@@ -138,7 +138,8 @@ class SceneInfo:
 
 def _stages(labels: Sequence[str | None], x: np.ndarray, f: np.ndarray,
             person: Sequence[str], landmarks: Landmarks) -> dict[str, tuple[int, ...]]:
-    """approach / retreat / contact / start / end waypoints (from 1) around ``person``."""
+    """approach / retreat / contact / between / transfer / start / end waypoints (from 1) around
+    ``person``."""
     n = len(labels)
     # touching: at a body landmark, or pressing far from every landmark (mid-way along a long
     # stroke); pressing at an object (the bowl) is not touching the person
@@ -181,6 +182,8 @@ def _stages(labels: Sequence[str | None], x: np.ndarray, f: np.ndarray,
                 approach.add(k)
                 k -= 1
     cont = tuple(i + 1 for i in idx)
+    # the moves from one place worked on to the next: every run between two contacts
+    transfer = tuple(i + 1 for a, b in runs if a > 0 and b < n and idx for i in range(a, b))
     # the start is the lead-in before anything is touched or reached (the bowl, in feeding)
     first = min([i for i in range(n) if labels[i] is not None or f[i] > 0] + idx[:1], default=0)
     start = tuple(range(1, first + 1)) if first > 0 else tuple(range(1, min(n, 3) + 1))
@@ -189,6 +192,7 @@ def _stages(labels: Sequence[str | None], x: np.ndarray, f: np.ndarray,
     return {"approach": tuple(sorted(i + 1 for i in approach)),
             "retreat": tuple(sorted(i + 1 for i in retreat)), "contact": cont,
             "between": tuple(sorted(i + 1 for i in approach | retreat)),
+            "transfer": transfer or tuple(sorted(i + 1 for i in approach | retreat)),
             "start": start, "end": end}
 
 
@@ -272,6 +276,8 @@ def scene_info(scene: Scene, labels: Sequence[str | None]) -> SceneInfo:
                     objects[form].append(name)
         for syn in (*OBJECT_SYNONYMS.get(head, ()), *(s for t in toks if t != head
                                                     for s in OBJECT_SYNONYMS.get(t, ()))):
+            if syn in surface:
+                continue  # wiping a bed's rail, "the rail" is the rail, not the IV pole
             for form in _plurals(syn):  # ("remote control": the remote's "clicker" too)
                 if name not in objects.setdefault(form, []):
                     objects[form].append(name)

@@ -20,6 +20,7 @@ VERBOSITIES = ("full", "short", "silent")
 STAGE_PHRASES = {
     "approach": "on the way to you", "retreat": "on the way back", "contact": "while I'm working",
     "start": "at the start", "end": "toward the end", "between": "in between",
+    "transfer": "going from one spot to the next",
 }
 
 
