@@ -663,7 +663,8 @@ ROUND_EIGHTEEN_HELDOUT24_26_PHENOMENA = [
     (SCARF, "A touch snugger, please.", {"force": "up"}),
     (BANDAGE, "Looser, you're cutting off my circulation.", {"force": "down"}),
     (BANDAGE, "Stop squeezing my wrist so much.", {"right wrist.force": "down"}),
-    (BANDAGE, "When you're done, move away sharpish.", {"wp.velocity": "8,12,13,14",
+    # (once it is done, the leaving is the last one: round twenty-seven)
+    (BANDAGE, "When you're done, move away sharpish.", {"wp.velocity": "12,13,14",
                                                         "wp.velocity.dir": "up"}),
     # carrying it up to me, reaching for my arm: the approach
     ("feeding", "Carry it up to me more slowly.", {"wp.velocity": "5,6,12,13,19,20",
@@ -1244,6 +1245,60 @@ ROUND_TWENTY_SEVEN_HELDOUT55_56_PHENOMENA = [
 ]
 
 
+SHAMPOO_ROOTS = "cases/heldout57/scenes/dry-shampoo.yaml"  # a crown, a hairline; leaves at 21, 22
+KNEE_PHYSIO = "cases/heldout57/scenes/knee-physio.yaml"
+CAST_WASH = "cases/heldout58/scenes/forearm-cast-wash.yaml"
+PEW = "cases/heldout58/scenes/pew-book-ledge.yaml"  # no cross on it
+LUMBAR = "cases/heldout58/scenes/seated-lumbar-stretch.yaml"
+ROUND_TWENTY_SEVEN_HELDOUT57_58_PHENOMENA = [
+    # how someone is, then what to do: the change, everywhere
+    ("scratching", "She's got really delicate skin, so much gentler please.", {"force": "down"}),
+    # "kinda" grades a complaint; "one more notch" repeats
+    ("bathing", "It's still kinda slow.", {"velocity": "up"}),
+    # both quantities of one verb
+    ("bathing", "Lower the speed and the pressure.", {"velocity": "down", "force": "down"}),
+    ("bathing", "Ease it off a touch.", {"force": "down"}),
+    ("bathing", "Halve the wiping rate.", {"velocity": "down"}),
+    ("bathing", "Get your skates on.", {"velocity": "up"}),
+    # the crown is on the head, and "on top" is the crown where there is one
+    (SHAMPOO_ROOTS, "A little slower on top.", {"crown.velocity": "down"}),
+    (SHAMPOO_ROOTS, "Gentler on my crown.", {"crown.force": "down"}),
+    # once it is done, the leaving is the last one
+    (SHAMPOO_ROOTS, "Once you've finished, back away slower.",
+     {"wp.velocity": "21,22", "wp.velocity.dir": "down"}),
+    # the landing is the approach
+    (KNEE_PHYSIO, "Take it slower lowering onto my knee.",
+     {"wp.velocity": "1,2,6,7,11,12", "wp.velocity.dir": "down"}),
+    (KNEE_PHYSIO, "You come in onto my leg a bit fast.",
+     {"wp.velocity": "1,2,6,7,11,12", "wp.velocity.dir": "down"}),
+    # said of what it does, with a grade: a complaint
+    ("bathing", "You move a bit slow.", {"velocity": "up"}),
+    ("bathing", "It wipes a little bit hard.", {"force": "down"}),
+    # a place said with the change before it, and a reason after
+    (KNEE_PHYSIO, "Press in a bit more on the thigh, it's all knotted.",
+     {"right thigh.force": "up"}),
+    # a cry before a complaint and its fix
+    (CAST_WASH, "Ouch, my fingers are tender, softer there.", {"right fingers.force": "down"}),
+    # heard badly: a side, the upper arm, a dropped h
+    (LUMBAR, "gentler on the write hip", {"right hip.force": "down"}),
+    (CAST_WASH, "slower on the up her arm", {"right upper arm.velocity": "down"}),
+    (SHAMPOO_ROOTS, "gentler along the airline", {"hairline.force": "down"}),
+    # nothing tender there is no reason to be gentle
+    (SHAMPOO_ROOTS, "Quicker at the back of my head, nothing tender there.",
+     {"back of the head.velocity": "up"}),
+    # a thing not there, named with how it looks
+    (PEW, "Go round the small wooden bell slowly.", {"clarify": "yes"}),
+    # sharpish is quickly; no need to creep says the same again
+    ("scratching", "Come in sharpish at the start, no need to creep up on me.",
+     {"wp.velocity": "1,2", "wp.velocity.dir": "up"}),
+    # news of the birds; "before it gets dark" is no approach
+    ("feeding", "Oh look, the robins are back on the fence!", {}),
+    ("bathing", "Hurry up a bit, I'd like to be done before it gets dark.", {"velocity": "up"}),
+    # a place said alone, then what to do with it
+    ("bathing", "Wrist pressure, halve it.", {"left wrist.force": "down"}),
+]
+
+
 @pytest.mark.parametrize("utterance", ["It was her wrist he meant, not the elbow.",
                                        "It's my wrist, not the elbow."])
 def test_it_is_this_place_not_that_one_moves_the_last_change(utterance: str) -> None:
@@ -1352,6 +1407,7 @@ def test_a_contact_force_in_newtons_is_the_factor_to_it() -> None:
     *ROUND_TWENTY_SIX_HELDOUT47_48_PHENOMENA,
     *ROUND_TWENTY_SEVEN_TRANSFER_PHENOMENA,
     *ROUND_TWENTY_SEVEN_HELDOUT55_56_PHENOMENA,
+    *ROUND_TWENTY_SEVEN_HELDOUT57_58_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

@@ -53,13 +53,19 @@ def polarity(prefix: str, suffix: str, sign: int, cue: str = "") -> int | None:
 
 
 _BASE_ADJ = re.compile(r"slow|fast|quick|hard|rough|firm|strong|heavy|soft|gentle|light|weak")
-_GRADE = (r"a bit|a little|kind of|rather|quite|pretty|very|really|somewhat|slightly|a tad"
+_STATED = (r"(?:you|it) (?!(?:can|could|should|would|will|must|may|might|need|do|did|are|is"
+           r"|have to|better)\b)")  # "you come down ...": said of what it does, not asked
+_GRADE = (r"a bit|a little|kind of|kinda|sort of|sorta|rather|quite|pretty|very|really|somewhat"
+          r"|slightly|a tad"
           r"|a touch|way|all|just|is all|is just|is")
 _GRADED_TAIL = re.compile(r"(?:^|\b(?:still|but|now|yet|and|okay|hmm|um|it|this|that))"
                           r" (?:(?:" + _GRADE + r") )+$"
                           # "it's scratching a little bit hard": what it does, and how
                           r"|\b(?:it|this|that|you) (?:is|are) (?!going to\b)\w+ing"
-                          r" (?:(?:a little bit|" + _GRADE + r") )+$")
+                          r" (?:(?:a little bit|" + _GRADE + r") )+$"
+                          # "you come down onto my hand a bit quick": how it is done, said of it
+                          r"|^ ?" + _STATED + r"(?:\w+ ){1,6}(?:(?:a little bit|" + _GRADE
+                          + r") )+$")
 _VERB = re.compile(r"\b(?:go|move|be|press|scratch|wipe|take|keep|stay|make|do|get|push|rub"
                    r"|scrub|feed|dust|clean|wash)\b")
 
@@ -71,7 +77,8 @@ def described(prefix: str, cue: str, suffix: str = "") -> bool:
             and not _REQUEST.search(suffix):
         return True  # "bit rough, that"
     return bool(_BASE_ADJ.fullmatch(cue) and _GRADED_TAIL.search(" " + pre)
-                and not _VERB.search(prefix) and not _REQUEST.search(prefix + " " + suffix))
+                and (not _VERB.search(prefix) or re.match(r"\s*" + _STATED, prefix))
+                and not _REQUEST.search(prefix + " " + suffix))
 
 
 _REQUEST = re.compile(r"\b(?:please|could|can|would|will|should|try|want|like|need)\b")
@@ -165,6 +172,8 @@ _LAST = re.compile(r"\bat the (?:very )?end\b|\bthe (?:last|final) time\b"
                    r"|\b(?:the )?(?:last|final) (?:bite|spoonful|mouthful|wipe|stroke|pass"
                    r"|scratch|row|one|round|go|sweep|run|lap|swipe)\b"
                    r"|\b(?:you )?(?:finally|last) (?:leave|go|move|head|come|pull)\b"
+                   r"|\b(?:when|once|after) (?:you are|you have|you) (?:all )?(?:done|finished)\b"
+                   r"|\bback to where you (?:started|began|came from)\b"
                    r"|\b(?:last|final) (?:retreat|retract|return|exit|pull back|pullback|withdrawal"
                    r"|approach|way back|way in|way out)\b")
 

@@ -96,7 +96,8 @@ _BARE_NEARER = re.compile(r"^(?:and |but |no,? |yes,? |ooh,? |oh,? )*(?:(?:a bit
                           r"| than before| than this)*$")
 _CARRY_ON = re.compile(r"\b(?:keep going|carry on|continue|go on|keep it up)\b")
 # a statement of what is somewhere, with no request in it
-_NEWS = re.compile(r"^(?:oh,? |look,? |hey,? )?(?:there is|there are|there was|there were|i see"
+_NEWS = re.compile(r"^(?:oh,? |look,? |hey,? )*(?:there is|there are|there was|there were|i see"
+                   r"|the \w+ (?:is|are) back\b"  # "oh look, the cardinals are back at the feeder"
                    r"|is that (?:the|my|a|our|someone|somebody|anyone) ?\w*"
                    r"|(?:that|it) (?:will|must|might|would) be (?:the|my|our) \w+"
                    r"|i saw|i can see|someone is|somebody is|the \w+ is|my \w+ is|it is raining"

@@ -73,6 +73,7 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
      r"(?: (?:straight |right )?(?:back (?:out|off|away|home)|off|away|out)\b(?! from\b)"
      r"|(?= (?:straight |right )?back to\b))", +1),
     # (not "scoot away from it a smidge": a move away from a place; the trip back is the stage's)
+    (r"(?:a bit |a little )?sharpish|hustle|hustling", +1),  # "come in a bit sharpish"
     (r"speed (?:it |things |this )?(?:up|along)|(?:zip|zipping|whizz|whizzing|zoom|zooming|race"
      r"|racing|breeze|breezing) (?:along|past|through|by)|hurry(?: up)?|rush(?:ing|ed)?"
      r"|pick up the pace|hurr(?:ying|ied|ies)(?= me| us| him| her)"
@@ -176,7 +177,8 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"|hardest|firmest|strongest|deepest", +1),
     (r"loos(?:er|en|en it|en off)|loser|less tight|slacker"  # a bandage, a scarf: looser
      r"|timid(?:ly)?|tentative(?:ly)?|gentl(?:e|er|y|est)|soft(?:er|ly|est)?"
-     r"|light(?:er|ly|est)?(?! the\b| a\b| my\b| up\b| it\b| some\b)|weak(?:er)?|tender(?:ly)?"
+     r"|light(?:er|ly|est)?(?! the\b| a\b| my\b| up\b| it\b| some\b)|weak(?:er)?"
+     r"|(?<!nothing )(?<!nothing very )tender(?:ly)?"
      r"|eas(?:ier|ily)"
      r"|delicate(?:ly)?|feather(?:y)?|softl?i?er|smoother", -1),
     (r"(?:barely|hardly|scarcely|not really|not even) touch(?:ing|es)?(?: me| it| my \w+)?", +1),
@@ -327,7 +329,8 @@ BODY_WORDS: Mapping[str, str] = {
     "lower lip": "mouth", "upper lip": "mouth", "tongue": "mouth", "gums": "mouth",
     "fingertips": "fingers", "fingertip": "fingers", "upper arms": "upper arm", "ear": "ear",
     "ears": "ear", "earlobe": "ear", "ankle bone": "ankle", "anklebone": "ankle",
-    "scalp": "head", "hairline": "forehead", "nape": "neck", "throat": "neck", "jawline": "jaw",
+    "scalp": "head", "crown": "head", "hairline": "forehead", "nape": "neck", "throat": "neck",
+    "jawline": "jaw",
     "temples": "forehead", "eyelid": "eye", "eyelids": "eye", "bum": "hip", "backside": "hip",
     # anatomy a care scene may name that has no chain of its own: the nearest part that has one
     "stump": "shin", "residual limb": "shin", "sternum": "chest",
@@ -463,7 +466,7 @@ MORE = (r"(?:a bit |a little |bit |some )?more (?:over )?(?:that way|in that dir
         r"|not enough|more of that|still|that direction|go on|turn it up"
         r"|(?:increase|boost|raise|amplify|intensify|strengthen|up) (?:it|that|this|them)"
         r"|(?:double|triple) (?:it|that|this)|twice that|do (?:it|that) twice"
-        r"|another (?:step|notch|level|bit|little bit|touch|go|dose|round)"
+        r"|(?:another|one more|a further) (?:step|notch|level|bit|little bit|touch|go|dose|round)"
         r"(?: up| on that| of that)?"
         r"|another \d+ ?percent|another (?:half|third|quarter)")
 LESS = (r"less|a bit less|a little less|turn it down|not as much|fewer"

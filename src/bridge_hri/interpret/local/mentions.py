@@ -14,7 +14,7 @@ from bridge_hri.interpret.local.normalize import (
     phonetic,
     similarity,
 )
-from bridge_hri.interpret.local.scope import MATERIALS, SceneInfo
+from bridge_hri.interpret.local.scope import MATERIALS, SceneInfo, is_body
 from bridge_hri.landmarks import GROUPS, part_of, split_side
 
 _PLACE_PREP = re.compile(r"\b(?:near|around|round|by|next to|close to|closer to|away from|from"
@@ -55,7 +55,7 @@ dentist doctors surgery shops shop clinic chemist pharmacy church pub market ban
 old poor bad good dodgy gammy weak tired aching achy painful injured swollen bruised stiff tender
 rate minute second moment
 bony fleshy bones bone pressing pushing scrubbing rubbing wiping scratching brushing dusting
-contact
+contact stitches stitch stitching sutures incision wound wounds
 """.split())  # noqa: SIM905
 
 
@@ -98,7 +98,10 @@ def _named_part(info: SceneInfo, head: str, word: str, side: str | None) -> tupl
 
 def _part_called(info: SceneInfo, head: str) -> tuple[str, ...]:
     """Body landmarks named "<head> of the ..." ("the top" for the "top of the head")."""
-    return tuple(n for n in info.person if re.match(rf"{head} of\b", split_side(n)[1]))
+    named = tuple(n for n in info.person if re.match(rf"{head} of\b", split_side(n)[1]))
+    if not named and head == "top":  # "quicker on top" brushing the head: the crown
+        named = tuple(n for n in info.landmarks.names if split_side(n)[1] == "crown")
+    return named
 
 
 def _end_part(info: SceneInfo, end: str, base: str) -> tuple[str, ...]:
@@ -194,47 +197,52 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
     given = _GIVEN.finditer(clause) if find_cues(clause, []) else ()
     for m in (*_PLACE_PREP.finditer(clause), *_PART_PREP.finditer(clause), *careful, *given):
         w = clipped(m.group(1), info)
+        s1, e1 = m.span(1)
+        while info.objects and not info.person and w in _ADJECTIVES and w not in info.objects \
+                and (nx := re.match(r" ([a-z]+)", clause[e1:])):
+            e1 += nx.end()  # "near the little wooden cross": the cross
+            s1, w = e1 - len(nx.group(1)), clipped(nx.group(1), info)
         if w in lx.BODY_WORDS or w in info.objects or (len(w) < 3 and w not in ("tv", "pc")) \
                 or w in info.surface \
                 or (w in MATERIALS and bool(info.objects)):
             continue
         if w == "wall" and info.wall_is_forward() and re.search(
-                r"(?:towards?|nearer|closer to|up to|over to) the $", clause[:m.start(1)]):
+                r"(?:towards?|nearer|closer to|up to|over to) the $", clause[:s1]):
             continue  # "towards the wall" on a worktop: the far side (the frame's forward)
         heard = _sounds_like(w, info) if not info.objects else ()
         if w in FUNCTION_WORDS and not heard:
             continue  # "away from the for to frame": a word the recogniser broke up
         if w in ("top", "front", "side", "bottom", "base", "crown") and (
-                called := _part_called(info, w)) and not re.match(r" of\b", clause[m.end(1):]):
-            _add(out, parse, (m.start(1), m.end(1)), called, split_side(called[0])[1])
-            taken.append((m.start(1), m.end(1)))  # "slower over the top": the top of the head
+                called := _part_called(info, w)) and not re.match(r" of\b", clause[e1:]):
+            _add(out, parse, (s1, e1), called, split_side(called[0])[1])
+            taken.append((s1, e1))  # "slower over the top": the top of the head
             continue
         if w in _CONDITIONS and re.match(r" (?:bit|bits|part|parts|spot|spots|patch|area|place)\b",
-                                         clause[m.end(1):]):
+                                         clause[e1:]):
             continue  # "on the raw bit": the sore place itself, said by how it is, not a name
         if w in _NOT_PLACES and w not in _MODIFIERS and w not in lx.QUANTITY_NOUNS \
                 and info.objects and not info.person \
-                and (head := _compound_head(clause[m.end(1):], info)):
+                and (head := _compound_head(clause[e1:], info)):
             # "round the heart rate strap": a thing named in several words, not "the heart"
             parse.missing.append(f"the {w} {head}")
-            out.append(Mention(m.start(1), m.end(1), (), w))
-            taken.append((m.start(1), m.end(1)))
+            out.append(Mention(s1, e1, (), w))
+            taken.append((s1, e1))
             continue
-        if w in _NOT_PLACES and not (heard and clause[m.start(1) - 3:m.start(1)] == "my "):
+        if w in _NOT_PLACES and not (heard and clause[s1 - 3:s1] == "my "):
             continue  # (but "on my next" is heard for "on my neck" where a neck is worked on)
-        after = clause[m.end(1):].split(maxsplit=1)
+        after = clause[e1:].split(maxsplit=1)
         if after and after[0] in info.objects:
             continue  # a modifier of a name said next ("the desk lamp")
-        if re.match(r" (?:bit|part|side|end|top|edge|area|spot|patch) of\b", clause[m.end(1):]) \
-                or (re.match(r" of (?:the|my|your|that|this) ", clause[m.end(1):])
+        if re.match(r" (?:bit|part|side|end|top|edge|area|spot|patch) of\b", clause[e1:]) \
+                or (re.match(r" of (?:the|my|your|that|this) ", clause[e1:])
                     and w in ("base", "foot", "bottom", "rim", "lip", "underside", "corner")):
             continue  # "on the bony bit of my elbow", "round the base of the lamp": said after
         if heard:
-            _add(out, parse, (m.start(1), m.end(1)), heard, split_side(heard[0])[1])
+            _add(out, parse, (s1, e1), heard, split_side(heard[0])[1])
         else:
             parse.missing.append(w if not info.objects else f"the {w}")
-            out.append(Mention(m.start(1), m.end(1), (), w))
-        taken.append((m.start(1), m.end(1)))
+            out.append(Mention(s1, e1, (), w))
+        taken.append((s1, e1))
     for m in pt.BODY.finditer(clause):
         side, word = m.group(1), m.group(2)
         if word == "back" and info.objects and not info.person:
@@ -291,6 +299,9 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
             taken.append((m.start(), m.end()))
             continue
         lit = info.body_part(word, side) if word != base and word not in GROUPS else []
+        if not lit and word != base and not side:  # "the crown": the "crown of head"
+            lit = [n for n in info.landmarks.names if is_body(n)
+                   and re.search(rf"\b{re.escape(word)}\b", n)]
         if not lit and " " in word and word.endswith("s"):  # "the big toes": each big toe
             lit = [n for sd in ((side,) if side else ("left", "right"))
                    for n in info.landmarks.resolve(word[:-1], sd)]
@@ -402,6 +413,12 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
     return out
 
 
+# words that say which thing, before its name ("the little wooden cross")
+_ADJECTIVES = frozenset("""
+little small big large tiny huge wooden metal plastic glass old new red blue green yellow black
+white brown grey gray silver gold golden brass round square tall short long empty full dirty clean
+pink orange purple shiny
+""".split())  # noqa: SIM905
 _GRADE_NOUNS = frozenset(("touch", "tad", "bit", "hair", "notch", "fraction", "smidge", "shade",
                           "lot", "little", "wee"))
 

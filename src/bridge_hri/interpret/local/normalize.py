@@ -54,10 +54,13 @@ _CONTRACTIONS = (
     (r"(?<= )a'(?=\W|$)", "all"),
     (r"\bsummat\b", "something"), (r"\bnowt\b", "nothing"), (r"\bowt\b", "anything"),
     (r"\breyt\b", "right"), (r"\bnaw\b", "no"), (r"\bawfy\b", "very"),
-    (r"\bgonnae\b", "going to"), (r"\bt'(?=[a-z]{3,})", "the "),
+    (r"\bgonnae\b", "going to"), (r"\bback t'(?=[a-z]{3,})", "back to the "),
+    (r"\bt'(?=[a-z]{3,})", "the "), (r"\btha(?= (?:can|could|will|should|must|need|are|is)\b)",
+                                    "you"),
     (r"\bt'other\b", "the other"), (r"\bcan't\b|\bcannot\b", "can not"),
     (r"\bwon't\b", "will not"), (r"\bain't\b", "is not"),
     (r"\bshan't\b", "shall not"), (r"n't\b", " not"), (r"'re\b", " are"), (r"'m\b", " am"),
+    (r"\b(he|she|it|that|this|who|there|one)'s got\b", r"\1 has got"),  # not "he is got"
     (r"\b(it|that|this|there|what|he|she|who|where|how|here|something|everything|nothing"
      r"|someone|everyone|anything|one)'s\b", r"\1 is"), (r"'ll\b", " will"),
     (r"'d\b", " would"), (r"'ve\b", " have"),
@@ -270,6 +273,25 @@ _YOUR_RE = re.compile(r"\byour (?!(?:thing|things|ring|morning|evening|wedding|b
 _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b(?:and )?on top of (?:that|this|it all)(?= *(?:$|,)| please\b)", ""),  # "as well"
     (r"\bslow(s|ing|ed)? right down\b", r"slow\1 down a lot"),  # "slowing right down"
+    (r"\bon top\b(?! of)", "on the top"),  # "quicker on top": the top (of the head)
+    (r"\b(creep|creeping|creeps|sneak|sneaking|sneaks) up on\b", r"\1 at"),  # no way up
+    # "dig in a bit more on the thigh": more digging in, there (not "more on" as "focus on")
+    (r"\b((?:dig|press|push|lean|bear|scrub|rub)(?:ing)? (?:in|down)"
+     r" (?:a bit |a little |a touch |a lot |much |slightly )?more) (?=on (?:the|my|your) )",
+     r"\1 , "),
+    # "reduce speed and force": both of them reduced
+    (r"\b(increase|raise|reduce|lower|decrease|cut|drop|boost|up|halve|double)"
+     r" (?:both )?(?:the |your )?(speed|pace|velocity|force|pressure)"
+     r" and (?:the |your )?(speed|pace|velocity|force|pressure)\b", r"\1 the \2 and \1 the \3"),
+    (r"\bease (?:it|that|things) (?:right |all the way )off\b", "ease off a lot"),
+    (r"\bease (?:it|that|things) off\b", "ease off"),
+    # "double the scratch rate": the rate of the work is its speed
+    (r"\b(?:scratch|scratching|wipe|wiping|stroke|scrub|scrubbing|rub|rubbing|work|working"
+     r"|feed|feeding|brush|brushing|dusting|polishing|cleaning|washing|movement|motion)"
+     r" (?:rate|tempo)\b", "speed"),
+    (r"\bget (?:a shift|a wiggle|a wriggle|your skates) on\b", "get a move on"),
+    # heard "on the up her arm", "my write hip": the upper arm, the right hip
+    (r"\b(the|my|your|his) up her (?=arms?\b)", r"\1 upper "),
     # heard "twice the seed": the speed, where a multiple asks for one
     (r"\b(twice|double|triple|treble|half|halve|times) the (?:seed|speech|spied|sped)\b",
      r"\1 the speed"),
@@ -464,6 +486,9 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
 _TAKE_OFF_RE = re.compile(r"\b(?:take|knock|shave|cut|trim|drop)(?: about| maybe| roughly)?"
                           r" (\d+ percent|a (?:bit|little|touch|third|quarter|tad)|half)"
                           r" off (?:of )?(?:the |your )?(pressure|force|speed|pace)\b")
+_WRITE_SIDE_RE = re.compile(r"\b(my|the|your|his|her) (?:write|rite|wright) ([a-z]+)")
+_CRY_RE = re.compile(r"^\s*(?:(?:ow+|ouch|oof|ooh+|ah+|argh|eek|yikes|oops)\s+,\s+)+"
+                     r"(?=(?:my|the|your|that|this|it|you|he|she)\b)")
 _VOCATIVE_RE = re.compile(r"\s+,\s+(?:my )?(?:love|lovey|dear|dearie|mate|pet|hon|honey|darling"
                           r"|sweetheart|sweetie|duck|ducky|chuck|pal|buddy)(?=\s+,\s|\s*$)")
 _ROUGHLY_RE = re.compile(r"\broughly (?=(?:a|an|one|two|three|four|half|twice|double|triple"
@@ -488,10 +513,14 @@ def basic(text: str) -> str:
     t = re.sub(r"\b(go|be|move|much|bit|little) so lower\b(?! (?:the|it|that|your|my|down)\b)",
                r"\1 slower", t)  # heard "go so lower"
     t = re.sub(r"\b(left|right) hand (side|one|ones)\b", r"\1 \2", t)  # a side, not a hand
+    t = _WRITE_SIDE_RE.sub(lambda m: f"{m.group(1)} right {m.group(2)}" if m.group(2) in _BODY
+                           else m.group(0), t)  # heard "my write hip": the right hip (but
+    # "slower on my write" alone is the wrist)
     for rx, rep in _IDIOMS:
         t = rx.sub(rep, t)
     t = _ROUGHLY_RE.sub("about ", t)  # "roughly a third faster": a hedge, not rough handling
     t = _YOUR_RE.sub("you are ", t)  # heard "your pressing too hard"
+    t = _CRY_RE.sub("", t)  # "ow, my fingers are sore, gentler there": the cry says no more
     t = _VOCATIVE_RE.sub(" , ", t)  # "against me lips, love. gentler": the name said to the
     # robot is no clause of its own, so the "gentler" after it still follows the lips
     t = " ".join(t.split())
@@ -742,6 +771,8 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
         common = tok in COMMON_ENGLISH and tok not in CONFUSIONS  # a real word, known
         if common:
             fixed = _best(tok, extra, _scene_keys(extra), scene, named) if named else None
+            if fixed is None and named and f"h{tok}" in named_set:
+                fixed = f"h{tok}"  # "on the airline": the hairline, its h dropped
             if fixed is None and named and places:
                 fixed = next((w for w in sorted(places) if w != tok and w[0] == tok[0]
                               and phonetic(w) == phonetic(tok) and similarity(tok, w) >= 0.5),

@@ -87,6 +87,23 @@ def _scoped(it: Intent, ref: Intent) -> Intent:
     return replace(it, where=ref.where, names=ref.names, stage=ref.stage, waypoints=ref.waypoints)
 
 
+# a clause that says how someone is ("he has thin skin"): no place for the next clause
+_STATEMENT = re.compile(r"^(?:he|she|they|i|we|my \w+|his \w+|her \w+) (?:has|have|had|has got"
+                        r"|have got|gets|get|bruises|bruise)\b")
+# a clause that acts on what was named ("elbow force, halve it")
+_ACT = re.compile(r"(?:and |then |just )?(?:halve|double|triple|treble|quarter|increase|decrease"
+                  r"|reduce|raise|lower|boost|cut|drop|bump)\b")
+
+
+def _unplaced_statement(clause: str, info: SceneInfo) -> bool:
+    """"He has thin skin": how someone is, naming no place a change could go."""
+    if not _STATEMENT.match(clause):
+        return False
+    probe = Parse()
+    find_mentions(clause, info, probe)
+    return not probe.mentioned_names
+
+
 _PAST = re.compile(r"(?:and |just |right |so )?(above|below|beneath|past|beyond)"
                    r" (?:the|my|his|her|your) ")
 
@@ -780,8 +797,13 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             continue  # "once it's in my mouth, pull away slowly": when; the stage says where
         got = _clause(pending_scope + c, info, p, raw_question)
         if not got and i + 1 < len(clauses) and own_scope(c, info) and not fixing \
-                and not pt.STOP_HERE.search(c) \
-                and (not pt.UNCLEAR.search(c) or has_cue(clauses[i + 1])):
+                and not pt.STOP_HERE.search(c) and not _unplaced_statement(c, info) \
+                and (not pt.UNCLEAR.search(c) or has_cue(clauses[i + 1])) \
+                and not (groups and groups[-1][1] and (pt.REASON.match(clauses[i + 1]) or not (
+                    has_cue(clauses[i + 1]) or own_scope(clauses[i + 1], info)
+                    or _ACT.match(clauses[i + 1])))):
+            # (not "dig in a bit more, on the thigh, it's knotted": the place of the change
+            # before it, with only a reason after)
             pending_scope += c + " "  # "near my wrist, go slower"; "at the end, when you leave"
             continue
         if not got and groups and groups[-1][1] and GRADE_ONLY.match(c):
@@ -907,6 +929,11 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             groups[i] = (c, [_scoped(it, ref) for it in got])
     for i in range(1, len(groups)):
         c, got = groups[i]
+        before = {(it.quantity, it.sign) for _, g in groups[:i] for it in g}
+        if got and re.match(r"(?:and |but |so )?(?:there is )?no need to\b", c) and all(
+                (it.quantity, it.sign) in before for it in got):
+            groups[i] = (c, [])  # "faster at the start, no need to creep": the reason, said
+            continue  # again; the change said first, where it was said, stands
         prev = groups[i - 1][1]
         if prev and len(got) == 1 and got[0].mode == "attract" and got[0].sign > 0 \
                 and (step := _past_step(c, info, prev[-1])) is not None:
