@@ -1299,6 +1299,44 @@ ROUND_TWENTY_SEVEN_HELDOUT57_58_PHENOMENA = [
 ]
 
 
+SNACK_KIOSK = "cases/heldout60/scenes/cinema-snack-kiosk.yaml"  # popcorn and card machines
+FERRY_TABLE = "cases/heldout59/scenes/ferry-cafe-table.yaml"
+ROUND_TWENTY_SEVEN_HELDOUT59_60_PHENOMENA = [
+    # a Scots stop said with "the noo", and Scots words for the rest
+    ("scratching", "Och, stop it the noo.", {"stop": "yes"}),
+    ("feeding", "Gang canny when ye're bringin' it ower tae me.",
+     {"wp.velocity": "5,6,12,13,19,20", "wp.velocity.dir": "down"}),
+    ("scratching", "Ye're on the bone, move aff it a wee bit.", {"left wrist.attract": "down"}),
+    # terse numbers: a share of a quantity, a multiple of the current one
+    ("bathing", "Speed: minus a quarter.", {"velocity": "down"}),
+    ("bathing", "Pressure, two times current.", {"force": "up"}),
+    ("feeding", "Initial approach: slower.", {"wp.velocity": "1,2", "wp.velocity.dir": "down"}),
+    ("feeding", "Return-to-bowl trip: quicker.", {"wp.velocity": BACK_TRIP,
+                                                   "wp.velocity.dir": "up"}),
+    # clearance is distance; whizzing about is too fast; a look that was off asks
+    ("bathing", "Increase the gap from my wrist.", {"left wrist.attract": "down"}),
+    ("bathing", "It's zooming around all over the place.", {"velocity": "down"}),
+    ("bathing", "That stroke looked a bit off.", {"clarify": "yes"}),
+    # a server's "coming right up" is no way to go; the other left is the right
+    (SNACK_KIOSK, "One hot dog, coming right up.", {}),
+    # a thing of a kind the scene does not have, though it has others of that name (with one
+    # thing of that name, "the daw handle" is more likely the door handle misheard)
+    (SNACK_KIOSK, "Slower past the slush machine.", {"clarify": "yes"}),
+    (SNACK_KIOSK, "Slower past the popcorn machine.", {"popcorn machine.velocity": "down"}),
+]
+
+
+def test_an_answer_naming_a_quantity_eases_it_and_the_other_left_is_right() -> None:
+    unsure = ("Hmm, I don't like that.", "global:\n    clarification: true\nWhat should I change?")
+    r = ask("bathing", "The pushing, I think.", (unsure,), pending="What should I change?")
+    assert effects(r) == {"force": "down"}
+    r = ask("bathing", "Just the speed, it's too much.", (unsure,), pending="What should I change?")
+    assert effects(r) == {"velocity": "down"}
+    left = ("Shift over to the left a bit.", "global:\n    shift:\n        left: 0.01\nOkay.")
+    shift = ask(FERRY_TABLE, "Sorry, the other left.", (left,)).modification.shift
+    assert shift.get("right", 0.0) > 0 or shift.get("left", 0.0) < 0, shift
+
+
 @pytest.mark.parametrize("utterance", ["It was her wrist he meant, not the elbow.",
                                        "It's my wrist, not the elbow."])
 def test_it_is_this_place_not_that_one_moves_the_last_change(utterance: str) -> None:
@@ -1408,6 +1446,7 @@ def test_a_contact_force_in_newtons_is_the_factor_to_it() -> None:
     *ROUND_TWENTY_SEVEN_TRANSFER_PHENOMENA,
     *ROUND_TWENTY_SEVEN_HELDOUT55_56_PHENOMENA,
     *ROUND_TWENTY_SEVEN_HELDOUT57_58_PHENOMENA,
+    *ROUND_TWENTY_SEVEN_HELDOUT59_60_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

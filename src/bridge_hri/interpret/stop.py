@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import re
 
-_LEAD = (r"(?:(?:please|robot|hey|ok|okay|no|oh|ooh|oof|oops|whoops|eek|um|erm|uh|argh|ugh"
+_LEAD = (r"(?:(?:please|robot|hey|ok|okay|no|oh|ooh|oof|oops|whoops|eek|um|erm|uh|argh|ugh|och|ach"
          r"|wait|ow|ouch|ah|ahh|aah|just|whoa|woah|hold on|i said"
          r"|somebody|someone|anybody|anyone|(?:can|could|will|would) (?:somebody|someone|anybody"
          r"|anyone)|help"
@@ -21,7 +21,8 @@ _LEAD = (r"(?:(?:please|robot|hey|ok|okay|no|oh|ooh|oof|oops|whoops|eek|um|erm|u
          r"|let us|lets|let's|i think you can|i would like you to|go ahead and"
          r"|can we|could we|shall we|should we|i want to|i would like to|i need to|i want it to"
          r"|i need it to|make it|please make it|i'd like you to|i'd like to)[\s,!.]*)*")
-_TAIL = (r"(?:please|now|right now|immediately|at once|stop|it|this instant|thanks|thank you"
+_TAIL = (r"(?:please|now|the noo|right now|immediately|at once|stop|it|this instant|thanks"
+         r"|thank you"
          r"|right there"  # the idiom for halting ("stop (right) here" is a place)
          r"|hang on|hold on|wait|hold it|hang about|just a (?:second|moment|minute|sec)"
          # a name the person is called by ("ooh stop, love, I've not swallowed yet")
@@ -76,16 +77,18 @@ _HALT_THERE = re.compile(r"^(?:(?:okay|ok|right|alright|please|just|now|oh|wait)
 # (also after "hang on" and with "now" / "a sec" between: "hang on stop a sec the phone's going",
 # "please stop now i need the loo")
 _URGENT_LEAD = (r"(?:(?:oh|ooh|oof|eek|ow|ouch|no|wait|whoa|woah|please|hang on|hold on|okay|ok"
-                r"|sorry)[\s,!.]+)*")
+                r"|sorry|och|ach|eh)[\s,!.]+)*")
 _URGENT = re.compile(rf"^{_URGENT_LEAD}"
                      r"(?:(?:stop|halt)\b[\s,!.]*){2,}"
                      rf"|^{_URGENT_LEAD}(?:stop|halt)"
-                     r"(?:[\s,!.]+(?:now|please|right now|a sec|a second|a moment|a minute|a mo"
+                     r"(?:[\s,!.]+(?:now|please|right now|it|the noo|a sec|a second|a moment"
+                     r"|a minute|a mo"
                      r"|for a (?:sec|second|moment|minute|mo)|a bit))*[\s,!.]+"
                      r"(?:i need|i have to|i want|i am going to|i'm going to|i've got to|i have got"
                      r" to|i gotta|let me|i must|i think i|i can't|i cannot|the \w+(?:'s| is| are)"
                      r"|there's|there is|someone|somebody|my \w+(?:'s| is| are)|it hurts"
-                     r"|that hurts|you're hurting|you are hurting|i'm \w+ing|i am \w+ing)\b"
+                     r"|that hurts|you're hurting|you are hurting|i'm \w+ing|i am \w+ing"
+                     r"|ma \w+(?:'s| is| are))\b"
                      # said first and last: "stop i'm coughing stop"
                      rf"|^{_URGENT_LEAD}(?:stop|halt)\b.*\b(?:stop|halt)[\s,!.]*$", re.IGNORECASE)
 _SEGMENTS = re.compile(r"[,.!;:?]+")

@@ -164,8 +164,8 @@ _FIRST = re.compile(r"\b(?:at|in) the (?:very )?(?:start|beginning)\b|\bat first
                     r"|\bto begin with\b"
                     r"|\b(?:you )?first (?:come|go|move|head|get|approach|bring|reach)\b"
                     r"|\bthe first time\b"
-                    r"|\bfirst (?:retreat|return|exit|pull back|pullback|withdrawal|approach"
-                    r"|way back|way in|way out)\b")
+                    r"|\b(?:first|initial) (?:retreat|return|exit|pull back|pullback|withdrawal"
+                    r"|approach|way back|way in|way out)\b")
 _LAST = re.compile(r"\bat the (?:very )?end\b|\bthe (?:last|final) time\b"
                    r"|\bback to (?:your|the) (?:spot|place|corner|base|home|dock|start|parking spot"
                    r"|rest position|starting point|start position)\b"

@@ -86,6 +86,10 @@ _RESUME = re.compile(r"^(?:okay |ok |alright |please |you can )*(?:keep going|co
                      r"carry on|resume|start again|go ahead|proceed|you can go)(?: now| please)*$")
 _EVEN = re.compile(r"\b(?:even|still|again)\b")
 # "the other side", "the other hand" (a sided part: the last change's places, other side)
+# an answer that names what to change ("oh, the pressing, I guess, on my arm", "just the speed")
+_ANSWER_NOUN = re.compile(r"^(?:(?:oh|well|um|er|hmm|just|it is|it was|i think|probably)[, ]+)*"
+                          r"(?:the |your )?(speed|pace|pressure|force|pressing|pushing|moving"
+                          r"|motion|movement)\b")
 _THE_OTHER = re.compile(r"\bthe other (?:side|one|(hand|foot|arm|leg|wrist|elbow|knee|ankle"
                         r"|shoulder|hip|ear|eye|cheek|heel|thigh|calf|shin|collarbone))\b")
 # "even closer (than that)", "a bit further away": a move said with no place
@@ -137,8 +141,9 @@ _CORRECTION = re.compile(r"^(?:(?:oh|um|er|ah|erm),? )*(?:(?:no|nope|nah|negativ
                          r"|\b(?:it is|it was) (?:my|the|her|his|their) (?:\w+ ){0,5}?\w+,? not"
                          r" (?:my|the|her|his|their|your) \w+")
 # "I meant my right": a side or a way of the frame, said to correct a move
-_SIDE_MEANT = re.compile(r"\b(?:meant|mean|said|wanted|other way,?|no,?) (?:my |your |the |to the "
-                         r"|to my |more to the )?(left|right|forward|back|up|down)\b")
+_SIDE_MEANT = re.compile(r"\b(?:meant|mean|said|wanted|other way,?|no,?|sorry,?)"
+                         r" (?:my |your |the |to the |to my |more to the )?"
+                         r"(left|right|forward|back|up|down)\b")
 # "I said harder, not faster": the last change was the wrong one, this one instead
 _INSTEAD = re.compile(r"\bi (?:said|meant|wanted|asked for) (?:\w+ )?\w+"
                       r"(?: (?:for|on|at|with|near) (?:her|him|them|me|my \w+|the \w+))?,? not\b"
@@ -482,7 +487,7 @@ class LocalInterpreter:
         frame = self.model.read(_features(text, p, context, prior)) \
             if self.model is not None else None
         question_names: tuple[str, ...] = ()
-        if context.pending_question and not p.intents and p.reference is None:
+        if context.pending_question and not p.intents and (p.reference is None or prior is None):
             p, question_names = self._answer(text, p, context, info)
         elif context.pending_question:
             question_names = self._question_names(context, info)
@@ -740,16 +745,22 @@ class LocalInterpreter:
             if names:
                 p.intents = [Intent("force", -1, lx.DEFAULT_K, False, "landmark", names)]
                 return p, ()
-        noun = re.fullmatch(r"(?:(?:it is |it was |just |oh )?the )?(speed|pace|pressure|force)"
-                            r"(?: mostly| mainly| really)?", text)
+        noun = _ANSWER_NOUN.match(text)
         if noun and not p.intents and re.search(r"\b(?:much|too|uncomfortable|rough|hard|fast"
-                                                 r"|not nice|not right|hurts?|sore)\b",
+                                                 r"|not nice|not right|hurts?|sore|like|keen"
+                                                 r"|sure|funny|off|wrong|weird|strange|odd)\b",
                                                  f"{prev_text} {qtext}"):
-            # "it's all a bit much" - "what feels like too much?" - "the speed": less of it
-            quantity = lx.QUANTITY_NOUNS[noun.group(1)]
+            # "it's all a bit much" - "what feels like too much?" - "the speed": less of it;
+            # "I don't like that" - "what should I change?" - "the pressing, on my arm": less,
+            # there (a complaint of no direction is eased: slower and softer are the safe way)
+            word = noun.group(1)
+            quantity = "velocity" if word in ("moving", "motion", "movement") else \
+                "force" if word in ("pressing", "pushing") else lx.QUANTITY_NOUNS[word]
             up = re.search(r"\b(?:not enough|too (?:little|slow|gentle|soft|light|weak))\b",
                            prev_text)
-            p.intents = [Intent(quantity, 1 if up else -1, lx.DEFAULT_K, False)]
+            names = tuple(p.mentioned_names) if not p.missing else ()
+            p.intents = [Intent(quantity, 1 if up else -1, lx.DEFAULT_K, False,
+                                "landmark" if names else "global", names)]
             return p, ()
         if prev:
             both = parse(f"{prev_text} {text}", info)

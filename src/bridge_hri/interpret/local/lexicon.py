@@ -58,6 +58,8 @@ RUSHED = (r"(?<!not )(?<!never )(?:is|are|feels|feel|seems|seem|was|all|bit|litt
 # Quantity cues: (regex, quantity, sign). sign +1 means "more of it" (faster, harder, closer,
 # up), -1 "less of it". Complaint words ("too fast") flip the sign in the parser.
 VELOCITY_CUES: tuple[tuple[str, int], ...] = (
+    (r"(?:whizz|zipp|zoom|rush|dash|rac|fly|hurry)\w* (?:about|around)"
+     r"(?: all over the place)?", +1),  # "you're whizzing about all over the place": too fast
     (r"in (?:about |roughly |around )?half the time", +1),
     (IN_A_RUSH, -1),
     (RUSHED, -1),
@@ -284,6 +286,8 @@ REPEL = (r"crowd(?:ing|s)?(?= (?:the|my|your|his|her) )|"  # "don't crowd the cu
          r" (?:toward|towards|to|into|onto|at)(?= (?:the|my|your|his|her) (?!left\b|right\b))"
          r"|(?<=\w )in (?:so|too|that) (?:far|deep)"
          r"|(?:more|some|a bit more|a little more|extra|enough) (?:space|room|clearance)"
+         r"|(?:increase|widen|bigger) (?:the |your )?(?:clearance|distance|gap|space)"
+         r"(?= (?:from|to|around|round|near|by)\b)"
          r"|give (?:me|it|my \w+|the \w+|your \w+)(?: \w+){0,3} (?:space|room|clearance|berth)")
 UP_WORDS = (r"further up|farther up|higher up|higher|up(?:ward|wards)?|above|upper|raise"
             r"|(?<=too )high|(?<=so )high")
@@ -322,7 +326,7 @@ BODY_WORDS: Mapping[str, str] = {
     "kneecaps": "knee", "knee cap": "knee",
     "heel": "foot", "heels": "foot", "sole": "foot", "instep": "foot", "toe": "toes",
     "big toe": "toes", "big toes": "toes", "little toes": "toes", "shins": "shin",
-    "shinbone": "shin", "thighs": "thigh",
+    "shinbone": "shin", "shin bone": "shin", "thighs": "thigh",
     "thumb": "fingers", "thumbs": "fingers", "knuckles": "hand", "knuckle": "hand",
     "palms": "hand", "armpit": "shoulder", "collarbone": "shoulder", "temple": "forehead",
     "brow": "forehead", "eyebrows": "eyebrow", "nostrils": "nose", "chins": "chin",
@@ -480,7 +484,7 @@ UNCLEAR = (r"(?:pull|mak)(?:s|es|ed|ing)? (?:a|such a|that|this|a funny) face|gr
            r"|making me (?:a bit |a little |rather |quite |really |so |very )?(?:nervous|anxious"
            r"|uneasy|jumpy|twitchy|uncomfortable|wary|tense|edgy)"
            r"|winc(?:e|es|ed|ing)\b"
-           r"|(?:feel|look|seem|sound)(?:s|ing)? (?:(?:a bit|a little|rather|quite|very|kind of"
+           r"|(?:feel|look|seem|sound)(?:s|ing|ed)? (?:(?:a bit|a little|rather|quite|very|kind of"
            r"|ever so|really|so|a little bit|all) )?"
            r"(?:weird|strange|odd|off|wrong|bad|funny|not right|uncomfortable|iffy|dodgy|peculiar"
            r"|unusual|not normal)"

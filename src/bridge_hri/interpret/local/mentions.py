@@ -55,7 +55,7 @@ dentist doctors surgery shops shop clinic chemist pharmacy church pub market ban
 old poor bad good dodgy gammy weak tired aching achy painful injured swollen bruised stiff tender
 rate minute second moment
 bony fleshy bones bone pressing pushing scrubbing rubbing wiping scratching brushing dusting
-contact stitches stitch stitching sutures incision wound wounds
+contact stitches stitch stitching sutures incision wound wounds itch itches
 """.split())  # noqa: SIM905
 
 
@@ -248,7 +248,8 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
         if word == "back" and info.objects and not info.person:
             continue  # "right into the back by the tiles": the far side of the surface
         if word in ("leg", "legs") and (re.match(r" from\b", clause[m.end():]) or re.search(
-                r"\b(?:return|homeward|outward|first|last|final|next|other|way back|second) $",
+                r"\b(?:return|homeward|outward|first|last|final|next|other|way back|second"
+                r"|return to (?:the )?\w+) $",
                 clause[:m.start()])) and not info.body_part("leg", None):
             continue  # "the return leg": a part of the trip, not a leg
         if word == "back" and not side and "back" in info.frame_dirs \
@@ -400,6 +401,22 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                                                      or w in lx.QUANTITY_NOUNS):
                     continue  # "to the left" is not the "left cuff"; "the iron" is the tool;
                     # "halve your speed" is not the "speed buttons"
+                two_back = clause[:m.start()].split()[-2:-1]
+                if not whole and not bigram and w in heads and prv and two_back \
+                        and two_back[0] in ("the", "that", "this", "my", "your") \
+                        and len(prv[0]) >= 3 and prv[0] not in FUNCTION_WORDS \
+                        and all(similarity(prv[0], ow) < 0.5 and prv[0][:2] != ow[:2]
+                                for ow in info.object_words) \
+                        and len({n for n in onames if n.lower().split()[-1] == w}) >= 2 \
+                        and prv[0] not in info.object_words and prv[0] not in _ADJECTIVES \
+                        and prv[0] not in _WHICH and prv[0] not in info.surface \
+                        and not prv[0].endswith(("ly", "er", "est")) \
+                        and all(len(n.split()) > 1 for n in onames):
+                    # "by the slush machine" where there are a popcorn and a card machine: some
+                    # other machine, not both of those
+                    parse.missing.append(f"the {prv[0]} {w}")
+                    out.append(Mention(m.start() - len(prv[0]) - 1, m.end(), (), w))
+                    continue
                 if out and out[-1].end == m.start() - 1 and out[-1].names and not whole \
                         and not set(out[-1].names) & set(onames) and w in heads:
                     prev = out.pop()  # "the speaker bar": a bar, named after a speaker
@@ -418,6 +435,11 @@ _ADJECTIVES = frozenset("""
 little small big large tiny huge wooden metal plastic glass old new red blue green yellow black
 white brown grey gray silver gold golden brass round square tall short long empty full dirty clean
 pink orange purple shiny
+""".split())  # noqa: SIM905
+# words that say which one or where, not what kind ("the far slot", "the whole counter")
+_WHICH = frozenset("""
+whole entire same other first second third last next near far top bottom front back left right
+middle side main inner outer upper lower centre center end corner edge usual nearest
 """.split())  # noqa: SIM905
 _GRADE_NOUNS = frozenset(("touch", "tad", "bit", "hair", "notch", "fraction", "smidge", "shade",
                           "lot", "little", "wee"))

@@ -53,6 +53,10 @@ _CONTRACTIONS = (
     (r"\bwi'(?= )", "with"), (r"\bno'(?= )", "not"), (r"\bnae\b", "no"),
     (r"(?<= )a'(?=\W|$)", "all"),
     (r"\bsummat\b", "something"), (r"\bnowt\b", "nothing"), (r"\bowt\b", "anything"),
+    (r"\b([a-z]{2,})in'(?=[^a-z]|$)", r"\1ing"),  # "bringin'", "rushin'": the g dropped
+    (r"\baff\b", "off"), (r"\bower\b", "over"), (r"\btae\b", "to"), (r"\bmair\b", "more"),
+    (r"\bthe noo\b", "now"), (r"\bgey\b", "very"), (r"\bmooth\b", "mouth"), (r"\bheid\b", "head"),
+    (r"\b(?:go|gang|be|take it) canny\b", "go easy"),
     (r"\breyt\b", "right"), (r"\bnaw\b", "no"), (r"\bawfy\b", "very"),
     (r"\bgonnae\b", "going to"), (r"\bback t'(?=[a-z]{3,})", "back to the "),
     (r"\bt'(?=[a-z]{3,})", "the "), (r"\btha(?= (?:can|could|will|should|must|need|are|is)\b)",
@@ -274,6 +278,10 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     (r"\b(?:and )?on top of (?:that|this|it all)(?= *(?:$|,)| please\b)", ""),  # "as well"
     (r"\bslow(s|ing|ed)? right down\b", r"slow\1 down a lot"),  # "slowing right down"
     (r"\bon top\b(?! of)", "on the top"),  # "quicker on top": the top (of the head)
+    (r"\b(?:coming|coming right|be right) up(?=[\s,]*$|\s*,\s*(?:sir|madam|love)\b)", ""),
+    # (a server's
+    # promise, "two colas, coming right up", is no way to go)
+    (r"\bthe other left\b", "the right"), (r"\bthe other right\b", "the left"),
     (r"\b(creep|creeping|creeps|sneak|sneaking|sneaks) up on\b", r"\1 at"),  # no way up
     # "dig in a bit more on the thigh": more digging in, there (not "more on" as "focus on")
     (r"\b((?:dig|press|push|lean|bear|scrub|rub)(?:ing)? (?:in|down)"
@@ -531,6 +539,9 @@ def basic(text: str) -> str:
     t = _PLUS_RE.sub(lambda m: f"{m.group(3)} percent "
                      f"{'more' if m.group(2) in ('plus', 'up') else 'less'} {m.group(1)}", t)
     t = _TIMES_RE.sub(r"\2 times the \1", t)
+    t = _TIMES_NOW_RE.sub(r"\2 times the \1", t)
+    t = _SHARE_RE.sub(lambda m: f"{_SHARES[m.group(3)]} percent "
+                      f"{'more' if m.group(2) in ('plus', 'up') else 'less'} {m.group(1)}", t)
     return _TAKE_OFF_RE.sub(r"\1 less \2", t)
 
 
@@ -540,6 +551,12 @@ _SET_TO_RE = re.compile(r"\b" + _QUANTITY + r",? (?:to|at|down to|up to|back to)
                         r"(?: about| around| roughly| approximately| maybe| say| something like)?"
                         r" (\d+) percent\b")  # ("the pace down to about sixty percent")
 _PLUS_RE = re.compile(r"\b" + _QUANTITY + r",? (plus|minus|up|down) (\d+) percent\b")
+# "force: one and a half times current", "contact force: minus one third"
+_TIMES_NOW_RE = re.compile(r"\b" + _QUANTITY + r",? (one and a half|1\.5|two|three|2|3) times"
+                           r" (?:the )?(?:current|current value|what it is|as much|now)\b")
+_SHARE_RE = re.compile(r"\b" + _QUANTITY + r",? (plus|minus|up|down) (?:one |a )(half|third"
+                       r"|quarter)\b")
+_SHARES = {"half": 50, "third": 33, "quarter": 25}
 _TIMES_RE = re.compile(r"\b" + _QUANTITY + r" (?:times|x|multiplied by) (two|three|2|3|1\.5"
                        r"|one and a half)\b")
 

@@ -182,6 +182,7 @@ STAGES = (
                    r"|cleaning|massaging|drying|polishing|dusting|brushing|creaming|shaving"
                    r"|touching|working) (?:part|bit|stage|itself)")),
     ("retreat", rx(r"on (?:the|your) way back (?:up|down)(?! to)"
+                   r"|return(?: to(?: the)? \w+)? (?:leg|trip|journey|run|path|segment|phase)s?"
                    # "pull away from my ear more slowly": the leaving, said with how fast
                    r"|^(?:and |then |please |just )?(?:pull|come|move|draw|lift|ease|back|get)"
                    r" (?:away|off|back) from (?:my|the|your) \w+(?= (?:(?:a bit|a little|a lot"
@@ -355,7 +356,8 @@ STAGES = (
                     r"|on (?:the|your) way down|(?:coming|going|moving) down (?:onto|to)"
                     r"|^(?:please |now |just |and )?approach(?:es|ing)?(?= |$)"
                     r"|(?<=[a-z] )(?:toward|towards) (?:me|my \w+|your \w+)"
-                    r"|(?:the|your|on the|on your|for the) approach"
+                    r"|(?:the|your|on the|on your|for the) (?:initial |first )?approach"
+                    r"|^(?:initial|first) approach"
                     r"|(?:the (?:bit|part) )?where you (?:come|swoop|move|head|sweep)\w*"
                     r"(?: (?:swooping|sweeping|rushing|flying))? in"
                     r"|(?:com|swoop|mov)\w* in to land"
