@@ -1323,6 +1323,11 @@ ROUND_TWENTY_SEVEN_HELDOUT59_60_PHENOMENA = [
     # thing of that name, "the daw handle" is more likely the door handle misheard)
     (SNACK_KIOSK, "Slower past the slush machine.", {"clarify": "yes"}),
     (SNACK_KIOSK, "Slower past the popcorn machine.", {"popcorn machine.velocity": "down"}),
+    # "right there" after a change says where it goes; news of family is no request
+    ("scratching", "Yes, that's it, press a touch harder right there on my wrist.",
+     {"left wrist.force": "up"}),
+    ("scratching", "Keep it right there.", {"clarify": "yes"}),
+    ("scratching", "My nephew's a porter at the General, you know.", {}),
 ]
 
 

@@ -101,6 +101,10 @@ _BARE_NEARER = re.compile(r"^(?:and |but |no,? |yes,? |ooh,? |oh,? )*(?:(?:a bit
 _CARRY_ON = re.compile(r"\b(?:keep going|carry on|continue|go on|keep it up)\b")
 # a statement of what is somewhere, with no request in it
 _NEWS = re.compile(r"^(?:oh,? |look,? |hey,? )*(?:there is|there are|there was|there were|i see"
+                   # "my granddaughter's a nurse at the Royal Free": news of family
+                   r"|my (?:grand)?(?:daughter|son|child|children|kids|niece|nephew|sister"
+                   r"|brother|wife|husband|mum|mother|dad|father) (?:is |was |works |lives )?"
+                   r"(?:a|an|at|in|on|coming|visiting|getting)\b"
                    r"|the \w+ (?:is|are) back\b"  # "oh look, the cardinals are back at the feeder"
                    r"|is that (?:the|my|a|our|someone|somebody|anyone) ?\w*"
                    r"|(?:that|it) (?:will|must|might|would) be (?:the|my|our) \w+"

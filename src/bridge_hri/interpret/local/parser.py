@@ -195,7 +195,10 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
     mention_spans = {(mm.start, mm.end) for mm in mentions}
     explicit_global = bool(pt.GLOBAL.search(pt.PURPOSE.split(clause, maxsplit=1)[0]))
     # ("slower round the bowls so you don't slop water everywhere": the everywhere is the mess's)
-    if pt.STOP_HERE.search(clause) and not pt.PRAISE_THERE.search(clause):
+    here = pt.STOP_HERE.search(clause)
+    if here and not pt.PRAISE_THERE.search(clause) and not (
+            here.group(0) == "right there" and find_cues(clause, list(used))):
+        # ("dig in a little more right there on the wrist": where the change goes)
         parse.stop_here = True
         return []
     if pt.VAGUE.search(clause) and not has_cue(clause):
