@@ -56,16 +56,14 @@ _BASE_ADJ = re.compile(r"slow|fast|quick|hard|rough|firm|strong|heavy|soft|gentl
 _STATED = (r"(?:you|it) (?!(?:can|could|should|would|will|must|may|might|need|do|did|are|is"
            r"|have to|better)\b)")  # "you come down ...": said of what it does, not asked
 _GRADE = (r"a bit|a little|kind of|kinda|sort of|sorta|rather|quite|pretty|very|really|somewhat"
-          r"|slightly|a tad"
-          r"|a touch|way|all|just|is all|is just|is")
+          r"|slightly|a tad|a touch|way|all|just|is all|is just|is")
+_GRADES_ON = r" (?:(?:a little bit|" + _GRADE + r") )+$"  # (after what it does: "a little bit")
 _GRADED_TAIL = re.compile(r"(?:^|\b(?:still|but|now|yet|and|okay|hmm|um|it|this|that))"
                           r" (?:(?:" + _GRADE + r") )+$"
                           # "it's scratching a little bit hard": what it does, and how
-                          r"|\b(?:it|this|that|you) (?:is|are) (?!going to\b)\w+ing"
-                          r" (?:(?:a little bit|" + _GRADE + r") )+$"
+                          r"|\b(?:it|this|that|you) (?:is|are) (?!going to\b)\w+ing" + _GRADES_ON
                           # "you come down onto my hand a bit quick": how it is done, said of it
-                          r"|^ ?" + _STATED + r"(?:\w+ ){1,6}(?:(?:a little bit|" + _GRADE
-                          + r") )+$")
+                          + r"|^ ?" + _STATED + r"(?:\w+ ){0,5}\w+" + _GRADES_ON)
 _VERB = re.compile(r"\b(?:go|move|be|press|scratch|wipe|take|keep|stay|make|do|get|push|rub"
                    r"|scrub|feed|dust|clean|wash)\b")
 

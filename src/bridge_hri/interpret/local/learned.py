@@ -62,7 +62,6 @@ def word_classes() -> dict[str, tuple[str, str]]:
     return out
 
 
-
 def features(text: str, p: Parse, *, pending: bool, prior: bool) -> list[str]:
     """The sparse features of one repaired utterance and what the rules read in it."""
     t = f" {text} "
@@ -72,14 +71,14 @@ def features(text: str, p: Parse, *, pending: bool, prior: bool) -> list[str]:
     toks = _WORD.findall(t)
     seq = ["<s>", *toks, "</s>"]
     out = set(toks)
-    out.update(f"{a}_{b}" for a, b in itertools.pairwise(seq))
-    # each word's classes, and each pair with one word by its fine class: what was learned of
-    # "bruised" and "sore" carries to "battered", a word no tuning case used
+    # each word's classes, and each pair also with one word by its fine class: what was learned
+    # of "bruised" and "sore" carries to "battered", a word no tuning case used
     classes = word_classes()
     for w in toks:
         if (c := classes.get(w)) is not None:
             out.update(c)
     for a, b in itertools.pairwise(seq):
+        out.add(f"{a}_{b}")
         if (cb := classes.get(b)) is not None:
             out.add(f"{a}_{cb[1]}")
         if (ca := classes.get(a)) is not None:
@@ -211,12 +210,12 @@ _OTHER_THING = re.compile(r"^(?:some|the|a|my|this|that|our|his|her) (?:\w+ )?(\
 def rescue(frame: Frame, text: str, p: Parse, info: SceneInfo) -> list[Intent] | None:
     """Intents for an utterance the rules found no request in, when the model is sure of one."""
     want = frame.sure_change(RESCUE_LEVEL)
-    other = _OTHER_THING.match(text)
-    if other and other.group(1) not in MOTION_SUBJECTS and other.group(1) not in BODY_WORDS:
-        return None
     if not want or p.missing or p.blocked or has_cue(text):
         return None  # (a speed or force word the rules read and made nothing of was negated or
         # reported: "no faster than this", "she said I walk too fast")
+    other = _OTHER_THING.match(text)
+    if other and other.group(1) not in MOTION_SUBJECTS and other.group(1) not in BODY_WORDS:
+        return None
     out = [_fresh(e, text, p, info) for e in sorted(want)]
     return [it for it in out if it is not None] if all(out) else None
 

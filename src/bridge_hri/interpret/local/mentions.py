@@ -408,7 +408,7 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                         and all(similarity(prv[0], ow) < 0.5 and prv[0][:2] != ow[:2]
                                 for ow in info.object_words) \
                         and len({n for n in onames if n.lower().split()[-1] == w}) >= 2 \
-                        and prv[0] not in info.object_words and prv[0] not in _ADJECTIVES \
+                        and prv[0] not in _ADJECTIVES \
                         and prv[0] not in _WHICH and prv[0] not in info.surface \
                         and not prv[0].endswith(("ly", "er", "est")) \
                         and all(len(n.split()) > 1 for n in onames):

@@ -95,13 +95,16 @@ _ACT = re.compile(r"(?:and |then |just )?(?:halve|double|triple|treble|quarter|i
                   r"|reduce|raise|lower|boost|cut|drop|bump)\b")
 
 
-def _unplaced_statement(clause: str, info: SceneInfo) -> bool:
-    """"He has thin skin": how someone is, naming no place a change could go."""
-    if not _STATEMENT.match(clause):
-        return False
+def _probe(clause: str, info: SceneInfo) -> Parse:
+    """What ``clause`` names, read on its own (a scratch parse)."""
     probe = Parse()
     find_mentions(clause, info, probe)
-    return not probe.mentioned_names
+    return probe
+
+
+def _unplaced_statement(clause: str, info: SceneInfo) -> bool:
+    """"He has thin skin": how someone is, naming no place a change could go."""
+    return bool(_STATEMENT.match(clause)) and not _probe(clause, info).mentioned_names
 
 
 _PAST = re.compile(r"(?:and |just |right |so )?(above|below|beneath|past|beyond)"
@@ -114,13 +117,12 @@ def _past_step(clause: str, info: SceneInfo, last: Intent) -> str | None:
     m = _PAST.match(clause)
     if m is None or last.mode != "step":
         return None
-    probe = Parse()
-    find_mentions(clause, info, probe)
-    if not probe.mentioned_names:
+    named = _probe(clause, info).mentioned_names
+    if not named:
         return None
     way = -1 if m.group(1) in ("below", "beneath") else 1 if m.group(1) == "above" \
         else 1 if last.direction == "up" else -1
-    return info.landmarks.step(probe.mentioned_names[0], way)
+    return info.landmarks.step(named[0], way)
 
 
 def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> list[Intent]:
@@ -767,8 +769,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
                                   r"|\bnot (?:right|directly|exactly|straight|bang) on\b"
                                   r"|\b(?:away|distance"
                                   r"|room|space|clear of)\b", c):  # "not so close to X": a move
-            probe = Parse()
-            find_mentions(c, info, probe)
+            probe = _probe(c, info)
             glob = [it for it in groups[-1][1] if it.quantity != "position"
                     and it.where == "global"]
             if probe.mentioned_names and glob:  # "faster, but not near my wrist"
@@ -845,8 +846,7 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             extra = _clause(f"near {c}", info, Parse(), raw_question) if last.where == \
                 "landmark" else []
             if last.where == "landmark" and not extra:
-                probe = Parse()
-                find_mentions(c, info, probe)
+                probe = _probe(c, info)
                 add = tuple(n for n in probe.mentioned_names if n not in last.names)
                 if add and not probe.missing:  # (after "no, sorry": instead, not as well)
                     groups[-1][1][-1] = replace(last, names=add if fixing else last.names + add)

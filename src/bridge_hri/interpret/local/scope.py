@@ -189,11 +189,10 @@ def _stages(labels: Sequence[str | None], x: np.ndarray, f: np.ndarray,
     start = tuple(range(1, first + 1)) if first > 0 else tuple(range(1, min(n, 3) + 1))
     end = tuple(range(idx[-1] + 2, n + 1)) if idx and idx[-1] < n - 1 else \
         tuple(range(max(1, n - 2), n + 1))
+    between = tuple(sorted(i + 1 for i in approach | retreat))
     return {"approach": tuple(sorted(i + 1 for i in approach)),
             "retreat": tuple(sorted(i + 1 for i in retreat)), "contact": cont,
-            "between": tuple(sorted(i + 1 for i in approach | retreat)),
-            "transfer": transfer or tuple(sorted(i + 1 for i in approach | retreat)),
-            "start": start, "end": end}
+            "between": between, "transfer": transfer or between, "start": start, "end": end}
 
 
 _TASK_OBJECT = re.compile(r"^(?:wipe|clean|dust|scrub|polish|wash|sweep|erase|mop|wipe down"
