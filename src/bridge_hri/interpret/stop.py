@@ -11,6 +11,13 @@ from __future__ import annotations
 
 import re
 
+# What people call the one they talk to ("ooh stop, love", "gentler, pet"): one list, used
+# wherever a name said in passing must not count as a word of the request.
+PET_NAMES = ("love", "lovey", "dear", "dearie", "darling", "darlin", "pet", "petal", "hun", "hon",
+             "honey", "sweetheart", "sweetie", "mate", "son", "duck", "ducky", "chuck", "pal",
+             "buddy", "hen", "babe", "poppet", "treasure", "angel", "doll", "sugar", "cariad",
+             "flower", "sir", "madam", "boss", "chief", "friend")
+
 _LEAD = (r"(?:(?:please|robot|hey|ok|okay|no|oh|ooh|oof|oops|whoops|eek|um|erm|uh|argh|ugh|och|ach"
          r"|wait|ow|ouch|ah|ahh|aah|just|whoa|woah|hold on|i said"
          r"|somebody|someone|anybody|anyone|(?:can|could|will|would) (?:somebody|someone|anybody"
@@ -26,7 +33,7 @@ _TAIL = (r"(?:please|now|the noo|right now|immediately|at once|stop|it|this inst
          r"|right there"  # the idiom for halting ("stop (right) here" is a place)
          r"|hang on|hold on|wait|hold it|hang about|just a (?:second|moment|minute|sec)"
          # a name the person is called by ("ooh stop, love, I've not swallowed yet")
-         r"|love|dear|darling|pet|hun|honey|sweetheart|sweetie|mate|son|duck|pal|buddy"
+         rf"|{'|'.join(PET_NAMES)}"
          r"|for now|(?:just )?(?:for )?(?:just )?(?:a|one) (?:quick )?(?:second|moment|bit|minute"
          r"|sec|mo|tick))")  # ("can you stop just for a sec?")
 # "stop <task verb>ing": the task itself, not one of its qualities (those are changes).

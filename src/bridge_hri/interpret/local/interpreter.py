@@ -50,7 +50,7 @@ from bridge_hri.interpret.local.sentences import (
     assurance,
     question,
 )
-from bridge_hri.interpret.stop import is_explicit_stop
+from bridge_hri.interpret.stop import PET_NAMES, is_explicit_stop
 from bridge_hri.landmarks import split_side
 from bridge_hri.modification import (
     LandmarkChange,
@@ -169,15 +169,14 @@ hmm hmmm mm mmm ow oww ouch oops ooh oh ah ahh aah eek whoa woah hey um uh er er
 wow gosh jeez blimey crikey oi yo sorry excuse wait listen look well actually okay alright right
 yes yeah yep no nope nah please now so then also and but robot hello hi thanks cheers careful
 gosh goodness lord god heavens dear ooo aye ah ha whoops whoopsie oopsie golly crumbs bother drat
-blast cor lordy jeepers
-mate buddy pal love darling sweetheart friend machine sir madam honey
+blast cor lordy jeepers machine
 honestly seriously frankly really truly basically personally obviously clearly anyway oof ugh meh
 bless cripes golly goodness gracious heck drat
 negative affirmative roger copy correct incorrect wrong negatory
-man dude lad lass pet duck chuck hun hen boss chief petal flower nay naw ta righto
+man dude lad lass nay naw ta righto
 och ach eh ay ey aw gah bah pah tsk pfft phew whew sheesh yeesh hmph
-sweetie dearie lovey hon babe poppet ducky treasure angel darlin doll sugar cariad mo bab
-""".split())  # noqa: SIM905
+mo bab
+""".split()) | frozenset(PET_NAMES)  # noqa: SIM905
 
 
 _NEVER_MIND = re.compile(r"\bnever mind\b|\bignore (?:it|that|me)\b|\bforget (?:i said|it)\b")

@@ -20,6 +20,7 @@ from functools import lru_cache
 from typing import Any
 
 from bridge_hri.interpret.local.lexicon import BODY_WORDS, body_word_pattern
+from bridge_hri.interpret.stop import PET_NAMES
 
 _Lev: Any  # rapidfuzz's C++ edit distance; a pure-Python fallback keeps the core dependency-free
 try:
@@ -497,8 +498,7 @@ _TAKE_OFF_RE = re.compile(r"\b(?:take|knock|shave|cut|trim|drop)(?: about| maybe
 _WRITE_SIDE_RE = re.compile(r"\b(my|the|your|his|her) (?:write|rite|wright) ([a-z]+)")
 _CRY_RE = re.compile(r"^\s*(?:(?:ow+|ouch|oof|ooh+|ah+|argh|eek|yikes|oops)\s+,\s+)+"
                      r"(?=(?:my|the|your|that|this|it|you|he|she)\b)")
-_VOCATIVE_RE = re.compile(r"\s+,\s+(?:my )?(?:love|lovey|dear|dearie|mate|pet|hon|honey|darling"
-                          r"|sweetheart|sweetie|duck|ducky|chuck|pal|buddy)(?=\s+,\s|\s*$)")
+_VOCATIVE_RE = re.compile(rf"\s+,\s+(?:my )?(?:{'|'.join(PET_NAMES)})(?=\s+,\s|\s*$)")
 _ROUGHLY_RE = re.compile(r"\broughly (?=(?:a|an|one|two|three|four|half|twice|double|triple"
                          r"|the same|as|by|\d+)\b)")
 
