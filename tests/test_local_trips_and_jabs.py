@@ -1330,6 +1330,20 @@ ROUND_TWENTY_SEVEN_HELDOUT59_60_PHENOMENA = [
     ("scratching", "My nephew's a porter at the General, you know.", {}),
 ]
 
+# Round 28, written from the phenomena left open in the last note (no new set seen yet)
+ROUND_TWENTY_EIGHT_LEFT_OPEN_PHENOMENA = [
+    # a topic said with "-wise" or "in terms of" names what "it" is
+    ("bathing", "Knock it up by twenty percent, speed-wise.", {"velocity": "up"}),
+    ("bathing", "Pressure-wise, knock it down a touch.", {"force": "down"}),
+    ("bathing", "In terms of pressure, take it down a touch.", {"force": "down"}),
+    # "crank it up" with nothing before it: up, but of what? ask
+    ("bathing", "Crank it up a bit.", {"clarify": "yes"}),
+    ("bathing", "Bump it up by twenty percent.", {"clarify": "yes"}),
+    # deeper into a muscle is harder, deeper into a place is further in
+    ("bathing", "Can you go a bit deeper into the muscle?", {"force": "up"}),
+    ("bathing", "Work deeper into the knots, please.", {"force": "up"}),
+]
+
 
 def test_an_answer_naming_a_quantity_eases_it_and_the_other_left_is_right() -> None:
     unsure = ("Hmm, I don't like that.", "global:\n    clarification: true\nWhat should I change?")
@@ -1452,6 +1466,7 @@ def test_a_contact_force_in_newtons_is_the_factor_to_it() -> None:
     *ROUND_TWENTY_SEVEN_HELDOUT55_56_PHENOMENA,
     *ROUND_TWENTY_SEVEN_HELDOUT57_58_PHENOMENA,
     *ROUND_TWENTY_SEVEN_HELDOUT59_60_PHENOMENA,
+    *ROUND_TWENTY_EIGHT_LEFT_OPEN_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

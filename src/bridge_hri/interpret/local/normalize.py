@@ -503,6 +503,23 @@ _ROUGHLY_RE = re.compile(r"\broughly (?=(?:a|an|one|two|three|four|half|twice|do
                          r"|the same|as|by|\d+)\b)")
 
 
+# "knock it up twenty percent, speed wise", "in terms of pressure, take it down a touch": the
+# topic says what "it" is
+_TOPIC_RE = re.compile(r"(?:\s,)?\s*\b(?:(speed|pace|pressure|force) wise|in terms of (?:the )?"
+                       r"(speed|pace|pressure|force))\b(?:\s,)?")
+_TOPIC_IT_RE = re.compile(r"\b(?:it|things|that|this)(?= (?:up|down|back)\b)")
+
+
+def _topic(t: str) -> str:
+    m = _TOPIC_RE.search(t)
+    if m is None:
+        return t
+    rest = t[:m.start()] + " , " + t[m.end():]
+    if _TOPIC_IT_RE.search(rest) is None:
+        return t
+    return _TOPIC_IT_RE.sub(f"the {m.group(1) or m.group(2)}", rest, count=1)
+
+
 def basic(text: str) -> str:
     """Lower case, contractions expanded, punctuation dropped, number words for percentages."""
     t = text.lower().replace("’", "'").replace("‘", "'")
@@ -524,6 +541,7 @@ def basic(text: str) -> str:
     t = _WRITE_SIDE_RE.sub(lambda m: f"{m.group(1)} right {m.group(2)}" if m.group(2) in _BODY
                            else m.group(0), t)  # heard "my write hip": the right hip (but
     # "slower on my write" alone is the wrist)
+    t = _topic(t)
     for rx, rep in _IDIOMS:
         t = rx.sub(rep, t)
     t = _ROUGHLY_RE.sub("about ", t)  # "roughly a third faster": a hedge, not rough handling

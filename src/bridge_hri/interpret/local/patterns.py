@@ -39,6 +39,7 @@ NOUN_DOWN = rx(lx.NOUN_DOWN)
 ATTRACT_STRONG = rx(r"(?<=itch is )(?:more |further |more like )?(?:over |up |down )?(?:by|near"
                     r"|at|on|round|around|towards?)"
                     r"|(?:deeper|further|farther) in(?:to)?(?= (?:the|my|your) )"
+                    r"(?! (?:the|my|your) (?:muscles?|tissues?|knots?|flesh|skin)\b)"
                     r"|right up to(?= (?:it|them|the|my|your)\b)"
                     r"|(?:right )?up against(?= (?:it|them|the|my|your)\b)"
                     r"|closer|nearer|toward(?:s)?|in closer|more on"
