@@ -9,6 +9,10 @@ from __future__ import annotations
 
 import pytest
 
+from bridge_hri.editing import edit
+from bridge_hri.files import load_scene
+from bridge_hri.interpret.base import Context
+from bridge_hri.interpret.local import LocalInterpreter
 from bridge_hri.landmarks import OPPOSITE
 from test_local_generalise import effects
 from test_local_helpers import ask
@@ -1344,6 +1348,59 @@ ROUND_TWENTY_EIGHT_LEFT_OPEN_PHENOMENA = [
     ("bathing", "Work deeper into the knots, please.", {"force": "up"}),
 ]
 
+CALF_WRAP = "cases/heldout62/scenes/calf-wrap-off.yaml"
+CALLUS = "cases/heldout61/scenes/callus-pumice.yaml"
+BIKE_BENCH = "cases/heldout62/scenes/bicycle-workshop-bench.yaml"
+# Round 28, after heldout61 and 62 were measured (in my own words, not theirs)
+ROUND_TWENTY_EIGHT_HELDOUT61_62_PHENOMENA = [
+    # a topic said first, an amount said after, a grade heard without its "a"
+    ("bathing", "Pressure, double it.", {"force": "up"}),
+    ("bathing", "Slower, by thirty percent.", {"velocity": "down"}),
+    ("bathing", "go little slow or", {"velocity": "down"}),
+    # easy round a place; crank it right up is no move up; a squeeze is pressure, or a verb
+    ("bathing", "Easy around my elbow, it's tender.", {"left elbow.force": "down"}),
+    ("bathing", "Way too slow, crank it right up.", {"velocity": "up"}),
+    ("bathing", "Not so much squeeze, thanks.", {"force": "down"}),
+    ("bathing", "Could you squeeze some more soap on first?", {}),
+    # a "right" that opens talk; an errand for a person; a "please" between a change and its place
+    ("bathing", "Right, what's for tea tonight?", {}),
+    ("bathing", "Could somebody fetch me a towel?", {}),
+    ("bathing", "Faster, please, but only at my wrist.", {"left wrist.velocity": "up"}),
+    ("feeding", "Slow down right at my lips.", {"mouth.velocity": "down"}),
+    # speech damage: a place said alike from another vowel, "to ruff", "press her"
+    (CALF_WRAP, "Go slower round the uncle.", {"left ankle.velocity": "down"}),
+    (CALF_WRAP, "to ruff round my knee", {"left knee.force": "down"}),
+    (CALF_WRAP, "press her on the knee please", {"left knee.force": "up"}),
+    # leaving said as carrying it away, or twice ("when you're finished, pull away")
+    (CALF_WRAP, "Taking it away, go faster.", {"wp.velocity": "10,11", "wp.velocity.dir": "up"}),
+    ("cases/heldout61/scenes/beard-trim.yaml", "When you're finished, pull away nice and slow.",
+     {"wp.velocity": "10,11", "wp.velocity.dir": "down"}),
+    # the tip of a place is that place; the whole foot is every place worked on
+    (CALLUS, "Keep off the tip of my big toe.", {"left big toe.attract": "down"}),
+    (CALLUS, "Much slower on my foot.", {"velocity": "down"}),
+    # someone else's coming; higher on a place in a framed scene is the frame's up
+    ("cases/heldout61/scenes/pottery-wheel-bench.yaml",
+     "Hurry up please, I've got a student coming in soon.", {"velocity": "up"}),
+    ("cases/heldout62/scenes/sling-strap.yaml", "Sit a little higher on my shoulder.",
+     {"shift.up": "up"}),
+    # the dirt is why; the stuff is not the thing named after it; tight against; crowd it
+    (BIKE_BENCH, "Press firmer, the grease is really stuck on.", {"force": "up"}),
+    (BIKE_BENCH, "You're spreading the oil around, scrub harder.", {"force": "up"}),
+    (BIKE_BENCH, "Get in tight against the vice.", {"bench vice.attract": "up"}),
+    (BIKE_BENCH, "Go slower by the degreaser and don't crowd it.",
+     {"degreaser bottle.velocity": "down", "degreaser bottle.attract": "down"}),
+]
+
+
+def test_changes_at_places_close_together_add_up_to_no_more_than_asked() -> None:
+    scene = load_scene(CALLUS)
+    reply = LocalInterpreter().interpret("Go a lot slower around my ankle and heel.",
+                                         Context(scene))
+    assert set(reply.modification.landmarks) == {"left ankle", "left heel"}
+    ratio = edit(scene.trajectory, scene.landmarks, reply.modification).trajectory.v \
+        / scene.trajectory.v
+    assert ratio.min() == pytest.approx(1 / 2.5, rel=0.03)  # the asked-for 2.5, not more
+
 
 def test_an_answer_naming_a_quantity_eases_it_and_the_other_left_is_right() -> None:
     unsure = ("Hmm, I don't like that.", "global:\n    clarification: true\nWhat should I change?")
@@ -1467,6 +1524,7 @@ def test_a_contact_force_in_newtons_is_the_factor_to_it() -> None:
     *ROUND_TWENTY_SEVEN_HELDOUT57_58_PHENOMENA,
     *ROUND_TWENTY_SEVEN_HELDOUT59_60_PHENOMENA,
     *ROUND_TWENTY_EIGHT_LEFT_OPEN_PHENOMENA,
+    *ROUND_TWENTY_EIGHT_HELDOUT61_62_PHENOMENA,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

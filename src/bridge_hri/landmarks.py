@@ -73,7 +73,8 @@ _PART_ALIASES: Mapping[str, str] = {"belly": "stomach", "tummy": "stomach", "nav
                                     "knuckles": "hand", "knuckle": "hand", "palm": "hand",
                                     "fingertips": "fingers", "fingertip": "fingers",
                                     "fingernails": "fingers", "toenails": "toes",
-                                    "heel": "foot", "sole": "foot", "instep": "foot"}
+                                    "heel": "foot", "sole": "foot", "instep": "foot",
+                                    "toe": "toes", "big toe": "toes", "little toe": "toes"}
 
 
 def part_of(base: str) -> str:

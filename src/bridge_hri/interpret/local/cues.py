@@ -137,6 +137,13 @@ def find_cues(clause: str, used: list[tuple[int, int]]) -> list[tuple[str, int, 
     return sorted(found, key=lambda c: c[2])
 
 
+_SOMEONE_ELSES = re.compile(r"\b(?:i|we) (?:have got|got|have|am expecting|are expecting)"
+                            r" (?:a |an |some |my |our |the |people |visitors )?(?:\w+ )?\w+ $")
+
+
+_LEAVING = re.compile(r"(?:pull|come|move|draw|back|ease|lift|go|get)\w* (?:away|off)\b")
+
+
 def find_stage(clause: str, used: list[tuple[int, int]]
                ) -> tuple[str | None, tuple[int, int] | None]:
     """The first stage phrase in ``clause`` not inside a used span, and its span."""
@@ -145,6 +152,8 @@ def find_stage(clause: str, used: list[tuple[int, int]]
         m = rx.search(clause)
         if m and arrival is not None and arrival.start() <= m.start() < arrival.end():
             continue  # "when you get to my mouth" is at the mouth, not on the way there
+        if m and _SOMEONE_ELSES.search(clause, 0, m.start()):
+            continue  # "I've got a class coming in at two": someone else's coming and going
         if m and free(m.span(), used):
             wider = [(n, w) for n, r in pt.STAGES if n != name and (w := r.search(clause))
                      and w.start() <= m.start() and w.end() >= m.end()
@@ -152,6 +161,10 @@ def find_stage(clause: str, used: list[tuple[int, int]]
             if wider:  # "the first time you come in": the whole phrase, not its "come in"
                 name, m = wider[0]
             used.append(m.span())
+            used.extend(o.span() for o in dict(pt.STAGES)[name].finditer(clause)
+                        if o.span() != m.span() and free(o.span(), used)
+                        and _LEAVING.match(o.group(0)))
+            # ("once you've finished, back off nice and quick": the leaving, said twice)
             return name, m.span()
     return None, None
 

@@ -15,6 +15,9 @@ from collections.abc import Iterable
 from dataclasses import replace
 from functools import lru_cache
 
+import numpy as np
+from numpy.typing import NDArray
+
 from bridge_hri.editing import DEFAULT, EditParams
 from bridge_hri.errors import ConfigError
 from bridge_hri.interpret.base import Context, Reply
@@ -59,6 +62,7 @@ from bridge_hri.modification import (
     shift_from_direction,
     to_wire,
 )
+from bridge_hri.scene import Scene
 
 SHIFT_STEP = 0.02  # [m] default directional move ("move left")
 MAX_SHIFT = 0.05  # [m] the longest move one utterance asks for ("10 cm left" moves 5 cm)
@@ -188,7 +192,11 @@ _PULL_BACK = re.compile(r"\b(?:pull|draw|bring|ease|come|move|inch|edge)(?: it| 
 # "tell my daughter to slow down": a request passed on to someone else
 _RELAYED = re.compile(r"^(?:please |could you |can you |would you )?(?:tell|ask|remind)"
                       r" (?!(?:the robot|yourself|it|the arm|the machine)\b)"
-                      r"(?:my \w+|the \w+|him|her|them|someone|somebody|everyone) to\b")
+                      r"(?:my \w+|the \w+|him|her|them|someone|somebody|everyone) to\b"
+                      # "can someone grab him a napkin": an errand asked of a person
+                      r"|^(?:\w+ , )?(?:can|could|will|would) (?:someone|somebody|anyone|anybody"
+                      r"|one of you) (?:please )?(?:grab|get|fetch|pass|hand|bring|call|ring"
+                      r"|phone|answer|open|shut|close|find|make|put|pop)\b")
 
 
 def _vocative(utterance: str, info: SceneInfo) -> bool:
@@ -311,6 +319,39 @@ def _display(names: tuple[str, ...], p: Parse, info: SceneInfo, *, own: bool = F
     if compound:  # "the back of your neck", not "your back of the neck"
         return f"the {compound.group(1)} of your {compound.group(2)}"
     return f"your {word}"
+
+
+def spread(intents: list[Intent], scene: Scene, params: EditParams) -> list[Intent]:
+    """Changes at several places close together, made so they add up to no more than was asked.
+
+    The editor multiplies the bells of nearby landmarks, so "way too fast on my foot" at the ankle
+    and the heel, a third each, would slow the waypoints between them to 0.3: past both what was
+    said and the paper's bound of three. The multiplier of such a change is lowered until its
+    strongest effect on any waypoint is the one asked for.
+    """
+    x = scene.trajectory.x
+    out: list[Intent] = []
+    for it in intents:
+        names = tuple(dict.fromkeys(n for n in it.names if n in scene.landmarks))
+        if it.quantity == "position" or it.where != "landmark" or len(names) < 2 or it.k <= 1.0:
+            out.append(it)
+            continue
+        bells = np.stack([np.exp(-np.sum((x - scene.landmarks.position(n)) ** 2, axis=1)
+                                 / (2.0 * params.sigma**2)) for n in names])
+
+        def peak(k: float, it: Intent = it, bells: NDArray[np.float64] = bells) -> float:
+            return float(np.abs(np.log((1.0 + (k**it.sign - 1.0) * bells).prod(0))).max())
+
+        want = math.log(it.k)
+        if peak(it.k) <= want * 1.02:
+            out.append(it)
+            continue
+        lo, hi = 1.0, it.k
+        for _ in range(40):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if peak(mid) <= want else (lo, mid)
+        out.append(replace(it, k=max(1.0, math.floor(lo * 100.0) / 100.0)))  # (a short number)
+    return out
 
 
 def build(intents: list[Intent]) -> Modification:
@@ -555,6 +596,7 @@ class LocalInterpreter:
                 intents = _pulled_back(text, p, info)
             if not intents:
                 return self._ask(seed, conf=0.5)
+            intents = spread(intents, context.scene, self.params)
             mod = build(intents)
             last = prior if _CORRECTION.search(text) or p.alt_reference == "other_way" else None
             if last is not None:  # "the other way, I meant lighter" after "harder on my elbow"
@@ -701,6 +743,7 @@ class LocalInterpreter:
         if _GENERAL.match(text) and not p.mentioned:
             return Modification(), "", 0.7
         if frame is not None and (rescued := ml.rescue(frame, text, p, info)):
+            rescued = spread(rescued, context.scene, self.params)
             mod = build(rescued)  # a request in words the rules don't know, read by the model
             if not mod.is_identity():
                 return mod, assurance(_said_intents(rescued, p, info), seed, self.verbosity), 0.6

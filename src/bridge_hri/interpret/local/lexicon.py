@@ -31,7 +31,7 @@ GRADES: tuple[tuple[str, float], ...] = (
      r"|hugely|as much as (?:you can|possible)", 3.0),
     (r"quite a bit|a fair bit|a good bit|a fair amount|a good amount|quite a lot", 1.9),
     (r"(?<=it )way(?= (?:down|up)\b)|^way(?= (?:down|up)\b)", 2.5),  # "slow it way down"
-    (r"(?:a )?(?:little |wee |small )?bit|a little|(?:^|(?<=pressure )|(?<=speed ))little"
+    (r"(?:a )?(?:little |wee |small )?bit|a little|(?<!a )(?<!very )(?<!the )(?<!my )little"
      r"(?= \w+er\b| more\b| less\b)"
      r"|slightly|somewhat|a touch"
      r"|just a little"
@@ -169,7 +169,8 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
     (r"less of a (?:push|press|shove|squeeze)", -1), (r"more of a (?:push|press|squeeze)", +1),
     (MASH + r"(?= (?:my|the|your) )", -1),
     (r"(?:be )?careful(?:ly)? (?:on|with|around|at|of)(?= (?:my|your|me)\b)"
-     r"|ease (?:up|off)|go easy|easy (?:on|with)|back off (?:the )?(?:pressure|force)|lighten up"
+     r"|ease (?:up|off)|go easy|easy (?:on|with|round|around|near|by|over)"
+     r"|back off (?:the )?(?:pressure|force)|lighten up"
      r"|let up|take (?:it|things) easy|heavy handed", -1),  # ("heavy-handed": too hard, FINAL)
     (r"hard(?:er)?|firm(?:er|ly)?|strong(?:er|ly)?"
      r"|deep(?:er|ly)?(?! in(?:to)? (?:the|my|your)\b"
@@ -216,6 +217,7 @@ QUANTITY_NOUNS: Mapping[str, str] = {
     "weight": "force", "pressing": "force", "pushing": "force", "vigour": "force",
     "vigor": "force", "effort": "force", "nail": "force", "nails": "force",
     "tension": "force",  # a bandage, a stocking, a strap
+    "downforce": "force", "down force": "force",
     "rate": "velocity",  # "scratch at double the rate"
 }
 NOUN_UP = (r"twice|(?:one and a half|\d+(?:\.\d+)?|two|three) times"
@@ -237,9 +239,10 @@ NOUN_DOWN = (r"(?<!and a )half|halve|a third of|thirds?|quarters?"
 # Position cues.
 ATTRACT = (r"closer|nearer|(?<!this )(?<!that )close|near|toward(?:s)?|approach|in closer|come in"
            r"|move in|get in"
-           r"|lean in|stay (?:on|with)|focus (?:on|more on)|concentrate on|more on|over to"
+           r"|lean in|stay (?:on|with)|focus (?:on|more on)|concentrate on"
+           r"|more on(?! (?:that|it|this)\b)|over to"
            r"|go to|move to|aim for|head (?:for|to)")
-REPEL = (r"crowd(?:ing|s)?(?= (?:the|my|your|his|her) )|"  # "don't crowd the cuff"
+REPEL = (r"crowd(?:ing|s)?(?= (?:the|my|your|his|her) | (?:it|them)\b)|"  # "don't crowd the cuff"
          r"(?<!of )(?<!the )(?<!some )(?<!any )"  # (not "a ring of dust round the jar": a noun)
          r"(?:go|move|steer|route|detour|navigate|wipe|work|clean|dust|polish|sweep|mop|scrub)"
          r" a?round(?! (?:to|towards?|the front|the back|more|further)\b)|steer clear"
@@ -470,7 +473,8 @@ MORE = (r"(?:a bit |a little |bit |some )?more (?:over )?(?:that way|in that dir
         r"|even more|further|some more|a bit more|a little more|same again"
         r"|do (?:that|it) again|once more|do more|keep it up|continue|still not enough"
         r"|not enough|more of that|still|that direction|go on|turn it up"
-        r"|(?:bump|crank|ramp|jack|kick|knock|notch) (?:it|things|that) up"  # "crank it up a bit"
+        r"|(?:bump|crank|ramp|jack|kick|knock|notch) (?:it|things|that) (?:right |all the way )?up"
+        r"|more on (?:that|it|this)"
         r"|(?:increase|boost|raise|amplify|intensify|strengthen|up) (?:it|that|this|them)"
         r"|(?:double|triple) (?:it|that|this)|twice that|do (?:it|that) twice"
         r"|(?:another|one more|a further) (?:step|notch|level|bit|little bit|touch|go|dose|round)"

@@ -235,10 +235,13 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
             continue  # a modifier of a name said next ("the desk lamp")
         if re.match(r" (?:bit|part|side|end|top|edge|area|spot|patch) of\b", clause[e1:]) \
                 or (re.match(r" of (?:the|my|your|that|this) ", clause[e1:])
-                    and w in ("base", "foot", "bottom", "rim", "lip", "underside", "corner")):
+                    and w in ("base", "foot", "bottom", "rim", "lip", "underside", "corner", "tip",
+                              "front", "inside", "outside", "ball", "pad", "crease", "point")):
             continue  # "on the bony bit of my elbow", "round the base of the lamp": said after
         if heard:
             _add(out, parse, (s1, e1), heard, split_side(heard[0])[1])
+        elif (why := pt.PURPOSE.search(clause, 0, s1)) is not None and why.end() <= s1:
+            continue  # "go slowly so you don't drip on the floor": what the change is for
         else:
             parse.missing.append(w if not info.objects else f"the {w}")
             out.append(Mention(s1, e1, (), w))
@@ -337,6 +340,8 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
             _add(out, parse, m.span(), names, shown)
         elif heard := _sounds_like(word, info):
             _add(out, parse, m.span(), heard, split_side(heard[0])[1])
+        elif re.match(r" of (?:my|the|your|his|her) ", clause[m.end():]):
+            continue  # "the tip of my big toe": the place said next
         else:
             parse.missing.append(shown)
             out.append(Mention(m.start(), m.end(), (), shown))
@@ -401,6 +406,11 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
                                                      or w in lx.QUANTITY_NOUNS):
                     continue  # "to the left" is not the "left cuff"; "the iron" is the tool;
                     # "halve your speed" is not the "speed buttons"
+                if not whole and w not in heads and w in _STUFF and not re.search(
+                        r"\b(?:near|by|around|round|next to|beside|past|at|from|to|toward|towards"
+                        r"|over|on|off|of|avoid|miss|missing|mind)(?: the| that| this)? $",
+                        clause[:m.start()]):
+                    continue  # "you're smearing the oil about": the stuff, not the "oil can"
                 two_back = clause[:m.start()].split()[-2:-1]
                 if not whole and not bigram and w in heads and prv and two_back \
                         and two_back[0] in ("the", "that", "this", "my", "your") \
@@ -440,6 +450,11 @@ pink orange purple shiny
 _WHICH = frozenset("""
 whole entire same other first second third last next near far top bottom front back left right
 middle side main inner outer upper lower centre center end corner edge usual nearest
+""".split())  # noqa: SIM905
+# stuff a thing is named after ("oil can", "hair dryer"), said on its own of the stuff itself
+_STUFF = frozenset("""
+oil hair water paint soap grease glue dust crumbs juice milk ink sauce wax chalk sand salt sugar
+flour coffee tea polish cream gel lotion shampoo bleach spray
 """.split())  # noqa: SIM905
 _GRADE_NOUNS = frozenset(("touch", "tad", "bit", "hair", "notch", "fraction", "smidge", "shade",
                           "lot", "little", "wee"))

@@ -265,9 +265,14 @@ _TOO_RE = re.compile(r"(?:^|(?<=\bis )|(?<=\bare )|(?<=\bam )|(?<=\bwas )|(?<=\b
                      r"|(?<=ing the \w{5} )|(?<=ing the \w{6} )"
                      r"|(?<=ing my \w{3} )|(?<=ing my \w{4} )|(?<=ing my \w{5} )"
                      r"|(?<=ing my \w{6} )|(?<=ing my \w{7} ))"
-                     r"(?:to|two)(?= (?:much|fast|slow|hard|rough|close|near|gentle|soft|high"
+                     r"(?:to|two)(?= (?:much|fast|slow|hard|rough|ruff|close|near|gentle|soft|high"
                      r"|low|strong|quick|far|light|heavy|firm|weak|little|tight|deep|intense"
                      r"|slowly|quickly|roughly|firmly|heavily)\b(?! down| up| it| things| off))")
+_AMOUNT_AFTER_RE = re.compile(r",\s*((?:(?:by|about|around|roughly|say|maybe|like|approximately"
+                              r"|some|something like|or so) )*\d+ percent(?: or so)?)"
+                              r"(?=\s*(?:,|$))")
+_PRESS_HER_RE = re.compile(r"\b(press|push|scrub|rub) her(?= (?:on|at|there|please|a bit|a little"
+                           r"|now|than)\b|\s*,|\s*$)")
 _YOUR_RE = re.compile(r"\byour (?!(?:thing|things|ring|morning|evening|wedding|building|painting"
                       r"|clothing|wing|string|ceiling|sibling|spring|feeling|feelings)\b)"
                       r"(?=(?:\w+ing|too|so|very|being|really|a bit|kind of|not)\b)")
@@ -319,6 +324,12 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     # "give the basin a quick wipe": a wipe asked for, not a speed
     (r"\ba (?:quick|fast|speedy|rapid) (?=(?:wipe|clean|dust|polish|scrub|rub|once over|going over"
      r"|look|go|brush|tidy|swipe)\b)", "a "),
+    # "not so much squeeze": the squeeze is the pressure (not "squeeze a drop more soap on")
+    (r"\b(so much|too much|as much|less|more|a lot of|the|that|your|a bit less|a bit more)"
+     r" squeeze\b", r"\1 pressure"),
+    # "crank it right up": all the way up, of whatever it is, no move up
+    (r"\b(crank|turn|bump|ramp|jack|kick) (it|things|that|the \w+) (?:right|all the way|way) up\b",
+     r"\1 \2 up a lot"),
     # "bring it down a notch", "take it down a peg": less of whatever it is, not lower
     (r"\b(?:bring|take|knock|tone|dial|turn|ease) (?:it|that|things|everything|this)"
      r" (down|back) (?:a|one) (?:notch|peg|touch|tad|smidge)\b", "turn it down a little"),
@@ -498,6 +509,8 @@ _TAKE_OFF_RE = re.compile(r"\b(?:take|knock|shave|cut|trim|drop)(?: about| maybe
 _WRITE_SIDE_RE = re.compile(r"\b(my|the|your|his|her) (?:write|rite|wright) ([a-z]+)")
 _CRY_RE = re.compile(r"^\s*(?:(?:ow+|ouch|oof|ooh+|ah+|argh|eek|yikes|oops)\s+,\s+)+"
                      r"(?=(?:my|the|your|that|this|it|you|he|she)\b)")
+_PLEASE_RE = re.compile(r"\s+,\s+(?:please|thanks|thank you|if you (?:can|could|would|do not mind))"
+                        r"(?=\s+,\s+(?:but|and|only|just)\b)")
 _VOCATIVE_RE = re.compile(rf"\s+,\s+(?:my )?(?:{'|'.join(PET_NAMES)})(?=\s+,\s|\s*$)")
 _ROUGHLY_RE = re.compile(r"\broughly (?=(?:a|an|one|two|three|four|half|twice|double|triple"
                          r"|the same|as|by|\d+)\b)")
@@ -506,8 +519,12 @@ _ROUGHLY_RE = re.compile(r"\broughly (?=(?:a|an|one|two|three|four|half|twice|do
 # "knock it up twenty percent, speed wise", "in terms of pressure, take it down a touch": the
 # topic says what "it" is
 _TOPIC_RE = re.compile(r"(?:\s,)?\s*\b(?:(speed|pace|pressure|force) wise|in terms of (?:the )?"
-                       r"(speed|pace|pressure|force))\b(?:\s,)?")
-_TOPIC_IT_RE = re.compile(r"\b(?:it|things|that|this)(?= (?:up|down|back)\b)")
+                       r"(speed|pace|pressure|force))\b(?:\s,)?"
+                       # "contact force, double it": a topic said first
+                       r"|^(?:the )?(?:contact |overall |your )?(speed|pace|pressure|force) ,")
+_TOPIC_IT_RE = re.compile(r"\b(?:it|things|that|this)(?= (?:up|down|back)\b)"
+                          r"|(?:(?<=double )|(?<=halve )|(?<=triple )|(?<=lower )|(?<=raise )"
+                          r"|(?<=boost )|(?<=reduce ))(?:it|that|this)\b")
 
 
 def _topic(t: str) -> str:
@@ -517,7 +534,7 @@ def _topic(t: str) -> str:
     rest = t[:m.start()] + " , " + t[m.end():]
     if _TOPIC_IT_RE.search(rest) is None:
         return t
-    return _TOPIC_IT_RE.sub(f"the {m.group(1) or m.group(2)}", rest, count=1)
+    return _TOPIC_IT_RE.sub(f"the {m.group(1) or m.group(2) or m.group(3)}", rest, count=1)
 
 
 def basic(text: str) -> str:
@@ -535,6 +552,7 @@ def basic(text: str) -> str:
     t = re.sub(r"\b(?:weight|weigh|wait) (?=(?:to|two|too) (?:much|fast|hard|rough|quick|slow"
                r"|strong|heavy|firm|far|close)\b)", "way ", t)  # heard "weight to hard"
     t = _TOO_RE.sub("too", t)  # heard "to fast" / "two hard"
+    t = _PRESS_HER_RE.sub(r"\1 harder", t)  # heard "press her on the calf"
     t = re.sub(r"\b(go|be|move|much|bit|little) so lower\b(?! (?:the|it|that|your|my|down)\b)",
                r"\1 slower", t)  # heard "go so lower"
     t = re.sub(r"\b(left|right) hand (side|one|ones)\b", r"\1 \2", t)  # a side, not a hand
@@ -547,12 +565,14 @@ def basic(text: str) -> str:
     t = _ROUGHLY_RE.sub("about ", t)  # "roughly a third faster": a hedge, not rough handling
     t = _YOUR_RE.sub("you are ", t)  # heard "your pressing too hard"
     t = _CRY_RE.sub("", t)  # "ow, my fingers are sore, gentler there": the cry says no more
+    t = _PLEASE_RE.sub(" , ", t)  # "slower, please, but only on the wrist": one request
     t = _VOCATIVE_RE.sub(" , ", t)  # "against me lips, love. gentler": the name said to the
     # robot is no clause of its own, so the "gentler" after it still follows the lips
     t = " ".join(t.split())
     t = re.sub(r"^(?:, )+|(?: ,)+$", "", re.sub(r"(?:, )+,", ",", t)).strip(" ,")
     t = t.replace(" ,", ",")
     t = _PERCENT_RE.sub(lambda m: f"{number_value(m.group(1))} percent", t)
+    t = _AMOUNT_AFTER_RE.sub(r" \1", t)  # "faster, by 20 percent": how much, said after it
     t = _SET_TO_RE.sub(_set_to, t)
     t = _PLUS_RE.sub(lambda m: f"{m.group(3)} percent "
                      f"{'more' if m.group(2) in ('plus', 'up') else 'less'} {m.group(1)}", t)
@@ -809,9 +829,11 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
             if fixed is None and named and f"h{tok}" in named_set:
                 fixed = f"h{tok}"  # "on the airline": the hairline, its h dropped
             if fixed is None and named and places:
-                fixed = next((w for w in sorted(places) if w != tok and w[0] == tok[0]
-                              and phonetic(w) == phonetic(tok) and similarity(tok, w) >= 0.5),
-                             None)  # "on the right heal": a place worked on, said alike
+                fixed = next((w for w in sorted(places) if w != tok and (
+                    w[0] == tok[0] or (w[0] in "aeiou" and tok[0] in "aeiou"))
+                    and phonetic(w) == phonetic(tok) and similarity(tok, w) >= 0.5),
+                    None)  # "on the right heal": a place worked on, said alike ("round the
+                # uncle": the ankle)
         else:
             fixed = CONFUSIONS.get(tok) or _best(tok, words, keys, scene, named)
             if fixed in _BODY and tok not in CONFUSIONS and not named \

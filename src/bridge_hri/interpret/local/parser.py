@@ -107,6 +107,9 @@ def _unplaced_statement(clause: str, info: SceneInfo) -> bool:
     return bool(_STATEMENT.match(clause)) and not _probe(clause, info).mentioned_names
 
 
+# what opens talk that is no move: a question, news, thanks ("right, who is next in the chair")
+_TALK_ON = re.compile(r"(?:who|what|where|when|why|how|is|are|was|were|do|does|did|shall|let|lets"
+                      r"|i|we|that is|this is|thank|thanks|lovely|good|great|okay|ok)\b")
 _PAST = re.compile(r"(?:and |just |right |so )?(above|below|beneath|past|beyond)"
                    r" (?:the|my|his|her|your) ")
 
@@ -153,7 +156,7 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 break
         dest = inside and re.search(
             r"\b(?:to|toward|towards|from|leave|leaving|reach|reaching|near|at|off|onto|on|into|of"
-            r"|approach|approaching|off of|for)"
+            r"|approach|approaching|off of|for|with)"  # ("once you're done with my foot")
             r" (?:my |the |your |her |his |their )?$",
             clause[stage_span[0]:inside[0].start])
         if inside and dest and len(inside) > 1 and dest.group(0).startswith("from") \
@@ -490,6 +493,11 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 and m.group(0) in ("higher", "lower", "up", "down") \
                 and (not limb_words or off_body)
             # ("lift up a fraction higher", "2 cm lower": a height, the frame's up or down)
+            if ("up" if sign > 0 else "down") in info.frame_dirs and any(
+                    mm.start > m.start() and not any(w in mm.word for w in ("arm", "leg"))
+                    and re.search(r"\b(?:on|at|over|around|round) (?:my|the|your) $",
+                                  clause[:mm.start]) for mm in limb_words):
+                vertical = True  # "sit a touch higher on my shoulder": there, the frame's up
             if (limb_words or info.anchor_is_limb()) and anchor is not None and not vertical:
                 # ("2 cm higher" is a height: the frame's up, not the next place up the leg)
                 # past the end of the chain ("down" from the wrist, no hand; "up" from the knee,
@@ -728,9 +736,10 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     if text[pos:].strip():
         clauses.append(text[pos:].strip())
         commas.append(False)
-    if len(clauses) > 1 and commas[0] and has_cue(clauses[1]) and re.fullmatch(
-            r"(?:all )?right|alright|right then|okay right", clauses[0]):
-        clauses, commas = clauses[1:], commas[1:]  # "Right, slower": a discourse word, not a side
+    if len(clauses) > 1 and commas[0] and (has_cue(clauses[1]) or _TALK_ON.match(clauses[1])) \
+            and re.fullmatch(r"(?:all )?right|alright|right then|okay right", clauses[0]):
+        clauses, commas = clauses[1:], commas[1:]  # "Right, slower", "Right, who is next?": a
+        # discourse word, not a side
     pending_scope = ""
     groups: list[tuple[str, list[Intent]]] = []
     comma_after: list[bool] = []
@@ -791,7 +800,8 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
         if pt.UNBREAKABLE.search(c) and not has_cue(pt.UNBREAKABLE.sub(" ", c)) and (
                 any(g for _, g in groups) or any(has_cue(x) for x in clauses[i + 1:])):
             continue  # "go a lot quicker, I won't break": why, with the change said beside it
-        if not pending_scope and any(g for _, g in groups) and pt.REASON.match(c):
+        if not pending_scope and any(g for _, g in groups) and (
+                pt.REASON.match(c) or (pt.DIRT_REASON.match(c) and not has_cue(c))):
             continue  # "less pressure on my wrist, it's tender": the reason, not a new change
         if not pending_scope and pt.CONTACT_REASON.match(c) and any(
                 it.quantity == "position" for _, g in groups for it in g):

@@ -42,7 +42,8 @@ ATTRACT_STRONG = rx(r"(?<=itch is )(?:more |further |more like )?(?:over |up |do
                     r"(?! (?:the|my|your) (?:muscles?|tissues?|knots?|flesh|skin)\b)"
                     r"|right up to(?= (?:it|them|the|my|your)\b)"
                     r"|(?:right )?up against(?= (?:it|them|the|my|your)\b)"
-                    r"|closer|nearer|toward(?:s)?|in closer|more on"
+                    r"|(?:in )?tight (?:up )?(?:against|to)(?= (?:it|them|the|my|your)\b)"
+                    r"|closer|nearer|toward(?:s)?|in closer|more on(?! (?:that|it|this)\b)"
                     r"|(?<!the )(?<!that )(?<!this )(?<!your )(?<!its )(?<!an )(?<!my )approach"
                     r"(?= (?:my|the|your|it|me|him|her|them|closer|nearer|a bit|a little|more"
                     r"|slower|faster|gently|slowly|carefully)\b)"  # (not "the mouth approach")
@@ -69,8 +70,9 @@ ATTRACT_STRONG = rx(r"(?<=itch is )(?:more |further |more like )?(?:over |up |do
                     r"|(?:(?<!quite )(?<!not )(?<!is )(?<!all )(?<!feels )(?<!looks )(?<!seems )"
                     r"(?<!feel )(?<!look )(?<!seem )(?<!just )(?<!that )(?<!it )(?<!are )"
                     r"(?<!am )(?<!were )(?<!bumping )(?<!hitting )(?<!knocking )(?<!banging )"
-                    r"(?<!catching )(?<!clipping )(?<!poking )(?<!jabbing )right|directly"
-                    r"|exactly|squarely|bang|smack) (?:on|over|at|onto)"
+                    r"(?<!catching )(?<!clipping )(?<!poking )(?<!jabbing )right (?:on|over|onto)"
+                    # ("slow down right at his mouth": where the change goes, not a pull)
+                    r"|(?:directly|exactly|squarely|bang|smack) (?:on|over|at|onto))"
                     r"(?= (?:the|my|your|that|this) )"
                     r"(?! the (?:very )?(?:end|start|beginning|finish|moment|time|last|first|spot"
                     r"|money|mark|button|nail|target)\b)"  # ("right on the spot!": just right)
@@ -227,6 +229,9 @@ STAGES = (
                    r"|parking spot|rest position|starting point|start position)"
                    r"|(?:on|during|for) (?:the|your|each) (?:trip|journey|ride|run) (?:back|home)"
                    r"|(?:whip|whisk|snatch|zip)\w* (?:it|the \w+) (?:away|back|off|out)"
+                   # "careful carrying it away": how to leave, said with the leaving
+                   r"|(?:(?<=careful )|^)(?:when |while )?(?:carrying|taking|bringing|lifting"
+                   r"|moving|pulling) (?:it|that|the \w+) (?:away|off|back)\b(?! (?:from|to)\b)"
                    r"|(?:whip|tak|bring|swing|carr|mov|zip|pull|send|whisk)\w* (?:it|the \w+) back"
                    r"(?= (?:down |over )?to )"
                    # (the verb stays outside the stage: "you can whizz back to the start" is the
@@ -425,7 +430,8 @@ ARRIVAL = rx(r"(?:when|once|as soon as|whenever|after|if|as|while|just as|right 
              r"|(?:down|up|over|right) (?:by|at|near|to|around) )?"
              r"(?:my|the|your) \w+")
 # a clause that only says when ("while you're coming toward me, go slower")
-STAGE_LEAD = re.compile(r"^(?:and |but |so |then )?(?:just |right |only |even |especially )?"
+STAGE_LEAD = re.compile(r"^(?:and |but |so |then )?(?:just |right |only |even |especially "
+                        r"|careful |be careful )?"
                         r"(?:when|while|as|whenever|once|before|after|each time|every time"
                         r"|any time|anytime|the moment|as soon as|(?:the )?(?:very )?first time"
                         r"|the (?:next|last|second) time"
@@ -660,6 +666,13 @@ ASIDE = re.compile(r"\b(?:i (?:was|am|were)|(?:that|it) was (?:just |only )?me)"
 # "mind my elbow, be softer there": a warning that says where the change after it goes
 MIND = re.compile(r"^(?:but |and |just |oh )*(?:mind|watch|careful (?:of|with|around|near)"
                   r"|be careful (?:of|with|around|near)) (?:the|my|your|those|these) ")
+# after a change, the dirt is why ("push harder there, the hair's really ground in")
+DIRT_REASON = re.compile(r"^(?:because |as |since |cos )?(?:there is |there are )?"
+                         r"(?:the |some |this |that |all the |all this )?\w+"
+                         r" (?:is |are |has |have |keeps |gets )?"
+                         r"(?:\w+ ){0,2}(?:ground in|stuck|caked|dried on|baked on|dirty|filthy"
+                         r"|grubby|sticky|greasy|still there|everywhere|building up|piling up"
+                         r"|not coming off|not shifting|stubborn|smeared|crusted)\b")
 # after a move, how it touches is why ("lift up slightly, you're dragging")
 CONTACT_REASON = re.compile(r"^(?:because |as |since |cos )?(?:you are|it is|you keep|it keeps"
                             r"|the \w+ is) (?:just |only |still |barely |hardly |only just )?"
