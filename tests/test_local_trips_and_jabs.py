@@ -1391,6 +1391,20 @@ ROUND_TWENTY_EIGHT_HELDOUT61_62_PHENOMENA = [
      {"degreaser bottle.velocity": "down", "degreaser bottle.attract": "down"}),
 ]
 
+# a thing's name the recogniser broke into other words; a place heard as another word after "my"
+GARDEN_BOX = "cases/heldout38/scenes/garden-storage-box-lid.yaml"
+READING_TABLE = "cases/heldout49/scenes/library-reading-table.yaml"
+ROUND_TWENTY_EIGHT_BROKEN_NAMES = [
+    (GARDEN_BOX, "go slower passed the what a ring can", {"watering can.velocity": "down"}),
+    ("cases/heldout57/scenes/caravan-dinette-table.yaml",
+     "be gentler round the sort and pepper pots", {"salt and pepper pots.force": "down"}),
+    (READING_TABLE, "keep away from the read in lamp", {"reading lamp.attract": "down"}),
+    (READING_TABLE, "slower near the keyboard", {"clarify": "yes"}),  # one word: another thing
+    (CALLUS, "not so close to my toast", {"left big toe.attract": "down"}),
+    (CALLUS, "I burnt my toast this morning.", {}),  # news, no request: the toast it is
+    ("bathing", "Contact force, times two on the wipe.", {"force": "up"}),
+]
+
 
 def test_changes_at_places_close_together_add_up_to_no_more_than_asked() -> None:
     scene = load_scene(CALLUS)
@@ -1525,6 +1539,7 @@ def test_a_contact_force_in_newtons_is_the_factor_to_it() -> None:
     *ROUND_TWENTY_SEVEN_HELDOUT59_60_PHENOMENA,
     *ROUND_TWENTY_EIGHT_LEFT_OPEN_PHENOMENA,
     *ROUND_TWENTY_EIGHT_HELDOUT61_62_PHENOMENA,
+    *ROUND_TWENTY_EIGHT_BROKEN_NAMES,
 ])
 def test_phenomena(scene: str, utterance: str, expected: dict[str, str]) -> None:
     check_effects(scene, utterance, expected)

@@ -41,6 +41,7 @@ from bridge_hri.interpret.local.normalize import (
     DOMAIN_WORDS,
     FUNCTION_WORDS,
     Normalized,
+    heard_names,
     normalize,
     number_value,
 )
@@ -452,6 +453,11 @@ def _said_mod(mod: Modification, info: SceneInfo) -> list[Said]:
     return out
 
 
+def _object_names(info: SceneInfo) -> tuple[str, ...]:
+    """The scene's thing names, lower case (those with more than one word are what breaks)."""
+    return tuple(sorted({n.lower() for n in info.landmarks.names if not is_body(n)}))
+
+
 def _normalized(utterance: str, info: SceneInfo) -> Normalized:
     """The utterance with speech-recognition damage repaired against this scene's words."""
     extra = tuple(dict.fromkeys((*info.object_words, *sorted(info.surface))))
@@ -459,6 +465,10 @@ def _normalized(utterance: str, info: SceneInfo) -> Normalized:
     # not a damaged "photo")
     norm = normalize(utterance, _known_with(tuple(sorted(info.objects))), extra, _KNOWN_RX,
                      info.place_words)
+    if info.objects:  # "keep away from the what a ring can": the watering can
+        text, fixed = heard_names(norm.text, _object_names(info), frozenset(info.objects))
+        if fixed:
+            norm = replace(norm, text=text, repairs=(*norm.repairs, *fixed))
     said = _SAYING.match(norm.text)  # a carer passing on what the person says about the motion
     return replace(norm, text=norm.text[said.end():]) if said else norm
 

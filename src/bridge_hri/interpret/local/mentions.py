@@ -48,8 +48,8 @@ trajectory path task speed pressure force pace job thing one cloth washcloth rag
 spoon fork brush tool scratcher tray food robot gripper skin it way surface account behalf own
 mind word life turn fault goodness heart daughter son grandson granddaughter husband wife
 friend friends nurse doctor carer mum mother dad father sister brother family neighbour children
-kids grandchildren niece nephew aunt uncle partner stroke strokes pass passes wipes sweeps
-morning afternoon evening night weekend week day minute moment while corner
+kids grandchildren niece nephew aunt uncle partner stroke strokes pass passes wipe wipes
+sweep sweeps scrub rub morning afternoon evening night weekend week day minute moment while corner
 trip journey ride run lap round return approach retreat descent exit very hairdresser hairdressers
 dentist doctors surgery shops shop clinic chemist pharmacy church pub market bank library
 old poor bad good dodgy gammy weak tired aching achy painful injured swollen bruised stiff tender

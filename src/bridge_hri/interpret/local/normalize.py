@@ -271,6 +271,9 @@ _TOO_RE = re.compile(r"(?:^|(?<=\bis )|(?<=\bare )|(?<=\bam )|(?<=\bwas )|(?<=\b
 _AMOUNT_AFTER_RE = re.compile(r",\s*((?:(?:by|about|around|roughly|say|maybe|like|approximately"
                               r"|some|something like|or so) )*\d+ percent(?: or so)?)"
                               r"(?=\s*(?:,|$))")
+# a request about the motion ("not so close to my ice"), where a word after "my" may be a place
+_ASKS = re.compile(r"\b(?:too|so|not|less|more|closer|nearer|away|careful|mind|avoid|stay|keep"
+                   r"|\w+er|slow\w*|fast|gentl\w*|soft\w*|hard|firm\w*|press\w*|push\w*)\b")
 _PRESS_HER_RE = re.compile(r"\b(press|push|scrub|rub) her(?= (?:on|at|there|please|a bit|a little"
                            r"|now|than)\b|\s*,|\s*$)")
 _YOUR_RE = re.compile(r"\byour (?!(?:thing|things|ring|morning|evening|wedding|building|painting"
@@ -595,7 +598,7 @@ _TIMES_NOW_RE = re.compile(r"\b" + _QUANTITY + r",? (one and a half|1\.5|two|thr
 _SHARE_RE = re.compile(r"\b" + _QUANTITY + r",? (plus|minus|up|down) (?:one |a )(half|third"
                        r"|quarter)\b")
 _SHARES = {"half": 50, "third": 33, "quarter": 25}
-_TIMES_RE = re.compile(r"\b" + _QUANTITY + r" (?:times|x|multiplied by) (two|three|2|3|1\.5"
+_TIMES_RE = re.compile(r"\b" + _QUANTITY + r",? (?:times|x|multiplied by) (two|three|2|3|1\.5"
                        r"|one and a half)\b")
 
 
@@ -834,6 +837,13 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
                     and phonetic(w) == phonetic(tok) and similarity(tok, w) >= 0.5),
                     None)  # "on the right heal": a place worked on, said alike ("round the
                 # uncle": the ankle)
+            if fixed is None and places and i > 0 and toks[i - 1] == "my" \
+                    and tok not in _BODY and _ASKS.search(t):
+                fixed = next((w for w in sorted(places) if w != tok and len(tok) >= 3 and (
+                    phonetic(w) == phonetic(tok) or (w[0] == tok[0] and similarity(tok, w) >= 0.6
+                                                     and abs(len(w) - len(tok)) <= 2))), None)
+                # "not so close to my ice", "away from my niece": a place worked on, heard as
+                # another word after "my" (only in a request: "I dropped my book" is news)
         else:
             fixed = CONFUSIONS.get(tok) or _best(tok, words, keys, scene, named)
             if fixed in _BODY and tok not in CONFUSIONS and not named \
@@ -848,3 +858,59 @@ def normalize(text: str, known: Iterable[str] = (), extra: tuple[str, ...] = (),
         i += 1
     text = _ME_MY.sub("my", _THIRD_BODY.sub("my", " ".join(out).replace(" ,", ",")))
     return Normalized(text, tuple(repairs), unknown)
+
+
+_NAME_LEAD = frozenset({"the", "a", "my", "your", "that", "this", "round", "around", "near", "by",
+                        "past", "from", "off", "to", "toward", "towards", "on", "over", "at"})
+
+
+def heard_names(text: str, names: Iterable[str], known: frozenset[str] = frozenset()
+                ) -> tuple[str, tuple[tuple[str, str], ...]]:
+    """Multi-word thing names the recogniser broke into other words ("the what a ring can": the
+    watering can, "the assault and pepper": the salt and pepper), put back.
+
+    A run of two to four words after "the" / "round" / ... is read as a name when its letters and
+    its sound, spaces left out, are both close to the name's (mean similarity at least 0.77). A
+    run that is the name already, or whose words all name things of the scene (``known``), is
+    left alone; one word alone never is repaired here ("the keyboard" near a cupboard is another
+    thing, not damage).
+    """
+    targets = [(n, n.replace(" ", ""), phonetic(n.replace(" ", ""))) for n in names
+               if len(n.replace(" ", "")) >= 5]
+    if not targets:
+        return text, ()
+    toks = text.split()
+    out: list[str] = []
+    repairs: list[tuple[str, str]] = []
+    i = 0
+    while i < len(toks):
+        out.append(toks[i])
+        if toks[i] not in _NAME_LEAD:
+            i += 1
+            continue
+        best: tuple[float, int, str] | None = None
+        for n in (4, 3, 2):
+            span = toks[i + 1:i + 1 + n]
+            if len(span) < n or any(w.endswith(",") or w == "," for w in span[:-1]):
+                continue
+            words = [w.rstrip(",") for w in span]
+            said = " ".join(words)
+            if words[0] in _NAME_LEAD or all(w in known for w in words) \
+                    or any(nm in said for nm, _, _ in targets):
+                continue  # (a run with the name in it is that name, said with more words)
+            joined = "".join(words)
+            for nm, flat, sound in targets:
+                if not 0.7 <= len(joined) / len(flat) <= 1.4:
+                    continue
+                score = 0.5 * (similarity(joined, flat) + similarity(phonetic(joined), sound))
+                if score >= 0.77 and (best is None or score > best[0]):
+                    best = (score, n, nm)
+        if best is None:
+            i += 1
+            continue
+        _, n, nm = best
+        span = toks[i + 1:i + 1 + n]
+        out.append(nm + ("," if span[-1].endswith(",") else ""))
+        repairs.append((" ".join(w.rstrip(",") for w in span), nm))
+        i += 1 + n
+    return " ".join(out), tuple(repairs)
