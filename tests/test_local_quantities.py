@@ -303,7 +303,10 @@ def test_stage_toward_a_named_landmark() -> None:
 
 @pytest.mark.parametrize(("utterance", "stage"), [
     ("go slower when you lift off my arm", "retreat"), ("faster on your way down", "approach"),
-    ("speed up in between strokes", "between"), ("slower before you touch me", "approach"),
+    # (in between strokes: the runs from one stroke to the next, not the first approach or the
+    # last retreat)
+    ("speed up in between strokes", "transfer"),
+    ("slower before you touch me", "approach"),
     ("faster after each wipe", "retreat"), ("slower while wiping", "contact"),
 ])
 def test_more_stage_phrasings(utterance: str, stage: str) -> None:

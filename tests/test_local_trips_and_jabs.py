@@ -11,7 +11,7 @@ import pytest
 
 from bridge_hri.editing import edit
 from bridge_hri.files import load_scene
-from bridge_hri.interpret.base import Context
+from bridge_hri.interpret.base import Context, Exchange
 from bridge_hri.interpret.local import LocalInterpreter
 from bridge_hri.landmarks import OPPOSITE
 from test_local_generalise import effects
@@ -1403,7 +1403,41 @@ ROUND_TWENTY_EIGHT_BROKEN_NAMES = [
     (CALLUS, "not so close to my toast", {"left big toe.attract": "down"}),
     (CALLUS, "I burnt my toast this morning.", {}),  # news, no request: the toast it is
     ("bathing", "Contact force, times two on the wipe.", {"force": "up"}),
+    # the runs between passes, said as between the strokes or the start of the next one
+    ("bathing", "Go quicker in between the strokes.",
+     {"wp.velocity": "5,6,9,10,13,14", "wp.velocity.dir": "up"}),
+    ("bathing", "Speed up when you lift off to start the next stroke.",
+     {"wp.velocity": "5,6,9,10,13,14", "wp.velocity.dir": "up"}),
+    # terse numbers: a share off a topic, half as fast again, "3x", "not quite so" is a little
+    ("bathing", "Pressure: take twenty percent off.", {"force": "down"}),
+    ("bathing", "Half as quick again, please.", {"velocity": "up"}),
+    ("bathing", "Three-x pace, please.", {"velocity": "up"}),
+    ("bathing", "It's a lot of force for my old skin.", {"force": "down"}),
+    # leaving said as lifting away, or as done with a place
+    ("bathing", "Slower as you lift away, please.",
+     {"wp.velocity": "5,9,13,17,18,19", "wp.velocity.dir": "down"}),
+    ("bathing", "Once you've done my elbow, whizz back out quicker.",
+     {"wp.velocity": "17,18,19", "wp.velocity.dir": "up"}),
 ]
+
+
+def test_not_quite_so_and_a_share_off_are_small_steps() -> None:
+    li = LocalInterpreter()
+    ctx = Context(load_scene("bathing"))
+    assert li.interpret("Not quite so hard.", ctx).modification.force == pytest.approx(1 / 1.4)
+    assert li.interpret("Pressure: take twenty percent off.", ctx).modification.force \
+        == pytest.approx(0.8)
+    assert li.interpret("Half as quick again, please.", ctx).modification.velocity \
+        == pytest.approx(1.5)
+
+
+def test_a_tiny_smidgen_more_and_a_word_of_praise_before_it() -> None:
+    first = ask("bathing", "Press harder.")
+    ctx = Context(load_scene("bathing"), (Exchange("Press harder.", first),))
+    li = LocalInterpreter()
+    assert li.interpret("Ooh, a tiny smidgen more than that.", ctx).modification.force \
+        == pytest.approx(1.15)
+    assert li.interpret("Grand, a touch more.", ctx).modification.force == pytest.approx(1.2)
 
 
 def test_changes_at_places_close_together_add_up_to_no_more_than_asked() -> None:

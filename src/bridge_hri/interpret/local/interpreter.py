@@ -181,6 +181,8 @@ negative affirmative roger copy correct incorrect wrong negatory
 man dude lad lass nay naw ta righto
 och ach eh ay ey aw gah bah pah tsk pfft phew whew sheesh yeesh hmph
 mo bab
+grand lovely brilliant perfect great good nice super smashing champion excellent fab fantastic
+marvellous wonderful splendid cracking magic ace sound sweet cool fine
 """.split()) | frozenset(PET_NAMES)  # noqa: SIM905
 
 

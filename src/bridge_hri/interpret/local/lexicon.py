@@ -17,7 +17,7 @@ K_MIN = 1.0 / 3.0
 # Graded words -> multiplier (as an increase; a decrease uses the reciprocal). Longest first.
 GRADES: tuple[tuple[str, float], ...] = (
     (r"(?:a |the )?(?:tiny|teeny|wee|little tiny|tiniest|smallest|slightest|teeniest)"
-     r" (?:little )?(?:bit|touch|amount)", 1.15),
+     r" (?:little )?(?:bit|touch|amount|smidge|smidgen|tad|hair|fraction|notch)", 1.15),
     (r"a (?:hair|smidge|smidgen|tad|touch|notch|fraction|shade|whisker)|a tad|tad"
      r"|a hair's breadth", 1.2),
     (r"ever so slightly|(?:just )?barely|marginally|very slightly", 1.15),
@@ -36,7 +36,8 @@ GRADES: tuple[tuple[str, float], ...] = (
      r"|slightly|somewhat|a touch"
      r"|just a little"
      r"|a smidge|kind of|kinda|sort of|a little more|a little less|mildly|gradually|moderately"
-     r"|not (?:too |that |so )?much|not a lot|a little bit|a tiny bit more", 1.4),
+     r"|not (?:too |that |so )?much|not a lot|a little bit|a tiny bit more"
+     r"|not quite (?:so|as)", 1.4),
     (r"much|really|very|quite|significantly|considerably|substantially|a good deal|plenty"
      r"|seriously|totally|too too|noticeably", 2.5),
 )

@@ -330,6 +330,12 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     # "not so much squeeze": the squeeze is the pressure (not "squeeze a drop more soap on")
     (r"\b(so much|too much|as much|less|more|a lot of|the|that|your|a bit less|a bit more)"
      r" squeeze\b", r"\1 pressure"),
+    # "half as fast again": one and a half times; "two-x speed": twice it
+    (r"\bhalf as (fast|quick|hard|firm) again\b", r"1.5 times as \1"),
+    (r"\b(two|three|2|3) ?x (speed|pace|pressure|force)\b", r"\1 times the \2"),
+    # "that's a lot of pressure for a fresh scar": too much of it
+    (r"\b(that|it|this) is (?:quite |rather |an awful |a bit |awfully )?a lot of"
+     r" (pressure|force|speed)\b", r"\1 is too much \2"),
     # "crank it right up": all the way up, of whatever it is, no move up
     (r"\b(crank|turn|bump|ramp|jack|kick) (it|things|that|the \w+) (?:right|all the way|way) up\b",
      r"\1 \2 up a lot"),
@@ -524,8 +530,10 @@ _ROUGHLY_RE = re.compile(r"\broughly (?=(?:a|an|one|two|three|four|half|twice|do
 _TOPIC_RE = re.compile(r"(?:\s,)?\s*\b(?:(speed|pace|pressure|force) wise|in terms of (?:the )?"
                        r"(speed|pace|pressure|force))\b(?:\s,)?"
                        # "contact force, double it": a topic said first
-                       r"|^(?:the )?(?:contact |overall |your )?(speed|pace|pressure|force) ,")
-_TOPIC_IT_RE = re.compile(r"\b(?:it|things|that|this)(?= (?:up|down|back)\b)"
+                       r"|^\s*(?:the )?(?:contact |overall |your )?(speed|pace|pressure|force)\s+,")
+_TAKE_PCT = r"\btake ((?:\d+|" + _NUMBER_WORDS + r") (?:percent|per cent)) off\b"
+_TOPIC_IT_RE = re.compile(_TAKE_PCT +
+                          r"|\b(?:it|things|that|this)(?= (?:up|down|back)\b)"
                           r"|(?:(?<=double )|(?<=halve )|(?<=triple )|(?<=lower )|(?<=raise )"
                           r"|(?<=boost )|(?<=reduce ))(?:it|that|this)\b")
 
@@ -537,7 +545,11 @@ def _topic(t: str) -> str:
     rest = t[:m.start()] + " , " + t[m.end():]
     if _TOPIC_IT_RE.search(rest) is None:
         return t
-    return _TOPIC_IT_RE.sub(f"the {m.group(1) or m.group(2) or m.group(3)}", rest, count=1)
+    topic = m.group(1) or m.group(2) or m.group(3)
+    took = re.search(_TAKE_PCT, rest)
+    if took:  # "contact force: take thirty percent off": that much off the force
+        return rest[:took.start()] + f"take {took.group(1)} off the {topic}" + rest[took.end():]
+    return _TOPIC_IT_RE.sub(f"the {topic}", rest, count=1)
 
 
 def basic(text: str) -> str:

@@ -156,7 +156,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
                 break
         dest = inside and re.search(
             r"\b(?:to|toward|towards|from|leave|leaving|reach|reaching|near|at|off|onto|on|into|of"
-            r"|approach|approaching|off of|for|with)"  # ("once you're done with my foot")
+            r"|approach|approaching|off of|for|with|done|finished)"  # ("once you're done with
+            # my foot", "once you've done my elbow")
             r" (?:my |the |your |her |his |their )?$",
             clause[stage_span[0]:inside[0].start])
         if inside and dest and len(inside) > 1 and dest.group(0).startswith("from") \
@@ -943,8 +944,12 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
     for i in range(1, len(groups)):
         c, got = groups[i]
         before = {(it.quantity, it.sign) for _, g in groups[:i] for it in g}
-        if got and re.match(r"(?:and |but |so )?(?:there is )?no need to\b", c) and all(
-                (it.quantity, it.sign) in before for it in got):
+        after = {(it.quantity, it.sign) for _, g in groups[i + 1:] for it in g
+                 if it.where != "global"}  # ("once you've finished, no need to hang about,
+        # head off quicker": the reason first, the change where it goes after it)
+        if got and re.match(r"(?:and |but |so )?(?:there is )?no need to\b", c) and (all(
+                (it.quantity, it.sign) in before for it in got) or all(
+                (it.quantity, it.sign) in after and it.where == "global" for it in got)):
             groups[i] = (c, [])  # "faster at the start, no need to creep": the reason, said
             continue  # again; the change said first, where it was said, stands
         prev = groups[i - 1][1]

@@ -158,7 +158,13 @@ STAGES = (
     # the moves between two places worked on, neither the first approach nor the last retreat:
     # "from one cheek to the other", "going across from my hand to the elbow end", "switching
     # over to the other foot", "between the two feet"
-    ("transfer", rx(r"(?:from|between) (?:one|the one|the first|one of (?:my|the|your|her|his)"
+    ("transfer", rx(r"(?:in )?between (?:the |each |your |my )?(?:wipes|strokes|passes|scratches"
+                    r"|rows|sweeps|goes|rubs)"
+                    r"|(?:for|to start) the next (?:wipe|stroke|pass|scratch|row|sweep|go|rub)"
+                    # "each time you lift off and go back to the wrist": the runs between passes
+                    r"|(?:each|every) time you lift(?: (?:it|the \w+))? off(?: (?:my|the) \w+)?"
+                    r"(?: (?:and|to) go(?:ing)? back(?: (?:up |down )?to (?:my|the) \w+)?)?"
+                    r"|(?:from|between) (?:one|the one|the first|one of (?:my|the|your|her|his)"
                     r" \w+)(?: \w+)? (?:over |across |round )?(?:to|and|onto|over to) " + _OTHER
                     + r"|" + _TRAVEL + r"(?: (?:over|across|round|back|on))? (?:on)?to " + _OTHER
                     + r"|" + _TRAVEL + r"(?: (?:over|across|round|back))? from (?:my|the|your"
@@ -201,7 +207,7 @@ STAGES = (
                    r"|withdraw(?:s|ing)?|(?:are )?done|com(?:e|es|ing) (?:off|away)"
                    r"|mov(?:e|es|ing) off"
                    r"|(?:are )?all (?:done|finished)|finish(?:ed)?"
-                   r"|lift(?:s|ing)? (?:off|up)"
+                   r"|lift(?:s|ing)? (?:off|up|away)"
                    r"|(?:tak|bring|brought|pull|draw|lift|mov|carr|swing|put|tuck)\w*"
                    r" (?:it|that|the \w+"
                    r"|your \w+)(?: back)? (?:away|back|out|off)"
@@ -217,7 +223,8 @@ STAGES = (
                    r"|^(?:the |a |your |on the )?return(?: trip| journey| run)?"
                    r"(?= to (?:the |my |your )?(?!normal|usual|how|what|before|where)\w)"
                    r"|(?:on|during) (?:the |your )?(?:retract|retraction|pull back|pullback|exit)\b"
-                   r"|on the way (?:back|out|away)|(?:on|during) (?:the |your )?(?:way back|return"
+                   r"|on the way (?:back|out|away|off)"
+                   r"|(?:on|during) (?:the |your )?(?:way back|return"
                    r"|retreat|withdrawal)|going back|moving away from me|away from me after"
                    r"|(?:on|during|for) (?:the|your) (?:very )?(?:final|last|first)"
                    r" (?:retreat|return|exit|pull back|pullback|withdrawal|way back|way out"
