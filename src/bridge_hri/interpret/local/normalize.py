@@ -228,6 +228,7 @@ class Normalized:
     unknown: int  # words neither known nor repaired (a hint that the text is damaged)
 
 
+@lru_cache(maxsize=8192)
 def phonetic(word: str) -> str:
     """A small metaphone-like key: similar-sounding words share it ("gentle", "jentell")."""
     w = re.sub(r"[^a-z]", "", word.lower())
@@ -876,6 +877,13 @@ _NAME_LEAD = frozenset({"the", "a", "my", "your", "that", "this", "round", "arou
                         "past", "from", "off", "to", "toward", "towards", "on", "over", "at"})
 
 
+@lru_cache(maxsize=256)
+def _name_keys(names: tuple[str, ...]) -> tuple[tuple[str, str, str], ...]:
+    """Each name with its letters and its sound, spaces left out."""
+    return tuple((n, n.replace(" ", ""), phonetic(n.replace(" ", ""))) for n in names
+                 if len(n.replace(" ", "")) >= 5)
+
+
 def heard_names(text: str, names: Iterable[str], known: frozenset[str] = frozenset()
                 ) -> tuple[str, tuple[tuple[str, str], ...]]:
     """Multi-word thing names the recogniser broke into other words ("the what a ring can": the
@@ -887,8 +895,7 @@ def heard_names(text: str, names: Iterable[str], known: frozenset[str] = frozens
     left alone; one word alone never is repaired here ("the keyboard" near a cupboard is another
     thing, not damage).
     """
-    targets = [(n, n.replace(" ", ""), phonetic(n.replace(" ", ""))) for n in names
-               if len(n.replace(" ", "")) >= 5]
+    targets = _name_keys(tuple(names))
     if not targets:
         return text, ()
     toks = text.split()
