@@ -122,6 +122,10 @@ SETS = {
     "heldout60": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
     "heldout61": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
     "heldout62": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
+    "heldout63": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
+    "heldout64": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
+    "heldout65": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
+    "heldout66": Spec(240, 0.2, objects=70, earlier=EVERY_EARLIER),
 }
 # exactly one gold reply per utterance (heldout6 has one utterance twice, with the same reply;
 # heldout17 one utterance in two writers' files, and one merged reply passes both cases; heldout20
@@ -136,7 +140,8 @@ ONE_REPLY = ("heldout2", "heldout3", "heldout4", "heldout5", "heldout7", "heldou
              "heldout41", "heldout42", "heldout43", "heldout44", "heldout45", "heldout46",
              "heldout47", "heldout48", "heldout49", "heldout50", "heldout51",
              "heldout52", "heldout53", "heldout54", "heldout55", "heldout56",
-             "heldout57", "heldout58", "heldout59", "heldout60", "heldout61", "heldout62")
+             "heldout57", "heldout58", "heldout59", "heldout60", "heldout61", "heldout62",
+             "heldout63", "heldout64", "heldout65", "heldout66")
 # gold written to the strict parser; heldout4's ignore replies carry a sentence (its writers' brief
 # allowed one), which the lenient parser reads as no change
 STRICT = ("heldout2", "heldout3", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9",
@@ -149,7 +154,8 @@ STRICT = ("heldout2", "heldout3", "heldout5", "heldout6", "heldout7", "heldout8"
           "heldout41", "heldout42", "heldout43", "heldout44", "heldout45", "heldout46",
           "heldout47", "heldout48", "heldout49", "heldout50", "heldout51",
           "heldout52", "heldout53", "heldout54", "heldout55", "heldout56",
-          "heldout57", "heldout58", "heldout59", "heldout60", "heldout61", "heldout62")
+          "heldout57", "heldout58", "heldout59", "heldout60", "heldout61", "heldout62",
+          "heldout63", "heldout64", "heldout65", "heldout66")
 
 
 def earlier(split: str) -> tuple[str, ...]:
