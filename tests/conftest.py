@@ -18,3 +18,15 @@ def line_scene() -> Scene:
     lms = Landmarks(("left wrist", "left elbow"), np.array([[0.0, 0.0, 0.0], [0.4, 0.0, 0.0]]))
     frame = Frame.from_mapping({"up": [0, 0, 1], "left": [0, 1, 0]})
     return Scene(traj, lms, frame, "line")
+
+
+def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
+    """llama-cpp-python opens two /dev/null files when imported and never closes them, which
+    printed "ResourceWarning: unclosed file" after every run that loaded it; close them."""
+    import sys
+
+    utils = sys.modules.get("llama_cpp._utils")
+    for name in ("outnull_file", "errnull_file"):
+        f = getattr(utils, name, None)
+        if f is not None and not f.closed:
+            f.close()

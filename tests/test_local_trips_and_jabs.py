@@ -1418,6 +1418,13 @@ ROUND_TWENTY_EIGHT_BROKEN_NAMES = [
      {"wp.velocity": "5,9,13,17,18,19", "wp.velocity.dir": "down"}),
     ("bathing", "Once you've done my elbow, whizz back out quicker.",
      {"wp.velocity": "17,18,19", "wp.velocity.dir": "up"}),
+    # after heldout63 to 66: no need to race, hold your horses, a decimal in words, scale by,
+    # a check asked of a person
+    ("bathing", "Honestly, no need to race.", {"velocity": "down"}),
+    ("bathing", "Hold your horses a bit.", {"velocity": "down"}),
+    ("bathing", "Pressure times one point five.", {"force": "up"}),
+    ("bathing", "Scale the speed by 2.", {"velocity": "up"}),
+    ("bathing", "Could someone check the camera's on?", {}),
 ]
 
 
@@ -1429,6 +1436,8 @@ def test_not_quite_so_and_a_share_off_are_small_steps() -> None:
         == pytest.approx(0.8)
     assert li.interpret("Half as quick again, please.", ctx).modification.velocity \
         == pytest.approx(1.5)
+    assert li.interpret("Speed times two point five.", ctx).modification.velocity \
+        == pytest.approx(2.5)
 
 
 def test_a_tiny_smidgen_more_and_a_word_of_praise_before_it() -> None:

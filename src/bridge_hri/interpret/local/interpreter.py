@@ -199,7 +199,7 @@ _RELAYED = re.compile(r"^(?:please |could you |can you |would you )?(?:tell|ask|
                       # "can someone grab him a napkin": an errand asked of a person
                       r"|^(?:\w+ , )?(?:can|could|will|would) (?:someone|somebody|anyone|anybody"
                       r"|one of you) (?:please )?(?:grab|get|fetch|pass|hand|bring|call|ring"
-                      r"|phone|answer|open|shut|close|find|make|put|pop)\b")
+                      r"|phone|answer|open|shut|close|find|make|put|pop|check)\b")
 
 
 def _vocative(utterance: str, info: SceneInfo) -> bool:

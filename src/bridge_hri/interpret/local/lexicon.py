@@ -68,7 +68,8 @@ VELOCITY_CUES: tuple[tuple[str, int], ...] = (
     # "stop at the bowl a bit longer", "take longer over it": more time there, i.e. slower
     (r"(?:a (?:bit|little|touch|tad|moment|second) |much |a lot |a few seconds )?longer"
      r"(?! than| strokes?| sweeps?| way| distance)", -1),
-    (r"(?:there is |there are |there will be )?(?:in )?no (?:rush|hurry|need to (?:rush|hurry))",
+    (r"(?:there is |there are |there will be )?(?:in )?no (?:rush|hurry|need to (?:rush|hurry"
+     r"|race|dash|zoom|charge|belt|gallop))|hold your horses",
      -1),
     (r"(?:race|racing|dash|dashing|charge|charging|shoot|shooting|zoom|zooming|whizz|whizzing"
      r"|scoot|scooting|bolt|bolting)(?= off\b)", +1),  # "don't race off afterwards"

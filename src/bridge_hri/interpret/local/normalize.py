@@ -53,6 +53,7 @@ _CONTRACTIONS = (
     (r"\bsae\b", "so"), (r"\bma(?= [a-z]{3,})", "my"), (r"\bye\b", "you"), (r"\byer\b", "your"),
     (r"\bwi'(?= )", "with"), (r"\bno'(?= )", "not"), (r"\bnae\b", "no"),
     (r"(?<= )a'(?=\W|$)", "all"),
+    (r"(?<= )o'(?= )", "of"),  # "a bit more o' that"
     (r"\bsummat\b", "something"), (r"\bnowt\b", "nothing"), (r"\bowt\b", "anything"),
     (r"\b([a-z]{2,})in'(?=[^a-z]|$)", r"\1ing"),  # "bringin'", "rushin'": the g dropped
     (r"\baff\b", "off"), (r"\bower\b", "over"), (r"\btae\b", "to"), (r"\bmair\b", "more"),
@@ -331,6 +332,13 @@ _IDIOMS = tuple((re.compile(a), b) for a, b in (
     # "not so much squeeze": the squeeze is the pressure (not "squeeze a drop more soap on")
     (r"\b(so much|too much|as much|less|more|a lot of|the|that|your|a bit less|a bit more)"
      r" squeeze\b", r"\1 pressure"),
+    # "move it a tad too the left": to the side, heard as "too"
+    (r"\btoo the (left|right|front|back|side)\b", r"to the \1"),
+    # "speed times two point five": a decimal said in words
+    (r"\bone point five\b", "1.5"), (r"\btwo point five\b", "2.5"),
+    # "scale velocity by 1.5": that many times it
+    (r"\b(?:scale|multiply) (?:the )?(speed|velocity|pace|pressure|force) by (1\.5|2\.5|2|3)\b",
+     r"\1 times \2"),
     # "half as fast again": one and a half times; "two-x speed": twice it
     (r"\bhalf as (fast|quick|hard|firm) again\b", r"1.5 times as \1"),
     (r"\b(two|three|2|3) ?x (speed|pace|pressure|force)\b", r"\1 times the \2"),
@@ -611,7 +619,7 @@ _TIMES_NOW_RE = re.compile(r"\b" + _QUANTITY + r",? (one and a half|1\.5|two|thr
 _SHARE_RE = re.compile(r"\b" + _QUANTITY + r",? (plus|minus|up|down) (?:one |a )(half|third"
                        r"|quarter)\b")
 _SHARES = {"half": 50, "third": 33, "quarter": 25}
-_TIMES_RE = re.compile(r"\b" + _QUANTITY + r",? (?:times|x|multiplied by) (two|three|2|3|1\.5"
+_TIMES_RE = re.compile(r"\b" + _QUANTITY + r",? (?:times|x|multiplied by) (two|three|1\.5|2\.5|2|3"
                        r"|one and a half)\b")
 
 
