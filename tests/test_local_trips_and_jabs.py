@@ -1425,6 +1425,8 @@ ROUND_TWENTY_EIGHT_BROKEN_NAMES = [
     ("bathing", "Pressure times one point five.", {"force": "up"}),
     ("bathing", "Scale the speed by 2.", {"velocity": "up"}),
     ("bathing", "Could someone check the camera's on?", {}),
+    ("bathing", "No need to hang about, go quicker on the way back.",
+     {"wp.velocity": "5,9,13,17,18,19", "wp.velocity.dir": "up"}),
 ]
 
 

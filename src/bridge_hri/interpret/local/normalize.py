@@ -897,10 +897,10 @@ def heard_names(text: str, names: Iterable[str], known: frozenset[str] = frozens
     """Multi-word thing names the recogniser broke into other words ("the what a ring can": the
     watering can, "the assault and pepper": the salt and pepper), put back.
 
-    A run of two to four words after "the" / "round" / ... is read as a name when its letters and
-    its sound, spaces left out, are both close to the name's (mean similarity at least 0.77). A
-    run that is the name already, or whose words all name things of the scene (``known``), is
-    left alone; one word alone never is repaired here ("the keyboard" near a cupboard is another
+    A run of two to four words after "the" / "round" / ... is read as a name when, spaces left
+    out, the mean of its letters' and its sound's similarity to the name's is at least 0.77. A
+    run with the name in it, or whose words all name things of the scene (``known``), is left
+    alone; one word alone never is repaired here ("the keyboard" near a cupboard is another
     thing, not damage).
     """
     targets = _name_keys(tuple(names))

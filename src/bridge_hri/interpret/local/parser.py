@@ -941,15 +941,19 @@ def parse(text: str, info: SceneInfo, *, question: bool = False) -> Parse:
             # my lip": the lip is where the pushing is, not where to slow down)
             ref = nxt[0]
             groups[i] = (c, [_scoped(it, ref) for it in got])
+    for i in range(len(groups) - 1):
+        c, got = groups[i]
+        after = {(it.quantity, it.sign) for _, g in groups[i + 1:] for it in g
+                 if it.where != "global"}
+        if got and re.match(r"(?:and |but |so )?(?:there is )?no need to\b", c) and all(
+                (it.quantity, it.sign) in after and it.where == "global" for it in got):
+            groups[i] = (c, [])  # "no need to hang about, go quicker on the way back": the
+            # reason first, then the change where it goes
     for i in range(1, len(groups)):
         c, got = groups[i]
         before = {(it.quantity, it.sign) for _, g in groups[:i] for it in g}
-        after = {(it.quantity, it.sign) for _, g in groups[i + 1:] for it in g
-                 if it.where != "global"}  # ("once you've finished, no need to hang about,
-        # head off quicker": the reason first, the change where it goes after it)
-        if got and re.match(r"(?:and |but |so )?(?:there is )?no need to\b", c) and (all(
-                (it.quantity, it.sign) in before for it in got) or all(
-                (it.quantity, it.sign) in after and it.where == "global" for it in got)):
+        if got and re.match(r"(?:and |but |so )?(?:there is )?no need to\b", c) and all(
+                (it.quantity, it.sign) in before for it in got):
             groups[i] = (c, [])  # "faster at the start, no need to creep": the reason, said
             continue  # again; the change said first, where it was said, stands
         prev = groups[i - 1][1]
