@@ -228,3 +228,22 @@ cases:
     assert "rules alone:  6/6" in text and "rules + model:" in text
     assert main(["train-frame", "--sets", str(listing), "--cv", "5"]) == 2
     assert "--cv must be between 2 and" in capsys.readouterr().err
+
+
+def test_reply_effects_read_a_modification() -> None:
+    from bridge_hri.modification import LandmarkChange, Modification, WaypointChange
+    mod = Modification(velocity=0.5, landmarks={"left wrist": LandmarkChange(attract=2.0)},
+                       waypoints={3: WaypointChange(force=1.5)}, shift={"up": 0.02})
+    assert ml.reply_effects(mod) == {"vel_down", "pos_toward", "for_up", "pos_dir"}
+    assert ml.reply_effects(Modification()) == frozenset()
+
+
+def test_confidence_falls_where_the_model_would_not_have_read_it_so() -> None:
+    # the rules read a slow-down; a model sure that this is small talk makes the reply unsure
+    # (so the hybrid router asks its LLM), a model that reads it alike leaves it sure
+    doubted = reply(LocalInterpreter(model=model("zorp", "ignore")), "Slower, zorp.")
+    backed = reply(LocalInterpreter(model=model("zorp", "change", ("vel_down",))), "Slower, zorp.")
+    alone = reply(LocalInterpreter(learned=False), "Slower, zorp.")
+    assert doubted.modification == backed.modification == alone.modification
+    assert doubted.confidence < 0.8 <= backed.confidence <= alone.confidence
+    assert reply(LocalInterpreter(model=model("zorp", "ignore")), "Stop.").confidence == 1.0

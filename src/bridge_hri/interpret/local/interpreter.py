@@ -1,9 +1,10 @@
 """LocalInterpreter: the appendix prompt's rules as code, in about a millisecond, offline.
 
 Pipeline per utterance: explicit stop (before anything else) -> normalization and speech repair
--> clause parsing into intents -> the frame model's second opinion (``learned``: used only when
-it is sure) -> conversation references and clarification answers -> the :class:`Modification`,
-one sentence, and a confidence. Unclear utterances never change anything.
+-> clause parsing into intents -> the frame model's second opinion (``learned``: it changes a
+reading only when it is sure) -> conversation references and clarification answers -> the
+:class:`Modification`, one sentence, and a confidence (scaled by how likely the frame model finds
+the reply). Unclear utterances never change anything.
 """
 
 from __future__ import annotations
@@ -506,8 +507,11 @@ class LocalInterpreter:
     # ------------------------------------------------------------------------------------------
     def interpret(self, utterance: str, context: Context) -> Reply:
         t0 = time.perf_counter()
+        frames: list[ml.Frame] = []  # the frame model's reading, when it read this utterance
         try:
-            mod, sentence, conf = self._interpret(utterance, context)
+            mod, sentence, conf = self._interpret(utterance, context, frames)
+            if frames and not mod.stop:
+                conf *= 0.6 + 0.4 * ml.agreement(frames[0], mod)
         except Exception as e:  # an interpreter must never raise on odd input
             dt = time.perf_counter() - t0
             return Reply.didnt_catch(error=f"local interpreter failed: {e!r}", source=self.name,
@@ -525,7 +529,8 @@ class LocalInterpreter:
         return (Modification(clarification=True), question(seed, self.verbosity, landmark, kind),
                 conf)
 
-    def _interpret(self, utterance: str, context: Context) -> tuple[Modification, str, float]:
+    def _interpret(self, utterance: str, context: Context, frames: list[ml.Frame]
+                   ) -> tuple[Modification, str, float]:
         if is_explicit_stop(utterance):
             return self._stop()
         info = cached_info(context.scene, context.labels)
@@ -542,6 +547,8 @@ class LocalInterpreter:
         prior = last_change(context)
         frame = self.model.read(_features(text, p, context, prior)) \
             if self.model is not None else None
+        if frame is not None:
+            frames.append(frame)
         question_names: tuple[str, ...] = ()
         if context.pending_question and not p.intents and (p.reference is None or prior is None):
             p, question_names = self._answer(text, p, context, info)

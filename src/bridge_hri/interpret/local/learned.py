@@ -40,6 +40,7 @@ from bridge_hri.interpret.local.lexicon import BODY_WORDS
 from bridge_hri.interpret.local.magnitude import grade
 from bridge_hri.interpret.local.patterns import MOTION_SUBJECTS
 from bridge_hri.interpret.local.scope import SceneInfo
+from bridge_hri.modification import Modification
 
 OUTCOMES = ("change", "clarify", "ignore", "no_change", "stop")
 EFFECTS = ("vel_up", "vel_down", "for_up", "for_down", "pos_toward", "pos_away", "pos_dir")
@@ -168,6 +169,41 @@ OVERRULE_LEVEL = 0.9  # ... to change which quantities the rules' reading change
 SWITCH_LEVEL = 0.7  # ... to ignore what the rules would ask about, or ask what they would ignore
 
 _QUANTITY = {"vel": "velocity", "for": "force", "pos": "position"}
+
+
+def reply_effects(mod: Modification) -> frozenset[str]:
+    """The effect labels of a modification, read off its multipliers and moves."""
+    out: set[str] = set()
+    for q, short in (("velocity", "vel"), ("force", "for")):
+        ks = [getattr(mod, q), *(getattr(c, q) for c in mod.landmarks.values()),
+              *(getattr(w, q) for w in mod.waypoints.values())]
+        out.update(f"{short}_up" for k in ks if k > 1.0)
+        out.update(f"{short}_down" for k in ks if k < 1.0)
+    out.update("pos_toward" for c in mod.landmarks.values() if c.attract > 1.0)
+    out.update("pos_away" for c in mod.landmarks.values() if c.attract < 1.0)
+    if any(v != 0.0 for v in mod.shift.values()):
+        out.add("pos_dir")
+    return frozenset(out)
+
+
+def agreement(frame: Frame, mod: Modification) -> float:
+    """How likely the model finds the reply the interpreter gave: its outcome, and for a change
+    each effect present or absent as in the reply.
+
+    The rules' own confidence hardly tells their right readings from their wrong ones (on fresh
+    sets, heldout61 to 66, the wrong ones mostly came at 0.93); this does far better (see the
+    README), so the reply's confidence is scaled by it and the hybrid router asks the LLM where
+    the two disagree.
+    """
+    if mod.clarification:
+        return frame.outcome["clarify"]
+    if mod.is_identity():
+        return frame.outcome["ignore"] + frame.outcome["no_change"]
+    have = reply_effects(mod)
+    p = frame.outcome["change"]
+    for e, pe in frame.effects.items():
+        p *= pe if e in have else 1.0 - pe
+    return p
 
 
 def label(it: Intent) -> str:
