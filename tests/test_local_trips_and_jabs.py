@@ -1427,6 +1427,11 @@ ROUND_TWENTY_EIGHT_BROKEN_NAMES = [
     ("bathing", "Could someone check the camera's on?", {}),
     ("bathing", "No need to hang about, go quicker on the way back.",
      {"wp.velocity": "5,9,13,17,18,19", "wp.velocity.dir": "up"}),
+    # the frame model's own examples: "awful" says too, and being battered is too hard
+    ("bathing", "You're awful slow.", {"velocity": "up"}),
+    ("bathing", "I'm getting a bit battered here.", {"force": "down"}),
+    ("bathing", "I'm being squashed near my elbow.", {"left elbow.force": "down"}),
+    ("bathing", "I got battered at rugby years ago.", {}),
 ]
 
 

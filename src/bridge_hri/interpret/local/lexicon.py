@@ -14,6 +14,12 @@ DEFAULT_K = 2.0  # the paper's default change: double or half
 K_MAX = 3.0  # the paper's bound on one change
 K_MIN = 1.0 / 3.0
 
+# "I'm getting a bit battered here": what the pressing does to the person (a complaint: less)
+BATTERED_BODY = (r"(?:getting|being)(?: (?:a bit|a little|rather|quite|really|properly"
+                 r"|well))? (?:battered|bruised|pummelled|pummeled|hammered|pounded|bashed"
+                 r"|walloped|squashed|crushed|mangled|flattened)")
+BATTERED = r"(?<=i am )" + BATTERED_BODY
+
 # Graded words -> multiplier (as an increase; a decrease uses the reciprocal). Longest first.
 GRADES: tuple[tuple[str, float], ...] = (
     (r"(?:a |the )?(?:tiny|teeny|wee|little tiny|tiniest|smallest|slightest|teeniest)"
@@ -170,6 +176,8 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
     (JAB + r"(?= (?:my|the|your) )", -1),
     (r"less of a (?:push|press|shove|squeeze)", -1), (r"more of a (?:push|press|squeeze)", +1),
     (MASH + r"(?= (?:my|the|your) )", -1),
+    # "I'm getting a bit battered here": what the pressing does to the person
+    (BATTERED, -1),
     (r"(?:be )?careful(?:ly)? (?:on|with|around|at|of)(?= (?:my|your|me)\b)"
      r"|ease (?:up|off)|go easy|easy (?:on|with|round|around|near|by|over)"
      r"|back off (?:the )?(?:pressure|force)|lighten up"
@@ -193,7 +201,7 @@ FORCE_CUES: tuple[tuple[str, int], ...] = (
      r"|a thing|much|(?:the|your|this|that) \w+)", +1),
 )
 # Cues that already are complaints: their sign is final (no "too" / "is" flip).
-FINAL_CUES = (BARELY_TOUCH +
+FINAL_CUES = (BARELY_TOUCH + "|" + BATTERED_BODY +
               r"|(?:do not|not|never|no need to) (?:stay|wait|pause|hold|linger|remain|sit"
               r"|hover|hang|dwell)(?: there| here| around)? (?:so|as|that|too) long"
               r"|(?:stay|wait|pause|hover|hold|linger|dwell|sit|hang)(?:s|ing)?"
@@ -587,7 +595,7 @@ _COMPLAINT = re.compile(
     r"|finding it|find it|finds it|is all|it is all)"
     r"(?: (?:quite|very|really|pretty|kind of|kinda|a bit|a little|a touch|a tad|rather|way"
     r"|sort of|super|that|still|just|maybe|perhaps|a tiny bit|a wee bit|a teeny bit"
-    r"|a little bit|a small bit"
+    r"|a little bit|a small bit|awful|terrible|dreadful|proper|real|mighty|bloody|damn"
     r"|(?!(?:only|really|nearly|actually|usually|normally|finally|probably|lovely)\b)\w+ly))"
     r"{0,3}"  # ("it's maybe a tiny bit fast", "it's just a wee bit quick")
     r"|(?<!when )(?<!while )(?<!whenever )(?<!as )(?<!if )(?<!once )(?<!before )(?<!after )"

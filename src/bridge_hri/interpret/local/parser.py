@@ -612,7 +612,8 @@ def _clause(clause: str, info: SceneInfo, parse: Parse, raw_question: bool) -> l
         prefix, suffix = clause[:a], clause[b:]
         if raw_question and not re.search(r"\b(?:too|so)\b", prefix):
             continue
-        if pt.SELF.search(prefix) and not pt.ADDRESS.search(prefix + " " + suffix):
+        if pt.SELF.search(prefix) and not pt.ADDRESS.search(prefix + " " + suffix) \
+                and not pt.BATTERED.fullmatch(clause[a:b]):  # ("I'm getting battered": by us)
             continue
         made = re.search(r"\bmake (?:the|my|your|this|that) (\w+)"
                          r" (?:a (?:bit|little|lot) |much )?$", prefix)

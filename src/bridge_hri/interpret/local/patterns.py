@@ -586,6 +586,7 @@ ACK = re.compile(r"^(?:oh |yes |yeah |okay |ah |ahh |wow |great |good |mmm |oh y
                  r"(?:much |way |a lot |so |even )?(?:good|great|better|perfect|fine|nice|"
                  r"lovely|okay|excellent|wonderful|right|just right|awesome|comfortable|much "
                  r"better)(?: now| thanks| thank you| like that| keep it like that)*$")
+BATTERED = re.compile(lx.BATTERED_BODY)  # "getting a bit battered": what the pressing does
 SELF = re.compile(r"(?:\bi (?:feel|am|was|felt|get)|\bi am feeling|\bwe are|\bhe is|\bshe is"
                   r"|\bthey are|\bmy (?!\w+ (?:is|feels) (?:too|so))\w+ (?:is|was))"
                   r"(?: (?:so|very|really|kind of|a bit|pretty|ever so|rather|quite|a little"
