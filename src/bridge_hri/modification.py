@@ -81,18 +81,19 @@ class Modification:
             and all(c == WaypointChange() for c in self.waypoints.values())
         )
 
+    def multipliers(self, quantity: str) -> list[float]:
+        """Every multiplier on ``quantity`` ("velocity" or "force"): global, per landmark, per
+        waypoint; "attract": per landmark."""
+        if quantity == "attract":
+            return [c.attract for c in self.landmarks.values()]
+        return [getattr(self, quantity), *(getattr(c, quantity) for c in self.landmarks.values()),
+                *(getattr(w, quantity) for w in self.waypoints.values())]
+
     def quantities(self) -> set[str]:
         """Which of "velocity", "force", "position" this changes."""
-        q: set[str] = set()
-        if self.velocity != 1.0 or any(c.velocity != 1.0 for c in self.landmarks.values()) or any(
-            c.velocity != 1.0 for c in self.waypoints.values()
-        ):
-            q.add("velocity")
-        if self.force != 1.0 or any(c.force != 1.0 for c in self.landmarks.values()) or any(
-            c.force != 1.0 for c in self.waypoints.values()
-        ):
-            q.add("force")
-        if any(c.attract != 1.0 for c in self.landmarks.values()) or any(
+        q = {name for name in ("velocity", "force")
+             if any(k != 1.0 for k in self.multipliers(name))}
+        if any(k != 1.0 for k in self.multipliers("attract")) or any(
             d != 0.0 for d in self.shift.values()
         ):
             q.add("position")

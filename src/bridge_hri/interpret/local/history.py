@@ -105,11 +105,7 @@ def extend(last: Modification, names: tuple[str, ...], waypoints: tuple[int, ...
 
 def direction(mod: Modification, quantity: str) -> int:
     """+1 / -1 / 0: which way ``mod`` changes ``quantity`` ("attract" for position)."""
-    logs = [math.log(c.attract) for c in mod.landmarks.values()] if quantity == "attract" else [
-        math.log(getattr(mod, quantity)),
-        *(math.log(getattr(c, quantity)) for c in mod.landmarks.values()),
-        *(math.log(getattr(w, quantity)) for w in mod.waypoints.values())]
-    total = sum(logs)
+    total = sum(math.log(k) for k in mod.multipliers(quantity))
     return 0 if abs(total) < 1e-9 else (1 if total > 0 else -1)
 
 

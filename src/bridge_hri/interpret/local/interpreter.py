@@ -17,9 +17,8 @@ from dataclasses import replace
 from functools import lru_cache
 
 import numpy as np
-from numpy.typing import NDArray
 
-from bridge_hri.editing import DEFAULT, EditParams
+from bridge_hri.editing import DEFAULT, EditParams, scale_factors
 from bridge_hri.errors import ConfigError
 from bridge_hri.interpret.base import Context, Reply
 from bridge_hri.interpret.local import learned as ml
@@ -331,20 +330,20 @@ def spread(intents: list[Intent], scene: Scene, params: EditParams) -> list[Inte
     The editor multiplies the bells of nearby landmarks, so "way too fast on my foot" at the ankle
     and the heel, a third each, would slow the waypoints between them to 0.3: past both what was
     said and the paper's bound of three. The multiplier of such a change is lowered until its
-    strongest effect on any waypoint is the one asked for.
+    strongest effect on any waypoint, as the editor computes it, is the one asked for.
     """
-    x = scene.trajectory.x
     out: list[Intent] = []
     for it in intents:
         names = tuple(dict.fromkeys(n for n in it.names if n in scene.landmarks))
         if it.quantity == "position" or it.where != "landmark" or len(names) < 2 or it.k <= 1.0:
             out.append(it)
             continue
-        bells = np.stack([np.exp(-np.sum((x - scene.landmarks.position(n)) ** 2, axis=1)
-                                 / (2.0 * params.sigma**2)) for n in names])
 
-        def peak(k: float, it: Intent = it, bells: NDArray[np.float64] = bells) -> float:
-            return float(np.abs(np.log((1.0 + (k**it.sign - 1.0) * bells).prod(0))).max())
+        def peak(k: float, it: Intent = it, names: tuple[str, ...] = names) -> float:
+            one = LandmarkChange(**{it.quantity: k**it.sign})
+            mod = Modification(landmarks=dict.fromkeys(names, one))
+            f = scale_factors(scene.trajectory.x, scene.landmarks, mod, params, it.quantity)
+            return float(np.abs(np.log(f)).max())
 
         want = math.log(it.k)
         if peak(it.k) <= want * 1.02:
@@ -456,11 +455,6 @@ def _said_mod(mod: Modification, info: SceneInfo) -> list[Said]:
     return out
 
 
-def _object_names(info: SceneInfo) -> tuple[str, ...]:
-    """The scene's thing names, lower case (those with more than one word are what breaks)."""
-    return tuple(sorted({n.lower() for n in info.landmarks.names if not is_body(n)}))
-
-
 def _normalized(utterance: str, info: SceneInfo) -> Normalized:
     """The utterance with speech-recognition damage repaired against this scene's words."""
     extra = tuple(dict.fromkeys((*info.object_words, *sorted(info.surface))))
@@ -469,7 +463,7 @@ def _normalized(utterance: str, info: SceneInfo) -> Normalized:
     norm = normalize(utterance, _known_with(tuple(sorted(info.objects))), extra, _KNOWN_RX,
                      info.place_words)
     if info.objects:  # "keep away from the what a ring can": the watering can
-        text, fixed = heard_names(norm.text, _object_names(info), frozenset(info.objects))
+        text, fixed = heard_names(norm.text, info.object_names, info.objects)
         if fixed:
             norm = replace(norm, text=text, repairs=(*norm.repairs, *fixed))
     said = _SAYING.match(norm.text)  # a carer passing on what the person says about the motion

@@ -174,13 +174,11 @@ _QUANTITY = {"vel": "velocity", "for": "force", "pos": "position"}
 def reply_effects(mod: Modification) -> frozenset[str]:
     """The effect labels of a modification, read off its multipliers and moves."""
     out: set[str] = set()
-    for q, short in (("velocity", "vel"), ("force", "for")):
-        ks = [getattr(mod, q), *(getattr(c, q) for c in mod.landmarks.values()),
-              *(getattr(w, q) for w in mod.waypoints.values())]
-        out.update(f"{short}_up" for k in ks if k > 1.0)
-        out.update(f"{short}_down" for k in ks if k < 1.0)
-    out.update("pos_toward" for c in mod.landmarks.values() if c.attract > 1.0)
-    out.update("pos_away" for c in mod.landmarks.values() if c.attract < 1.0)
+    for q, up, down in (("velocity", "vel_up", "vel_down"), ("force", "for_up", "for_down"),
+                        ("attract", "pos_toward", "pos_away")):
+        ks = mod.multipliers(q)
+        out.update(up for k in ks if k > 1.0)
+        out.update(down for k in ks if k < 1.0)
     if any(v != 0.0 for v in mod.shift.values()):
         out.add("pos_dir")
     return frozenset(out)

@@ -240,7 +240,7 @@ def find_mentions(clause: str, info: SceneInfo, parse: Parse) -> list[Mention]:
             continue  # "on the bony bit of my elbow", "round the base of the lamp": said after
         if heard:
             _add(out, parse, (s1, e1), heard, split_side(heard[0])[1])
-        elif (why := pt.PURPOSE.search(clause, 0, s1)) is not None and why.end() <= s1:
+        elif pt.PURPOSE.search(clause, 0, s1) is not None:
             continue  # "go slowly so you don't drip on the floor": what the change is for
         else:
             parse.missing.append(w if not info.objects else f"the {w}")

@@ -14,7 +14,7 @@ from __future__ import annotations
 import importlib
 import importlib.resources
 import re
-from collections.abc import Iterable
+from collections.abc import Container, Iterable
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import Any
@@ -540,9 +540,8 @@ _TOPIC_RE = re.compile(r"(?:\s,)?\s*\b(?:(speed|pace|pressure|force) wise|in ter
                        r"(speed|pace|pressure|force))\b(?:\s,)?"
                        # "contact force, double it": a topic said first
                        r"|^\s*(?:the )?(?:contact |overall |your )?(speed|pace|pressure|force)\s+,")
-_TAKE_PCT = r"\btake ((?:\d+|" + _NUMBER_WORDS + r") (?:percent|per cent)) off\b"
-_TOPIC_IT_RE = re.compile(_TAKE_PCT +
-                          r"|\b(?:it|things|that|this)(?= (?:up|down|back)\b)"
+_TAKE_PCT_RE = re.compile(r"\btake ((?:\d+|" + _NUMBER_WORDS + r") (?:percent|per cent)) off\b")
+_TOPIC_IT_RE = re.compile(r"\b(?:it|things|that|this)(?= (?:up|down|back)\b)"
                           r"|(?:(?<=double )|(?<=halve )|(?<=triple )|(?<=lower )|(?<=raise )"
                           r"|(?<=boost )|(?<=reduce ))(?:it|that|this)\b")
 
@@ -552,12 +551,12 @@ def _topic(t: str) -> str:
     if m is None:
         return t
     rest = t[:m.start()] + " , " + t[m.end():]
-    if _TOPIC_IT_RE.search(rest) is None:
-        return t
     topic = m.group(1) or m.group(2) or m.group(3)
-    took = re.search(_TAKE_PCT, rest)
+    took = _TAKE_PCT_RE.search(rest)
     if took:  # "contact force: take thirty percent off": that much off the force
         return rest[:took.start()] + f"take {took.group(1)} off the {topic}" + rest[took.end():]
+    if _TOPIC_IT_RE.search(rest) is None:
+        return t
     return _TOPIC_IT_RE.sub(f"the {topic}", rest, count=1)
 
 
@@ -892,7 +891,7 @@ def _name_keys(names: tuple[str, ...]) -> tuple[tuple[str, str, str], ...]:
                  if len(n.replace(" ", "")) >= 5)
 
 
-def heard_names(text: str, names: Iterable[str], known: frozenset[str] = frozenset()
+def heard_names(text: str, names: Iterable[str], known: Container[str] = frozenset()
                 ) -> tuple[str, tuple[tuple[str, str], ...]]:
     """Multi-word thing names the recogniser broke into other words ("the what a ring can": the
     watering can, "the assault and pepper": the salt and pepper), put back.

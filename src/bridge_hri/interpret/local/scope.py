@@ -59,6 +59,7 @@ class SceneInfo:
     surface: frozenset[str] = frozenset()  # words for the worked surface ("desk", "counter")
     task: frozenset[str] = frozenset()  # words of the scene's name ("back-washing": the back)
     place_words: tuple[str, ...] = ()  # words of the body landmarks' names, sides left out
+    object_names: tuple[str, ...] = ()  # the things' landmark names, lower case, sorted
 
     def stages_for(self, stage: str, target: tuple[str, ...] = (), toward: bool = False
                    ) -> tuple[int, ...]:
@@ -289,7 +290,8 @@ def scene_info(scene: Scene, labels: Sequence[str | None]) -> SceneInfo:
                      frozenset(re.findall(r"[a-z]+", (scene.name or "").lower())),
                      tuple(dict.fromkeys(w for n in lms.names if is_body(n)
                                          for w in re.findall(r"[a-z]+", n.lower())
-                                         if w not in ("left", "right") and len(w) >= 3)))
+                                         if w not in ("left", "right") and len(w) >= 3)),
+                     tuple(sorted({n.lower() for n in lms.names if not is_body(n)})))
 
 
 _INFLECTED = re.compile(r"(?:ing|ings|less|let|lets|ness|ment|ments|ship|day|days)$")
